@@ -1,0 +1,5 @@
+import sys
+
+from dialoguestl.cli import main
+
+sys.exit(main())

@@ -1,0 +1,33 @@
+"""Signal Temporal Logic: syntax, canonical form, parameters, semantics and English."""
+
+from dialoguestl.stl.ast import (
+    FALSE,
+    INF,
+    TRUE,
+    Always,
+    And,
+    Atom,
+    Bottom,
+    Eventually,
+    Formula,
+    Implies,
+    Interval,
+    Not,
+    Or,
+    Param,
+    Top,
+    Until,
+    atoms,
+)
+from dialoguestl.stl.canonical import canonical, equivalent_syntax
+from dialoguestl.stl.english import Phrase, to_english
+from dialoguestl.stl.parametric import bind, parameters
+from dialoguestl.stl.semantics import SignalError, robustness, satisfies
+from dialoguestl.stl.syntax import ParseError, format_formula, parse
+
+__all__ = [
+    "FALSE", "INF", "TRUE", "Always", "And", "Atom", "Bottom", "Eventually", "Formula",
+    "Implies", "Interval", "Not", "Or", "Param", "Phrase", "ParseError", "SignalError",
+    "Top", "Until", "atoms", "bind", "canonical", "equivalent_syntax", "format_formula",
+    "parameters", "parse", "robustness", "satisfies", "to_english",
+]

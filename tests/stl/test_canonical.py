@@ -1,0 +1,36 @@
+import numpy as np
+from hypothesis import given, settings
+
+from dialoguestl.stl import canonical, equivalent_syntax, parse, robustness
+from tests.stl.strategies import formulas, traces
+
+
+def test_flatten_and_sort():
+    assert canonical(parse("c & (b & a)")) == parse("a & b & c")
+    assert canonical(parse("(b | a) | (c & (e & d))")) == parse("a | b | c & d & e")
+
+
+def test_negations():
+    assert canonical(parse("!!a")) == parse("a")
+    assert canonical(parse("!F[0,5] a")) == parse("G[0,5] !a")
+    assert canonical(parse("!G[1,5] !a")) == parse("F[1,5] a")
+    assert canonical(parse("!F[0,5] G b")) == parse("G[0,5] F !b")
+
+
+def test_paper_equivalences():
+    assert equivalent_syntax(parse("F[0,12](fireOn | lampOn)"), parse("F[0,12](lampOn | fireOn)"))
+    assert not equivalent_syntax(parse("F[0,8](a U[0,5] b)"), parse("F[0,8](a & F[0,5] b)"))
+
+
+@settings(max_examples=300, deadline=None)
+@given(formulas())
+def test_canonical_is_idempotent(formula):
+    once = canonical(formula)
+    assert canonical(once) == once
+
+
+@settings(max_examples=300, deadline=None)
+@given(formulas(max_leaves=8), traces(max_length=20))
+def test_canonical_keeps_meaning(formula, trace):
+    signals, _ = trace
+    np.testing.assert_array_equal(robustness(canonical(formula), signals), robustness(formula, signals))

@@ -1,0 +1,103 @@
+import re
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from dialoguestl.stl import Atom, Eventually, Interval, Not, ParseError, Until, parse
+from dialoguestl.stl.ast import And, Implies, Or, Param
+from dialoguestl.stl.syntax import MAX_LENGTH
+from tests.stl.strategies import formulas
+
+
+@settings(max_examples=500, deadline=None)
+@given(formulas(parametric=True))
+def test_print_then_parse_is_identity(formula):
+    names = {arg.name for atom in _atoms(formula) for arg in atom.args if isinstance(arg, Param)}
+    assert parse(str(formula), parameters=names) == formula
+
+
+def _atoms(formula):
+    from dialoguestl.stl import atoms
+
+    return atoms(formula)
+
+
+@settings(max_examples=1000, deadline=None)
+@given(st.text(alphabet="FGU!&|->()[],0123456789 abinfrtuesl\n", max_size=40) | st.text(max_size=30))
+def test_arbitrary_text_raises_only_parse_error(text):
+    try:
+        formula = parse(text)
+    except ParseError as error:
+        assert 0 <= error.position <= len(text)
+        assert "^" in error.caret()
+    else:
+        assert parse(str(formula)) == formula
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))", "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"),
+        ("G[0,1000](!(robotAtWall))", "G[0,1000](!robotAtWall)"),
+        ("F a", "F[0,inf](a)"),
+        ("a U b", "a U[0,inf] b"),
+        ("a -> b -> c", "a -> b -> c"),
+        ("(a -> b) -> c", "(a -> b) -> c"),
+        ("a & b | c", "a & b | c"),
+        ("a & (b | c)", "a & (b | c)"),
+        ("a & (b & c)", "a & (b & c)"),
+        ("!(a U[0,3] b)", "!(a U[0,3] b)"),
+        ("F[0,5] a U[0,3] b", "F[0,5](a) U[0,3] b"),
+        ("robotAt( 7 , 4 )", "robotAt(7,4)"),
+    ],
+)
+def test_printing(text, expected):
+    assert str(parse(text)) == expected
+
+
+def test_precedence_and_associativity():
+    assert parse("a -> b -> c") == Implies(Atom("a"), Implies(Atom("b"), Atom("c")))
+    assert parse("a | b & c") == Or((Atom("a"), And((Atom("b"), Atom("c")))))
+    assert parse("!a U b") == Until(Interval(), Not(Atom("a")), Atom("b"))
+    assert parse("F[2,3] a") == Eventually(Interval(2, 3), Atom("a"))
+
+
+def test_parameters_in_bounds_and_arguments():
+    formula = parse("F[0,tau1](robotAt(x,y))", parameters={"x", "y"})
+    assert formula == Eventually(Interval(0, Param("tau1")), Atom("robotAt", (Param("x"), Param("y"))))
+    assert parse("robotAt(x,y)").args == ("x", "y")  # undeclared names are symbols
+
+
+@pytest.mark.parametrize(
+    ("text", "message", "position"),
+    [
+        ("a &", "formula ends early; expected", 3),
+        ("F[0,(a)", "unexpected '('", 4),
+        ("a $ b", "unexpected character '$'", 2),
+        ("F[5,2] a", "needs 0 <= lower <= upper", 2),
+        ("F a)", "unexpected ')'", 3),
+        ("G", "formula ends early", 1),
+        ("U & a", "reserved word", 0),
+        ("", "empty formula", 0),
+        ("a" * (MAX_LENGTH + 1), "longer than", MAX_LENGTH),
+        ("!" * 300 + "a", "nests deeper than", 0),
+        ("!" * 9000 + "a", "nests deeper than", 0),
+    ],
+)
+def test_errors_name_the_position(text, message, position):
+    with pytest.raises(ParseError, match=re.escape(message)) as caught:
+        parse(text)
+    assert caught.value.position == position
+    assert str(caught.value).endswith(f"at position {position + 1}")
+
+
+def test_caret_points_at_the_fault():
+    with pytest.raises(ParseError) as caught:
+        parse("F[0,10](a & )")
+    assert caught.value.caret() == "F[0,10](a & )\n            ^"
+
+
+def test_parse_rejects_non_text():
+    with pytest.raises(TypeError):
+        parse(42)
