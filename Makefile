@@ -22,7 +22,7 @@ bench: setup
 
 demo: setup
 	$(VENV)/bin/dialoguestl formula "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))" \
-		--signals examples/running_example.json
+		--state lamp=off --demo examples/running_example_demo.json
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache .hypothesis

@@ -49,3 +49,71 @@ def test_module_entry_point_runs():
     )
     assert result.returncode == 0, result.stderr
     assert "english     Throughout the first 5 seconds robotAtWall does not hold." in result.stdout
+
+
+def test_check_paper_tasks(capsys, paper_dir):
+    assert main(["check", str(paper_dir / "tasks.json")]) == 0
+    out = capsys.readouterr().out
+    assert "17 tasks: 17 OK, 0 FAIL" in out
+    assert "task_6   sequence     OK      F[0,12](lampOn U[0,8] itemOnRobot(purpleCube))" in out
+
+
+def test_check_failing_and_malformed(capsys, tmp_path):
+    bench = tmp_path / "bench.json"
+    task = {"id": "t", "type": "single", "target": "F[0,2](fireOff)", "sentences": ["Turn off the fire"],
+            "demos": {"positive": [["left", "left", "fireOff"]]}}
+    bench.write_text(json.dumps({"world": "paper", "tasks": [task]}))
+    assert main(["check", str(bench)]) == 1
+    out = capsys.readouterr().out
+    assert "FAIL" in out and "positive demo 1 violates the target" in out
+    bench.write_text(json.dumps({"world": "paper", "tasks": [dict(task, target="F[0,2](")]}))
+    assert main(["check", str(bench)]) == 2
+    assert capsys.readouterr().err.startswith("dialoguestl: task 't': field 'target': formula ends early")
+
+
+def test_render_png_and_ascii(capsys, tmp_path):
+    demo = tmp_path / "demo.json"
+    demo.write_text(json.dumps(["left", "left", "fireOff"]))
+    out = tmp_path / "world.png"
+    assert main(["render", "--state", "fire=on", "--demo", str(demo), "-o", str(out)]) == 0
+    from PIL import Image
+
+    assert Image.open(out).size == (600, 472)
+    assert capsys.readouterr().out == f"wrote {out}\n"
+    assert main(["render", "--state", "fire=off", "--demo", str(demo), "--ascii"]) == 0
+    rows = capsys.readouterr().out.splitlines()
+    assert rows[1 + 5] == " 5 K f * R . # . . z"  # the path runs left from the robot to the fire
+
+
+def test_render_errors_are_one_line(capsys, tmp_path):
+    demo = tmp_path / "demo.json"
+    demo.write_text(json.dumps(["up", "pick:key"]))
+    assert main(["render", "--demo", str(demo), "--ascii"]) == 2
+    assert capsys.readouterr().err == "dialoguestl: step 2: 'pick:key' at (3, 4): the key is at (0, 5)\n"
+    assert main(["render"]) == 2
+    assert "give -o OUT.png, or --ascii" in capsys.readouterr().err
+    assert main(["render", "--world", str(tmp_path / "none.json"), "--ascii"]) == 2
+    assert "is neither a built-in domain" in capsys.readouterr().err
+
+
+def test_signals_example_agrees_with_the_world(capsys):
+    example = json.loads(EXAMPLE.read_text())
+    from dialoguestl.domain import load_domain
+
+    world = load_domain("paper")
+    signals = world.signals(world.replay(example["demonstration"], {"lamp": "off"}), list(map(_atom, example["signals"])))
+    assert {k: v.tolist() for k, v in signals.items()} == example["signals"]
+
+
+def _atom(text):
+    from dialoguestl.stl import parse
+
+    return parse(text)
+
+
+def test_formula_on_a_demo_uses_the_worlds_phrases(capsys):
+    demo = Path(__file__).parent.parent / "examples" / "running_example_demo.json"
+    assert main(["formula", RUNNING, "--state", "lamp=off", "--demo", str(demo)]) == 0
+    out = capsys.readouterr().out
+    assert "english     Within 15 seconds the lamp is on, and within 10 seconds after that the robot holds the purple cube." in out
+    assert "satisfied   yes" in out

@@ -10,6 +10,16 @@ from pathlib import Path
 import numpy as np
 
 from dialoguestl import __version__, stl
+from dialoguestl.domain import (
+    BenchmarkError,
+    DemoError,
+    DomainError,
+    check_task,
+    load_benchmark,
+    load_demo,
+    load_domain,
+)
+from dialoguestl.domain.paper import WorldError
 
 
 class UsageError(Exception):
@@ -31,6 +41,15 @@ def _formula_command(args: argparse.Namespace) -> int:
     report["parameters"] = [p.name for p in stl.parameters(formula)]
     phrases: dict = {}
     signals = None
+    if args.demo and args.signals:
+        raise UsageError("formula: give --demo or --signals, not both")
+    if args.demo:
+        domain = load_domain(args.world or "paper", Path.cwd())
+        trace = domain.replay(load_demo(args.demo), _overrides(args.state))
+        signals = domain.signals(trace, formula)
+        phrases = domain.phrases(formula)
+    elif args.world:
+        phrases = load_domain(args.world, Path.cwd()).phrases(formula)
     if args.signals:
         data = _read_json(args.signals, "signals")
         if not isinstance(data, dict) or not isinstance(data.get("signals"), dict):
@@ -59,6 +78,45 @@ def _formula_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def _overrides(pairs: list[str]) -> dict[str, str]:
+    overrides = {}
+    for pair in pairs or []:
+        key, sep, value = pair.partition("=")
+        if not sep or not key or not value:
+            raise UsageError(f"--state {pair!r}: expected SETTING=VALUE, e.g. fire=on")
+        overrides[key.strip()] = value.strip()
+    return overrides
+
+
+def _check_command(args: argparse.Namespace) -> int:
+    benchmark = load_benchmark(args.benchmark)
+    checks = [check_task(benchmark.domain, task) for task in benchmark.tasks]
+    width = max(len(check.task.id) for check in checks)
+    print(f"{'task':<{width}}  {'type':<11}  result  target")
+    for check in checks:
+        print(f"{check.task.id:<{width}}  {check.task.type:<11}  {'OK' if check.ok else 'FAIL':<6}  {check.task.target}")
+        for problem in check.problems:
+            print(f"{'':<{width}}  {'':<11}  - {problem}")
+    failed = sum(not check.ok for check in checks)
+    print(f"{len(checks)} tasks: {len(checks) - failed} OK, {failed} FAIL")
+    return 1 if failed else 0
+
+
+def _render_command(args: argparse.Namespace) -> int:
+    if not args.output and not args.ascii:
+        raise UsageError("render: give -o OUT.png, or --ascii for the terminal")
+    domain = load_domain(args.world or "paper", Path.cwd())
+    demo = load_demo(args.demo) if args.demo else []
+    trace = domain.replay(demo, _overrides(args.state))
+    if args.ascii:
+        print(domain.ascii_art(trace))
+    if args.output:
+        domain.picture(trace).save(args.output)
+        if not args.ascii:
+            print(f"wrote {args.output}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="dialoguestl", description=__doc__)
     parser.add_argument("--version", action="version", version=f"dialoguestl {__version__}")
@@ -66,8 +124,23 @@ def build_parser() -> argparse.ArgumentParser:
     formula = commands.add_parser("formula", help="parse a formula; print it, its canonical form, English, robustness")
     formula.add_argument("formula", help='STL text, e.g. "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"')
     formula.add_argument("--signals", help="JSON file: {'signals': {atom: [samples]}, 'phrases': {atom: English}}")
+    formula.add_argument("--demo", help="demo file: the signals come from replaying it in the world")
+    formula.add_argument("--world", help="built-in domain name or world file (default with --demo: paper)")
+    formula.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override, e.g. lamp=off")
     formula.add_argument("--json", action="store_true", help="print the report as JSON")
     formula.set_defaults(run=_formula_command)
+
+    check = commands.add_parser("check", help="replay every demonstration of a benchmark file against its targets")
+    check.add_argument("benchmark", help="benchmark JSON file")
+    check.set_defaults(run=_check_command)
+
+    render = commands.add_parser("render", help="draw the world, and a demonstration's path over it")
+    render.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    render.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override, e.g. fire=on")
+    render.add_argument("--demo", help="demo file: a JSON list of action tokens")
+    render.add_argument("-o", "--output", help="PNG file to write")
+    render.add_argument("--ascii", action="store_true", help="print the picture as text")
+    render.set_defaults(run=_render_command)
     return parser
 
 
@@ -78,7 +151,7 @@ def main(argv: list[str] | None = None) -> int:
     except stl.ParseError as error:
         caret = "\n".join("  " + line for line in error.caret().splitlines())
         print(f"dialoguestl: formula: {error}\n{caret}", file=sys.stderr)
-    except (stl.SignalError, UsageError) as error:
+    except (stl.SignalError, UsageError, BenchmarkError, DemoError, DomainError, WorldError) as error:
         print(f"dialoguestl: {error}", file=sys.stderr)
     return 2
 

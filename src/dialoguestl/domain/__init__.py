@@ -1,0 +1,12 @@
+"""Domains: state, actions, demonstrations -> traces -> atom signals."""
+
+from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
+from dialoguestl.domain.benchmark import Benchmark, BenchmarkError, Task, load_benchmark, read_benchmark
+from dialoguestl.domain.benchmark import TaskCheck, check_task
+from dialoguestl.domain.demos import delayed_variants, load_demo, strict_prefixes
+from dialoguestl.domain.registry import load_domain
+
+__all__ = [
+    "AtomSpec", "Benchmark", "BenchmarkError", "DemoError", "Domain", "DomainError", "ParamSpec", "Task",
+    "TaskCheck", "Value", "check_task", "delayed_variants", "load_benchmark", "load_demo", "load_domain", "read_benchmark", "strict_prefixes",
+]

@@ -1,0 +1,174 @@
+"""What every domain declares, and the machinery that turns demonstrations into signals.
+
+A domain is data plus small functions: its atoms (typed parameters, an English phrase,
+a signal ``state -> float`` that holds iff ``>= 0``), its action tokens, how one action
+changes a state, and the parameter values that exist with their English names. The
+language, synthesis, dialogue and RL layers talk only to this interface.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Hashable
+
+import numpy as np
+
+from dialoguestl.stl import Atom, Formula, Phrase, atoms
+
+State = Hashable  # a domain's own immutable state type
+
+
+class DomainError(ValueError):
+    """Something a domain cannot ground: an unknown atom, argument or setting."""
+
+
+class DemoError(ValueError):
+    """An action a demonstration cannot take; names the step, the action and where."""
+
+    def __init__(self, message: str, step: int | None = None, action: str | None = None) -> None:
+        super().__init__(message)
+        self.step = step
+        self.action = action
+
+
+@dataclass(frozen=True)
+class Value:
+    """One value of a parameter type: its symbol in formulas, English name, other words."""
+
+    symbol: str | int
+    english: str
+    words: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    name: str  # as in the phrase template: "item", "x"
+    type: str  # a key of Domain.values: "item", "column"
+
+
+@dataclass(frozen=True)
+class AtomSpec:
+    """An atom the domain can ground: ``holds`` / ``fails`` are English templates."""
+
+    name: str
+    params: tuple[ParamSpec, ...]
+    holds: str
+    fails: str
+    signal: Callable[..., float] = field(compare=False, repr=False)
+
+
+class Domain(ABC):
+    """A world the robot acts in. Subclasses fill in the abstract parts."""
+
+    name: str
+    idle_action: str  # the action that only lets a step pass
+
+    @property
+    @abstractmethod
+    def atom_specs(self) -> Mapping[str, AtomSpec]: ...
+
+    @property
+    @abstractmethod
+    def actions(self) -> Sequence[str]:
+        """Every action token, in a fixed order (the RL action space)."""
+
+    @property
+    @abstractmethod
+    def values(self) -> Mapping[str, Sequence[Value]]:
+        """Parameter type -> the values that exist."""
+
+    @abstractmethod
+    def initial_state(self, overrides: Mapping[str, str] | None = None) -> State: ...
+
+    @abstractmethod
+    def step(self, state: State, action: str) -> State:
+        """The next state; raise :class:`DemoError` (without step number) if impossible."""
+
+    # Generic machinery -------------------------------------------------------------
+
+    def replay(self, demo: Sequence[str], overrides: Mapping[str, str] | None = None) -> list[State]:
+        """The trace of a demonstration: the initial state, then one state per action."""
+        if isinstance(demo, str) or not isinstance(demo, Sequence):
+            raise DemoError(f"a demonstration is a list of action tokens, not {type(demo).__name__}")
+        states = [self.initial_state(overrides)]
+        for number, action in enumerate(demo, start=1):
+            if not isinstance(action, str):
+                raise DemoError(f"step {number}: action {action!r} is not a token", number, str(action))
+            try:
+                states.append(self.step(states[-1], action))
+            except DemoError as error:
+                raise DemoError(f"step {number}: {error}", number, action) from None
+        return states
+
+    def spec(self, atom: Atom) -> AtomSpec:
+        """The atom's declaration, its arguments checked against the parameter values."""
+        spec = self.atom_specs.get(atom.name)
+        if spec is None:
+            raise DomainError(f"unknown atom {atom.name!r}; the {self.name} domain has {', '.join(self.atom_specs)}")
+        if len(atom.args) != len(spec.params):
+            raise DomainError(f"atom {atom} takes {len(spec.params)} argument(s): {_signature(spec)}")
+        for arg, param in zip(atom.args, spec.params):
+            if arg not in {value.symbol for value in self.values[param.type]}:
+                raise DomainError(f"atom {atom}: {arg!r} is not a {param.type} of the {self.name} domain")
+        return spec
+
+    def signal(self, atom: Atom, state: State) -> float:
+        return float(self.spec(atom).signal(state, *atom.args))
+
+    def signals(self, states: Sequence[State], formula_or_atoms: Formula | Sequence[Atom]) -> dict[str, np.ndarray]:
+        """Each atom's signal over one trace, keyed by the atom's printed text."""
+        wanted = atoms(formula_or_atoms) if isinstance(formula_or_atoms, Formula) else formula_or_atoms
+        out = {}
+        for atom in wanted:
+            spec = self.spec(atom)
+            out[str(atom)] = np.array([spec.signal(state, *atom.args) for state in states], dtype=float)
+        return out
+
+    def batch_signals(
+        self, traces: Sequence[Sequence[State]], formula_or_atoms: Formula | Sequence[Atom]
+    ) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """Signals of many traces as ``(N, T)`` arrays and their lengths, for the batch engine."""
+        lengths = np.array([len(trace) for trace in traces])
+        n_steps = int(lengths.max())
+        per_trace = [self.signals(trace, formula_or_atoms) for trace in traces]
+        out = {}
+        for name in per_trace[0] if per_trace else ():
+            array = np.zeros((len(traces), n_steps))
+            for i, signals in enumerate(per_trace):
+                array[i, : lengths[i]] = signals[name]
+                array[i, lengths[i] :] = signals[name][-1]
+            out[name] = array
+        return out, lengths
+
+    def phrase(self, atom: Atom) -> Phrase:
+        """The atom in English, its arguments named the domain's way."""
+        spec = self.spec(atom)
+        names = {param.name: self.english(param.type, arg) for param, arg in zip(spec.params, atom.args)}
+        return Phrase(spec.holds.format(**names), spec.fails.format(**names))
+
+    def phrases(self, formula: Formula) -> dict[str, Phrase]:
+        return {str(atom): self.phrase(atom) for atom in atoms(formula)}
+
+    def english(self, type_name: str, symbol: Any) -> str:
+        for value in self.values[type_name]:
+            if value.symbol == symbol:
+                return value.english
+        raise DomainError(f"{symbol!r} is not a {type_name} of the {self.name} domain")
+
+    def describe(self, state: State) -> str:
+        """A one-line description of a state, for messages."""
+        return repr(state)
+
+    def picture(self, trace: Sequence[State]):
+        """A PIL image of the world in the trace's first state with the trace drawn over it."""
+        raise NotImplementedError(f"the {self.name} domain has no pictures")
+
+    def ascii_art(self, trace: Sequence[State]) -> str:
+        """The same picture as text, for a terminal."""
+        raise NotImplementedError(f"the {self.name} domain has no text rendering")
+
+
+def _signature(spec: AtomSpec) -> str:
+    return f"{spec.name}({', '.join(param.name for param in spec.params)})"

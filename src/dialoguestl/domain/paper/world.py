@@ -1,0 +1,317 @@
+"""The paper's grid world: cells ``(x, y)``, ``x`` to the right, ``y`` downward.
+
+Loaded from a world description in the authors' JSON format. The robot may step onto
+wall and water cells (that is what ``robotAtWall`` / ``robotAtWater`` detect); moving
+off the grid leaves it in place. Object actions work only on the object's cell; an item
+is picked up only on its cell and dropped on the robot's cell.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+from functools import cached_property
+from importlib import resources
+from pathlib import Path
+
+from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
+
+Cell = tuple[int, int]
+MOVES = {"up": (0, -1), "down": (0, 1), "left": (-1, 0), "right": (1, 0)}
+# object action -> (object, state field, new value)
+OBJECT_ACTIONS = {
+    "lampOn": ("lamp", "lamp_on", True),
+    "lampOff": ("lamp", "lamp_on", False),
+    "fireOn": ("fire", "fire_on", True),
+    "fireOff": ("fire", "fire_on", False),
+    "openDoor": ("door", "door_open", True),
+    "closeDoor": ("door", "door_open", False),
+    "plugCharger": ("charger", "charger_plugged", True),
+    "unplugCharger": ("charger", "charger_plugged", False),
+}
+# initial-state override -> (state field, {word: value})
+OVERRIDES = {
+    "fire": ("fire_on", {"on": True, "off": False}),
+    "lamp": ("lamp_on", {"on": True, "off": False}),
+    "door": ("door_open", {"open": True, "closed": False}),
+    "chair": ("chair_occupied", {"occupied": True, "empty": False}),
+    "charger": ("charger_plugged", {"plugged": True, "unplugged": False}),
+}
+ITEM_NAMES = {("purple", "cube"): "purpleCube", ("green", "cube"): "greenCube", ("null", "key"): "key"}
+
+
+class WorldError(ValueError):
+    """A world description that cannot be read; names the object and field."""
+
+
+@dataclass(frozen=True)
+class GridState:
+    robot: Cell
+    items: tuple[tuple[str, Cell | None], ...]  # None: carried by the robot
+    lamp_on: bool
+    fire_on: bool
+    door_open: bool
+    charger_plugged: bool
+    chair_occupied: bool  # by someone else: the robot cannot sit
+    sitting: bool
+
+    def item_cell(self, item: str) -> Cell | None:
+        return dict(self.items)[item]
+
+    def carried(self, item: str) -> bool:
+        return dict(self.items)[item] is None
+
+
+@dataclass(frozen=True)
+class Layout:
+    """The fixed part of a world: size, walls, water and where each object stands."""
+
+    width: int
+    height: int
+    start: Cell
+    objects: Mapping[str, Cell]  # lamp, chair, door, fire, charger
+    walls: frozenset[Cell]
+    water: frozenset[Cell]
+
+
+def _distance(a: Cell, b: Cell) -> int:
+    return abs(a[0] - b[0]) + abs(a[1] - b[1])
+
+
+def _nearest(cell: Cell, cells: frozenset[Cell]) -> float:
+    return min((_distance(cell, other) for other in cells), default=float("inf"))
+
+
+class GridWorld(Domain):
+    """The DialogueSTL paper's world as a domain."""
+
+    idle_action = "wait"
+
+    def __init__(self, layout: Layout, initial: GridState, name: str = "paper") -> None:
+        self.name = name
+        self.layout = layout
+        self._initial = initial
+
+    @classmethod
+    def from_file(cls, path: str | Path, name: str | None = None) -> GridWorld:
+        try:
+            description = json.loads(Path(path).read_text())
+        except FileNotFoundError:
+            raise WorldError(f"world file {str(path)!r} does not exist") from None
+        except json.JSONDecodeError as error:
+            raise WorldError(f"world file {str(path)!r} is not valid JSON: {error.msg} at line {error.lineno}") from None
+        return cls.from_description(description, name or Path(path).stem)
+
+    @classmethod
+    def default(cls) -> GridWorld:
+        text = resources.files("dialoguestl.domain.paper").joinpath("world.json").read_text()
+        return cls.from_description(json.loads(text), "paper")
+
+    @classmethod
+    def from_description(cls, description: Mapping, name: str = "paper") -> GridWorld:
+        return cls(*_read_world(description), name=name)
+
+    # Vocabulary ----------------------------------------------------------------------
+
+    @cached_property
+    def _vocabulary(self) -> dict:
+        return json.loads(resources.files("dialoguestl.domain.paper").joinpath("vocabulary.json").read_text())
+
+    @cached_property
+    def atom_specs(self) -> Mapping[str, AtomSpec]:
+        signals = _signal_functions(self.layout)
+        specs = {}
+        for name, entry in self._vocabulary["atoms"].items():
+            params = tuple(ParamSpec(p, t) for p, t in entry["params"])
+            specs[name] = AtomSpec(name, params, entry["holds"], entry["fails"], signals[name])
+        return specs
+
+    @cached_property
+    def values(self) -> Mapping[str, Sequence[Value]]:
+        items = self._vocabulary["items"]
+        return {
+            "item": tuple(Value(item, items[item]["english"], tuple(items[item]["words"])) for item, _ in self._initial.items),
+            "column": tuple(Value(x, str(x)) for x in range(self.layout.width)),
+            "row": tuple(Value(y, str(y)) for y in range(self.layout.height)),
+        }
+
+    @cached_property
+    def actions(self) -> Sequence[str]:
+        items = [item for item, _ in self._initial.items]
+        return (
+            list(MOVES)
+            + [self.idle_action]
+            + [f"pick:{item}" for item in items]
+            + [f"drop:{item}" for item in items]
+            + list(OBJECT_ACTIONS)
+            + ["sit", "standUp"]
+        )
+
+    # Physics ---------------------------------------------------------------------------
+
+    def initial_state(self, overrides: Mapping[str, str] | None = None) -> GridState:
+        state = self._initial
+        for key, word in (overrides or {}).items():
+            if key not in OVERRIDES:
+                raise DomainError(f"unknown setting {key!r}; settings are {', '.join(OVERRIDES)}")
+            field, words = OVERRIDES[key]
+            if word not in words:
+                raise DomainError(f"setting {key!r} takes {' or '.join(words)}, not {word!r}")
+            state = replace(state, **{field: words[word]})
+        return state
+
+    def step(self, state: GridState, action: str) -> GridState:
+        where = f"at {state.robot}"
+        if action in MOVES:
+            if state.sitting:
+                raise DemoError(f"'{action}' while sitting on the chair {where}; stand up first")
+            dx, dy = MOVES[action]
+            x, y = state.robot[0] + dx, state.robot[1] + dy
+            inside = 0 <= x < self.layout.width and 0 <= y < self.layout.height
+            return replace(state, robot=(x, y)) if inside else state
+        if action == self.idle_action:
+            return state
+        if action in OBJECT_ACTIONS:
+            thing, field, value = OBJECT_ACTIONS[action]
+            self._require_on(state, thing, action)
+            return replace(state, **{field: value})
+        verb, _, item = action.partition(":")
+        if verb in ("pick", "drop") and item:
+            items = dict(state.items)
+            if item not in items:
+                raise DemoError(f"'{action}' {where}: there is no item {item!r}; items are {', '.join(items)}")
+            if verb == "pick":
+                if items[item] is None:
+                    raise DemoError(f"'{action}' {where}: the robot already holds the {item}")
+                if items[item] != state.robot:
+                    raise DemoError(f"'{action}' {where}: the {item} is at {items[item]}")
+                items[item] = None
+            else:
+                if items[item] is not None:
+                    raise DemoError(f"'{action}' {where}: the robot does not hold the {item}")
+                items[item] = state.robot
+            return replace(state, items=tuple(items.items()))
+        if action == "sit":
+            self._require_on(state, "chair", action)
+            if state.chair_occupied:
+                raise DemoError(f"'sit' {where}: the chair is occupied")
+            return replace(state, sitting=True)
+        if action == "standUp":
+            if not state.sitting:
+                raise DemoError(f"'standUp' {where}: the robot is not sitting")
+            return replace(state, sitting=False)
+        raise DemoError(f"unknown action {action!r} {where}; actions are {', '.join(self.actions)}")
+
+    def _require_on(self, state: GridState, thing: str, action: str) -> None:
+        cell = self.layout.objects.get(thing)
+        if cell is None:
+            raise DemoError(f"'{action}' at {state.robot}: this world has no {thing}")
+        if state.robot != cell:
+            raise DemoError(f"'{action}' at {state.robot}: the {thing} is at {cell}")
+
+    def describe(self, state: GridState) -> str:
+        return f"robot at {state.robot}"
+
+    def picture(self, trace: Sequence[GridState]):
+        from dialoguestl.domain.paper.render import draw
+
+        return draw(self, trace)
+
+    def ascii_art(self, trace: Sequence[GridState]) -> str:
+        from dialoguestl.domain.paper.render import ascii_art
+
+        return ascii_art(self, trace)
+
+
+def _signal_functions(layout: Layout) -> dict:
+    """Each atom's signal (the authors' convention): holds iff >= 0."""
+    objects = layout.objects
+
+    def object_state(thing: str, holds):
+        def signal(state: GridState) -> float:
+            if holds(state):
+                return 1.0
+            return -_distance(state.robot, objects[thing]) - 1.0
+
+        return signal
+
+    def item_on_robot(state: GridState, item: str) -> float:
+        cell = state.item_cell(item)
+        return 1.0 if cell is None else -_distance(state.robot, cell) - 1.0
+
+    def item_at(state: GridState, item: str, x: int, y: int) -> float:
+        cell = state.item_cell(item)
+        return -_distance(state.robot, (x, y)) - 1.0 if cell is None else -float(_distance(cell, (x, y)))
+
+    return {
+        "robotAt": lambda state, x, y: -float(_distance(state.robot, (x, y))),
+        "itemAt": item_at,
+        "itemOnRobot": item_on_robot,
+        "robotAtWall": lambda state: -float(_nearest(state.robot, layout.walls)),
+        "robotAtWater": lambda state: -float(_nearest(state.robot, layout.water)),
+        "lampOn": object_state("lamp", lambda s: s.lamp_on),
+        "lampOff": object_state("lamp", lambda s: not s.lamp_on),
+        "fireOn": object_state("fire", lambda s: s.fire_on),
+        "fireOff": object_state("fire", lambda s: not s.fire_on),
+        "doorOpen": object_state("door", lambda s: s.door_open),
+        "doorClosed": object_state("door", lambda s: not s.door_open),
+        "chargerPlugged": object_state("charger", lambda s: s.charger_plugged),
+        "chargerUnplugged": object_state("charger", lambda s: not s.charger_plugged),
+        "robotSittingOnChair": object_state("chair", lambda s: s.sitting),
+        "robotStandingUp": object_state("chair", lambda s: not s.sitting),
+    }
+
+
+def _read_world(description: Mapping) -> tuple[Layout, GridState]:
+    """Layout and initial state from the authors' world format."""
+
+    def need(mapping, key, where, kind=None):
+        if not isinstance(mapping, Mapping) or key not in mapping:
+            raise WorldError(f"world description: {where} has no field {key!r}")
+        value = mapping[key]
+        if kind is not None and (not isinstance(value, kind) or isinstance(value, bool)):
+            raise WorldError(f"world description: {where}.{key} must be {kind.__name__}, not {value!r}")
+        return value
+
+    width = need(description, "width", "the top level", int)
+    height = need(description, "height", "the top level", int)
+    robot = need(description, "robot", "the top level")
+    start = (need(robot, "x", "robot", int), need(robot, "y", "robot", int))
+    objects: dict[str, Cell] = {}
+    walls, water, items = set(), set(), []
+    state = {"lamp_on": False, "fire_on": False, "door_open": False, "charger_plugged": False, "chair_occupied": False}
+    floor = need(description, "objects_on_floor", "the top level", list)
+    for index, entry in enumerate(floor):
+        where = f"objects_on_floor[{index}]"
+        kind = need(entry, "type", where, str)
+        cell = (need(entry, "x", where, int), need(entry, "y", where, int))
+        if not (0 <= cell[0] < width and 0 <= cell[1] < height):
+            raise WorldError(f"world description: {where} at {cell} is outside the {width}x{height} grid")
+        shape = str(entry.get("shape"))
+        if kind == "wall":
+            walls.add(cell)
+        elif kind == "water":
+            water.add(cell)
+        elif kind == "item":
+            name = ITEM_NAMES.get((str(entry.get("color")), shape))
+            if name is None:
+                raise WorldError(f"world description: {where} is an unknown item ({entry.get('color')} {shape})")
+            items.append((name, cell))
+        elif kind in ("lamp", "fire", "door", "charger", "chair"):
+            objects[kind] = cell
+            field = {"lamp": "lamp_on", "fire": "fire_on", "door": "door_open", "charger": "charger_plugged"}.get(kind)
+            if field:
+                state[field] = shape in ("on", "open", "in_use", "plugged")
+            else:
+                state["chair_occupied"] = shape not in ("no_one_sitted_on_chair", "empty")
+        else:
+            raise WorldError(f"world description: {where} has unknown type {kind!r}")
+    for index, entry in enumerate(need(description, "objects_on_robot", "the top level", list)):
+        name = ITEM_NAMES.get((str(entry.get("color")), str(entry.get("shape"))))
+        if name is None:
+            raise WorldError(f"world description: objects_on_robot[{index}] is an unknown item")
+        items.append((name, None))
+    layout = Layout(width, height, start, objects, frozenset(walls), frozenset(water))
+    initial = GridState(robot=start, items=tuple(items), sitting=False, **state)
+    return layout, initial
