@@ -20,6 +20,7 @@ from dialoguestl.domain import (
     load_domain,
 )
 from dialoguestl.domain.paper import WorldError
+from dialoguestl.nl.normalize import InputError
 
 
 class UsageError(Exception):
@@ -117,6 +118,41 @@ def _render_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def _parse_command(args: argparse.Namespace) -> int:
+    from dialoguestl.nl import understand
+
+    domain = load_domain(args.world or "paper", Path.cwd())
+    result = understand(args.sentence, domain)
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2))
+        return 0
+    print(f"sentence    {result.sentence}")
+    print(f"normalized  {result.normalized}")
+    for clause in result.clauses:
+        marks = " ".join(filter(None, ["negated" if clause.negated else "", *clause.adverbs, "first" if clause.first else ""]))
+        runner_up = ", ".join(f"{a.text} {a.probability:.2f}" for a in clause.atoms[1:3])
+        print(f"clause {clause.index}    {clause.text!r} -> {clause.top.text} {clause.top.probability:.2f}"
+              f"{'  [' + marks + ']' if marks else ''}  (then {runner_up})")
+        for slot in clause.slots:
+            if slot.question:
+                print(f"            ask: {slot.question}")
+        if clause.unclear:
+            print(f"            ask: I don't understand {clause.text!r}. Could you say it another way?")
+    for k in result.connectives:
+        how = "certain" if k.certain else f"confidence {k.confidence:.2f}"
+        print(f"connective  {k.text!r}: {k.kind} ({k.operator}) between clause {k.first} and clause {k.second}, {how}")
+    for adverb in result.adverbs:
+        print(f"adverb      {adverb.text!r}: {adverb.operator}{' with negation' if adverb.negates else ''}")
+    for time in result.times:
+        where = f"clause {time.clause}" if time.clause is not None else "the task"
+        print(f"time        {time.text!r}: {time.kind} {time.seconds} seconds ({where})")
+    pairs = ", ".join(f"{a} before {b}" for a, b in result.order) or "none"
+    print(f"order       {pairs}{'' if result.order_known else ' (to be asked)'}")
+    if result.filler:
+        print(f"filler      {', '.join(map(repr, result.filler))}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="dialoguestl", description=__doc__)
     parser.add_argument("--version", action="version", version=f"dialoguestl {__version__}")
@@ -129,6 +165,12 @@ def build_parser() -> argparse.ArgumentParser:
     formula.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override, e.g. lamp=off")
     formula.add_argument("--json", action="store_true", help="print the report as JSON")
     formula.set_defaults(run=_formula_command)
+
+    parse = commands.add_parser("parse", help="what the language layer reads in a sentence")
+    parse.add_argument("sentence", help='e.g. "Turn on the lamp before picking up the purple cube"')
+    parse.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    parse.add_argument("--json", action="store_true", help="print the result as JSON")
+    parse.set_defaults(run=_parse_command)
 
     check = commands.add_parser("check", help="replay every demonstration of a benchmark file against its targets")
     check.add_argument("benchmark", help="benchmark JSON file")
@@ -151,7 +193,7 @@ def main(argv: list[str] | None = None) -> int:
     except stl.ParseError as error:
         caret = "\n".join("  " + line for line in error.caret().splitlines())
         print(f"dialoguestl: formula: {error}\n{caret}", file=sys.stderr)
-    except (stl.SignalError, UsageError, BenchmarkError, DemoError, DomainError, WorldError) as error:
+    except (stl.SignalError, UsageError, BenchmarkError, DemoError, DomainError, WorldError, InputError) as error:
         print(f"dialoguestl: {error}", file=sys.stderr)
     return 2
 

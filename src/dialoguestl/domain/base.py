@@ -161,6 +161,11 @@ class Domain(ABC):
         """A one-line description of a state, for messages."""
         return repr(state)
 
+    def training_phrases(self) -> Mapping[str, Sequence[str]]:
+        """Example phrases for each atom name, and for ``none`` (filler): the language
+        layer's training data for this domain."""
+        raise NotImplementedError(f"the {self.name} domain has no training phrases")
+
     def picture(self, trace: Sequence[State]):
         """A PIL image of the world in the trace's first state with the trace drawn over it."""
         raise NotImplementedError(f"the {self.name} domain has no pictures")

@@ -210,6 +210,10 @@ class GridWorld(Domain):
         if state.robot != cell:
             raise DemoError(f"'{action}' at {state.robot}: the {thing} is at {cell}")
 
+    def training_phrases(self) -> Mapping[str, Sequence[str]]:
+        data = json.loads(resources.files("dialoguestl.domain.paper").joinpath("phrases.json").read_text())
+        return {**data["atoms"], "none": data["none"]}
+
     def describe(self, state: GridState) -> str:
         return f"robot at {state.robot}"
 

@@ -1,0 +1,94 @@
+"""Stage 3: ground a clause's words in the domain: which values it mentions (items by
+colour and shape words, cells by coordinates), and the text with those mentions masked
+by their type, which is what the atom classifier reads."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+from dialoguestl.domain import Domain
+
+_CELL = re.compile(
+    r"(?:\b(?:the |a )?(?:location|position|cell|square|spot|point|coordinates?|tile|place|grid cell) )?"
+    r"\(\s*(\d+)\s*,\s*(\d+)\s*\)"
+)
+_ARTICLES = {"the", "a", "an", "that", "this", "one"}
+
+
+@dataclass(frozen=True)
+class Mention:
+    """Words naming a value of one parameter type; ``candidates`` fit all of them."""
+
+    type: str
+    words: str
+    candidates: tuple
+
+
+@dataclass(frozen=True)
+class Grounded:
+    masked: str
+    mentions: tuple[Mention, ...]
+    cells: tuple[tuple[int, int], ...]
+
+
+class Grounder:
+    """Finds mentions of a domain's nominal values (those with English words)."""
+
+    def __init__(self, domain: Domain) -> None:
+        self.word_values: dict[str, dict[str, set]] = {}  # type -> word -> symbols
+        for type_name, values in domain.values.items():
+            index: dict[str, set] = {}
+            for value in values:
+                for word in (*value.english.split(), *value.words):
+                    if not word.isdigit():
+                        index.setdefault(word, set()).add(value.symbol)
+            if index:
+                self.word_values[type_name] = index
+        self.order = {type_name: [v.symbol for v in values] for type_name, values in domain.values.items()}
+
+    def ground(self, text: str) -> Grounded:
+        cells = tuple((int(m.group(1)), int(m.group(2))) for m in _CELL.finditer(text))
+        text = _CELL.sub(" location ", text)
+        tokens = text.split()
+        mentions: list[Mention] = []
+        out: list[str] = []
+        i = 0
+        while i < len(tokens):
+            found = self._mention(tokens, i)
+            if found is None:
+                out.append(tokens[i])
+                i += 1
+                continue
+            end, mention = found
+            mentions.append(mention)
+            if out and out[-1] in _ARTICLES:
+                out.pop()
+            out.extend(["the", mention.type])
+            i = end
+        return Grounded(" ".join(out), tuple(mentions), cells)
+
+    def _mention(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
+        for type_name, index in self.word_values.items():
+            end = start
+            candidates: set | None = None
+            while end < len(tokens) and _stem(tokens[end], index) is not None:
+                symbols = index[_stem(tokens[end], index)]
+                candidates = set(symbols) if candidates is None else candidates & symbols
+                end += 1
+            if end > start and candidates:
+                ordered = tuple(s for s in self.order[type_name] if s in candidates)
+                return end, Mention(type_name, " ".join(tokens[start:end]), ordered)
+        return None
+
+
+def _stem(word: str, index: Mapping[str, set]) -> str | None:
+    """The index word for ``word``, allowing a plural ("cubes")."""
+    if word in index:
+        return word
+    if word.endswith("s") and word[:-1] in index:
+        return word[:-1]
+    if word.endswith("es") and word[:-2] in index:
+        return word[:-2]
+    return None

@@ -1,0 +1,67 @@
+"""The English structure words of ``data/lexicon.json``, matched with spaCy's PhraseMatcher."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+
+from spacy.matcher import PhraseMatcher
+from spacy.tokens import Doc
+
+# When two matches overlap, the longer wins; on equal length, the earlier kind here.
+PRIORITY = ("time", "connective", "adverb", "negator", "first", "filler")
+
+
+@dataclass(frozen=True)
+class Piece:
+    """A labelled run of tokens ``[start, end)``: kind from PRIORITY, label within it."""
+
+    kind: str
+    label: str
+    start: int
+    end: int
+
+
+@cache
+def lexicon() -> dict:
+    return json.loads(resources.files("dialoguestl.nl").joinpath("data/lexicon.json").read_text())
+
+
+class Lexicon:
+    def __init__(self, nlp) -> None:
+        data = lexicon()
+        self.data = data
+        self.subordinators = frozenset(data["subordinators"])
+        self.matcher = PhraseMatcher(nlp.vocab, attr="LOWER")
+        self.labels: dict[str, tuple[str, str]] = {}
+
+        def add(kind: str, label: str, phrases: list[str]) -> None:
+            key = f"{kind}:{label}"
+            self.labels[key] = (kind, label)
+            self.matcher.add(key, list(nlp.tokenizer.pipe(phrases)))
+
+        for kind_name, phrases in data["connectives"].items():
+            add("connective", kind_name, phrases)
+        for operator, phrases in data["adverbs"].items():
+            add("adverb", operator, phrases)
+        add("negator", "!", data["negators"])
+        add("first", "first", data["sequence_first"])
+        add("filler", "filler", data["fillers"])
+
+    def pieces(self, doc: Doc) -> list[Piece]:
+        """Non-overlapping matches, longest first."""
+        found = []
+        for match_id, start, end in self.matcher(doc):
+            kind, label = self.labels[doc.vocab.strings[match_id]]
+            found.append(Piece(kind, label, start, end))
+        found.sort(key=lambda p: (-(p.end - p.start), PRIORITY.index(p.kind), p.start))
+        taken = [False] * len(doc)
+        chosen = []
+        for piece in found:
+            if not any(taken[piece.start : piece.end]):
+                chosen.append(piece)
+                for i in range(piece.start, piece.end):
+                    taken[i] = True
+        return sorted(chosen, key=lambda p: p.start)

@@ -1,0 +1,142 @@
+"""Stage 1: normalise a sentence so the later stages see one spelling of each thing.
+
+Curly quotes, contractions, casing, numbers in words, coordinates in every common form
+and durations with units all come out in one form: coordinates as ``(7,4)``, durations
+as ``15 seconds``.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+MAX_LENGTH = 500
+
+_QUOTES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u00b4": "'", "`": "'"})
+_CONTRACTIONS = [
+    (r"\bwon't\b", "will not"),
+    (r"\bcan't\b", "can not"),
+    (r"\bcannot\b", "can not"),
+    (r"\bshan't\b", "shall not"),
+    (r"\b(\w+)n't\b", r"\1 not"),
+    (r"\b(i|you|we|they)'re\b", r"\1 are"),
+    (r"\b(it|that|there|what|he|she)'s\b", r"\1 is"),
+    (r"\b(i|you|we|they)'ll\b", r"\1 will"),
+    (r"\b(i|you|we|they)'ve\b", r"\1 have"),
+    (r"\b(i|you|we|they)'d\b", r"\1 would"),
+    (r"\bi'm\b", "i am"),
+    (r"\blet's\b", "let us"),
+]
+_UNITS = {
+    "ones": {"zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+             "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15,
+             "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19},
+    "tens": {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80,
+             "ninety": 90},
+    "scales": {"hundred": 100, "thousand": 1000},
+}
+_NUMBER_WORD = "|".join(sorted((*_UNITS["ones"], *_UNITS["tens"], *_UNITS["scales"], "a", "an", "and"), key=len, reverse=True))
+_NUMBER_RUN = re.compile(rf"\b(?:{_NUMBER_WORD})(?:[\s-]+(?:{_NUMBER_WORD}))*\b")
+_SECONDS = r"(?:seconds?|secs?|s|sec\.?|timesteps?|time steps?|steps?)"
+_MINUTES = r"(?:minutes?|mins?|m)"
+_DURATION = re.compile(rf"\b(\d+)\s*(?:({_MINUTES})|{_SECONDS})(?![a-z])")
+_COORDINATE_WORDS = r"(?:location|position|cell|square|spot|point|coordinates?|grid cell|tile|place)"
+# Each pattern captures (prefix, x, y); the match becomes "prefix(x,y)".
+_COORDINATES = [
+    re.compile(r"()[(\[]\s*(?:x\s*=\s*)?(\d+)\s*[,;]?\s*(?:y\s*=\s*)?(\d+)\s*[)\]]"),  # (7, 4)  [7,4]  (x=7, y=4)
+    re.compile(r"()\bx\s*=\s*(\d+)\s*,?\s*(?:and\s+)?y\s*=\s*(\d+)\b"),  # x=7, y=4
+    re.compile(rf"(\b{_COORDINATE_WORDS}\s+)(\d+)\s*(?:,\s*|\s+and\s+|\s+)(\d+)\b"),  # location 7 4
+    re.compile(r"()(?<![(\d])\b(\d+)\s*,\s*(\d+)\b(?![)\d]|\s*seconds)"),  # 7,4
+    # a bare "7 4" after a motion verb
+    re.compile(r"(\b(?:go|move|walk|head|travel|navigate|drive|run|get|come|proceed|reach)(?: to| towards| over to)? )(\d) (\d)\b"),
+]
+
+
+@dataclass(frozen=True)
+class Normalized:
+    original: str
+    text: str
+
+
+class InputError(ValueError):
+    """A sentence that cannot be read at all (empty, too long, not text)."""
+
+
+def normalize(sentence: str) -> Normalized:
+    if not isinstance(sentence, str):
+        raise InputError(f"the task must be text, not {type(sentence).__name__}")
+    if not sentence.strip():
+        raise InputError("the task is empty")
+    if len(sentence) > MAX_LENGTH:
+        raise InputError(f"the task is {len(sentence)} characters long; at most {MAX_LENGTH}")
+    text = sentence.translate(_QUOTES).lower()
+    for pattern, replacement in _CONTRACTIONS:
+        text = re.sub(pattern, replacement, text)
+    text = _NUMBER_RUN.sub(_number_words, text)
+    text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
+    text = re.sub(r"\b(?:half a minute|half minute)\b", "30 seconds", text)
+    text = _DURATION.sub(_duration, text)
+    text = _coordinates(text)
+    text = re.sub(r"\s+([,;.!?])", r"\1", text)
+    text = re.sub(r"([!?.;,])\1+", r"\1", text)
+    text = re.sub(r"\s+", " ", text).strip(" .!?")
+    if not re.search(r"[a-z]", text):
+        raise InputError("the task has no words in it")
+    return Normalized(sentence, text)
+
+
+def _number_words(match: re.Match) -> str:
+    """Number words as digits; "seven four" is two numbers, "twenty one" one."""
+    out: list[str] = []
+    total = current = None
+    last = None  # kind of the last number word: ones, tens, scales
+
+    def flush() -> None:
+        nonlocal total, current
+        if current is not None or total is not None:
+            out.append(str((total or 0) + (current or 0)))
+        total = current = None
+
+    for word in re.split(r"[\s-]+", match.group(0)):
+        if word in ("a", "an"):
+            flush()
+            out.append(word)
+            last = None
+        elif word == "and":
+            if last == "scales":
+                continue  # "one hundred and five"
+            flush()
+            out.append(word)
+            last = None
+        elif word in _UNITS["ones"]:
+            if last == "ones" or (last == "tens" and current % 10):
+                flush()
+            current = (current or 0) + _UNITS["ones"][word]
+            last = "ones" if last != "tens" else "ones"
+        elif word in _UNITS["tens"]:
+            if last in ("ones", "tens") and current is not None and current % 100:
+                flush()
+            current = (current or 0) + _UNITS["tens"][word]
+            last = "tens"
+        else:  # a scale
+            if out and out[-1] in ("a", "an") and current is None and total is None:
+                out.pop()
+            scale = _UNITS["scales"][word]
+            current = (current or 1) * scale
+            if scale == 1000:
+                total, current = (total or 0) + current, None
+            last = "scales"
+    flush()
+    return " ".join(out)
+
+
+def _duration(match: re.Match) -> str:
+    amount = int(match.group(1))
+    seconds = amount * 60 if match.group(2) else amount
+    return f"{seconds} seconds"
+
+
+def _coordinates(text: str) -> str:
+    for pattern in _COORDINATES:
+        text = pattern.sub(lambda m: f"{m.group(1)}({int(m.group(2))},{int(m.group(3))})", text)
+    return text

@@ -1,0 +1,284 @@
+"""Stage 2: a parsed sentence -> task clauses, the connectives between them, adverbs and
+time bounds.
+
+Structure words come from the lexicon; the dependency parse decides what the lexicon
+cannot: where a verb phrase starts a new task without a connective ("go to (7,4) take
+the cube"), what a pronoun refers to, and which verb an elided clause shares ("turn on
+the lamp and the fire").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from spacy.tokens import Doc
+
+from dialoguestl.nl.lexicon import Lexicon, Piece
+
+_TIME = re.compile(
+    r"\b(?P<lead>within|in under|in less than|in at most|in no more than|in|under|less than|at most|no later than|"
+    r"no more than|not more than|by|before|inside of|inside|up to|for at least|for the next|for the first|for|during|"
+    r"throughout|over|the entire|the next|the first)?\s*(?P<n>\d+) seconds(?P<tail> or less| at most| max| tops| or fewer)?\b"
+    r"|\b(?P<now>immediately|right away|straight away|at once|instantly|without delay)\b"
+)
+_FOR = {"for", "for at least", "for the next", "for the first", "during", "throughout", "over", "the entire", "the next", "the first"}
+_PUNCT = {",", ";", ":", ".", "!", "?", "-", "--"}
+_NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
+
+
+@dataclass(frozen=True)
+class TimeBound:
+    seconds: int
+    kind: str  # "within" (a deadline) or "for" (a duration)
+    text: str
+    clause: int | None  # the clause it stands in, None if it stands alone
+    edge: bool  # at the very start or end of the sentence
+
+
+@dataclass
+class RawClause:
+    """A task clause in text order, before grounding."""
+
+    tokens: list[int]
+    text: str
+    span: tuple[int, int]
+    negated: bool = False
+    adverbs: list[str] = field(default_factory=list)
+    first: bool = False
+    marker: str | None = None  # subordinator that opens it ("before", "if", ...)
+    joiner: str | None = None  # coordinator linking it to the previous clause
+    joiner_text: str | None = None
+    marker_text: str | None = None
+    connective_unknown: str | None = None  # a connective word the lexicon does not know
+
+
+@dataclass(frozen=True)
+class SplitSentence:
+    text: str
+    clauses: tuple[RawClause, ...]
+    times: tuple[TimeBound, ...]
+    adverbs: tuple[tuple[str, str, int | None], ...]  # (text, operator, clause)
+
+
+def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSentence:
+    text = doc.text
+    pieces = _time_pieces(doc) + lexicon.pieces(doc)
+    pieces = _resolve(pieces)
+    by_start = {piece.start: piece for piece in pieces}
+    segments: list[dict] = []
+    current = _new_segment()
+    i = 0
+    while i < len(doc):
+        piece = by_start.get(i)
+        token = doc[i]
+        if piece is None and token.text in _PUNCT:
+            segments.append(current)
+            current = _new_segment()
+            i += 1
+            continue
+        if piece is not None and piece.kind == "connective":
+            segments.append(current)
+            current = _new_segment()
+            current["connective"] = (piece.label, doc[piece.start : piece.end].text)
+            i = piece.end
+            continue
+        if piece is None and _unknown_connective(token, lexicon) and current["content"]:
+            segments.append(current)
+            current = _new_segment()
+            current["connective"] = ("unknown", token.text)
+            i += 1
+            continue
+        if piece is not None:
+            current["pieces"].append(piece)
+            i = piece.end
+            continue
+        if _starts_task(doc, i, current, action_verbs):
+            segments.append(current)
+            current = _new_segment()
+        current["content"].append(i)
+        i += 1
+    segments.append(current)
+    return _assemble(doc, segments, lexicon, action_verbs)
+
+
+def _new_segment() -> dict:
+    return {"connective": None, "pieces": [], "content": []}
+
+
+def _time_pieces(doc: Doc) -> list[Piece]:
+    pieces = []
+    for match in _TIME.finditer(doc.text):
+        span = doc.char_span(match.start(), match.end(), alignment_mode="expand")
+        if span is None:
+            continue
+        if match.group("now"):  # "immediately": the next step
+            pieces.append(Piece("time", "within:1", span.start, span.end))
+            continue
+        lead = match.group("lead") or ""
+        kind = "for" if lead in _FOR else "within"
+        pieces.append(Piece("time", f"{kind}:{match.group('n')}", span.start, span.end))
+    return pieces
+
+
+def _resolve(pieces: list[Piece]) -> list[Piece]:
+    from dialoguestl.nl.lexicon import PRIORITY
+
+    pieces = sorted(pieces, key=lambda p: (-(p.end - p.start) if p.kind != "time" else -1000, PRIORITY.index(p.kind)))
+    taken: set[int] = set()
+    chosen = []
+    for piece in pieces:
+        cells = set(range(piece.start, piece.end))
+        if not cells & taken:
+            chosen.append(piece)
+            taken |= cells
+    return sorted(chosen, key=lambda p: p.start)
+
+
+def _unknown_connective(token, lexicon: Lexicon) -> bool:
+    return token.pos_ in ("SCONJ", "CCONJ") and token.dep_ in ("mark", "cc") and not token.is_punct
+
+
+def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str]) -> bool:
+    """A new verb phrase begins at ``i`` with no connective before it."""
+    content = segment["content"]
+    if len(content) < 2 or content[-1] != i - 1:
+        return False
+    token, before = doc[i], doc[i - 1]
+    if token.text not in action_verbs or before.pos_ in _NO_SPLIT_BEFORE or before.text in ("to", "not", "and"):
+        return False
+    if token.pos_ == "VERB":
+        return True
+    # A verb the tagger missed ("if the gate is open close it"): only after a finished phrase.
+    return token.pos_ in ("ADV", "NOUN", "PROPN", "ADJ") and before.pos_ in ("ADJ", "NUM", "PUNCT") and i + 1 < len(doc)
+
+
+def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSentence:
+    clauses: list[RawClause] = []
+    times: list[TimeBound] = []
+    adverbs: list[tuple[str, str, int | None]] = []
+    pending: dict = {"pieces": [], "connective": None}
+    last_index = len(doc) - 1
+    for segment in segments:
+        content = _strip_fillers(doc, segment["content"], segment["pieces"])
+        connective = segment["connective"] or pending["connective"]
+        pieces = pending["pieces"] + segment["pieces"]
+        if not content:
+            pending = {"pieces": pieces, "connective": connective}
+            continue
+        pending = {"pieces": [], "connective": None}
+        clause = RawClause(content, _text(doc, content), _span(doc, content))
+        if connective is not None:
+            kind, words = connective
+            if kind == "unknown":
+                clause.connective_unknown = words
+            elif kind in lexicon.subordinators:
+                clause.marker, clause.marker_text = kind, words
+            else:
+                clause.joiner, clause.joiner_text = kind, words
+        index = len(clauses)
+        for piece in pieces:
+            words = doc[piece.start : piece.end].text
+            if piece.kind == "negator":
+                clause.negated = True
+            elif piece.kind == "adverb":
+                clause.adverbs.append(piece.label)
+                adverbs.append((words, piece.label, index))
+                if piece.label == "G!":
+                    clause.negated = True
+            elif piece.kind == "first":
+                clause.first = True
+            elif piece.kind == "time":
+                kind, seconds = piece.label.split(":")
+                edge = piece.start == 0 or piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
+                times.append(TimeBound(int(seconds), kind, words, index, edge))
+        clauses.append(clause)
+    # Structure words after the last clause ("..., please", "..., always") belong to it.
+    if clauses and pending["pieces"]:
+        last = clauses[-1]
+        for piece in pending["pieces"]:
+            words = doc[piece.start : piece.end].text
+            if piece.kind == "adverb":
+                last.adverbs.append(piece.label)
+                adverbs.append((words, piece.label, len(clauses) - 1))
+                last.negated |= piece.label == "G!"
+            elif piece.kind == "negator":
+                last.negated = True
+            elif piece.kind == "time":
+                kind, seconds = piece.label.split(":")
+                times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
+    _drop_consequent_then(clauses)
+    _share_verbs(doc, clauses, action_verbs)
+    _resolve_pronouns(doc, clauses)
+    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs))
+
+
+def _only_punct_after(doc: Doc, end: int) -> bool:
+    return all(token.is_punct for token in doc[end:])
+
+
+def _strip_fillers(doc: Doc, content: list[int], pieces: list[Piece]) -> list[int]:
+    """Content tokens without the filler pieces at either end (fillers inside stay)."""
+    fillers = {i for piece in pieces if piece.kind == "filler" for i in range(piece.start, piece.end)}
+    if not fillers:
+        return content
+    tokens = sorted(set(content) | fillers)
+    while tokens and tokens[0] in fillers:
+        tokens.pop(0)
+    while tokens and tokens[-1] in fillers:
+        tokens.pop()
+    return tokens
+
+
+def _text(doc: Doc, tokens: list[int]) -> str:
+    return " ".join(doc[i].text for i in tokens)
+
+
+def _span(doc: Doc, tokens: list[int]) -> tuple[int, int]:
+    return doc[tokens[0]].idx, doc[tokens[-1]].idx + len(doc[tokens[-1]])
+
+
+def _drop_consequent_then(clauses: list[RawClause]) -> None:
+    """In "if A, then B" the 'then' only marks the consequent."""
+    for before, clause in zip(clauses, clauses[1:]):
+        if before.marker == "if" and clause.joiner == "then":
+            clause.joiner = clause.joiner_text = None
+
+
+def _has_verb(doc: Doc, tokens: list[int]) -> bool:
+    return any(doc[i].pos_ in ("VERB", "AUX") for i in tokens)
+
+
+def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str]) -> None:
+    """"turn on the lamp and the fire": the second clause borrows "turn on"."""
+    for before, clause in zip(clauses, clauses[1:]):
+        if clause.joiner not in ("and", "or", "then") or _has_verb(doc, clause.tokens):
+            continue
+        head = []
+        for i in before.tokens:
+            if doc[i].pos_ in ("VERB", "ADP", "PART") and (not head or doc[head[-1]].pos_ in ("VERB", "ADP", "PART")):
+                head.append(i)
+            else:
+                break
+        if head and doc[head[0]].pos_ == "VERB" and doc[head[0]].text in action_verbs:
+            clause.text = _text(doc, head) + " " + clause.text
+
+
+_PRONOUNS = re.compile(r"\b(it|them|that one|this one)\b")
+
+
+def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
+    """"If the gate is open, close it": 'it' becomes 'the gate' (the nearest other noun)."""
+    mentions = []
+    for index, clause in enumerate(clauses):
+        tokens = set(clause.tokens)
+        chunks = [chunk for chunk in doc.noun_chunks if chunk.root.i in tokens and chunk.root.pos_ in ("NOUN", "PROPN")]
+        mentions.append(chunks[-1].text if chunks else None)
+    for index, clause in enumerate(clauses):
+        if not _PRONOUNS.search(clause.text):
+            continue
+        earlier = [m for m in mentions[:index] if m]
+        later = [m for m in mentions[index + 1 :] if m]
+        antecedent = earlier[-1] if earlier else (later[0] if later else None)
+        if antecedent:
+            clause.text = _PRONOUNS.sub(antecedent, clause.text, count=1)

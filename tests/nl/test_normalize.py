@@ -1,0 +1,35 @@
+import pytest
+
+from dialoguestl.nl import InputError, normalize
+
+
+@pytest.mark.parametrize(
+    ("sentence", "expected"),
+    [
+        ("Always don\u2019t hit into walls", "always do not hit into walls"),
+        ("You can't touch it, it's hot", "you can not touch it, it is hot"),
+        ("Go to location (7, 4)", "go to location (7,4)"),
+        ("go to 7,4", "go to (7,4)"),
+        ("go to 7 4 take green cube", "go to (7,4) take green cube"),
+        ("Go to location seven four", "go to location (7,4)"),
+        ("move to x=7, y=4", "move to (7,4)"),
+        ("reach [7 , 4]", "reach (7,4)"),
+        ("within fifteen seconds", "within 15 seconds"),
+        ("in 10 s", "in 10 seconds"),
+        ("in 5secs", "in 5 seconds"),
+        ("for one thousand five hundred seconds", "for 1500 seconds"),
+        ("within twenty-one sec", "within 21 seconds"),
+        ("in 2 minutes", "in 120 seconds"),
+        ("in a minute", "in 60 seconds"),
+        ("Open the door and then charge yourself!!", "open the door and then charge yourself"),
+        ("grab a cube", "grab a cube"),
+    ],
+)
+def test_normal_forms(sentence, expected):
+    assert normalize(sentence).text == expected
+
+
+@pytest.mark.parametrize(("sentence", "message"), [("", "empty"), ("   ", "empty"), ("?!", "no words"), ("x" * 501, "at most 500")])
+def test_unreadable_input(sentence, message):
+    with pytest.raises(InputError, match=message):
+        normalize(sentence)

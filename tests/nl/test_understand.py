@@ -1,0 +1,191 @@
+"""Every construction the language layer must read, on the paper domain."""
+
+import pytest
+
+
+def atoms(result):
+    return [clause.top.text for clause in result.clauses]
+
+
+def relations(result):
+    return [(k.kind, k.operator, k.first, k.second) for k in result.connectives]
+
+
+def test_order_inversion(read):
+    result = read("Before picking up the purple cube, turn on the lamp")
+    assert atoms(result) == ["itemOnRobot(purpleCube)", "lampOn"]
+    assert relations(result) == [("before", "U", 1, 0)]  # lamp U cube
+    assert result.order == ((1, 0),) and result.order_known
+
+
+def test_conditional_with_a_pronoun(read):
+    result = read("If the gate is open, close it")
+    assert atoms(result) == ["doorOpen", "doorClosed"]
+    assert result.clauses[1].text == "close the gate"
+    assert relations(result) == [("if", "->", 0, 1)]
+
+
+def test_trailing_condition(read):
+    result = read("Close the gate, if it is open")
+    assert atoms(result) == ["doorClosed", "doorOpen"]
+    assert relations(result) == [("if", "->", 1, 0)]
+
+
+def test_condition_without_a_comma(read):
+    assert atoms(read("If the gate is open close it")) == ["doorOpen", "doorClosed"]
+
+
+def test_if_else(read):
+    result = read("If fire is on, turn off the fire, else pick up the key")
+    assert atoms(result) == ["fireOn", "fireOff", "itemOnRobot(key)"]
+    assert relations(result) == [("if", "->", 0, 1), ("else", "->", 0, 2)]
+    result = read("When the fire burns put it out, otherwise grab the key")
+    assert atoms(result) == ["fireOn", "fireOff", "itemOnRobot(key)"]
+    assert [k.kind for k in result.connectives] == ["if", "else"]
+
+
+@pytest.mark.parametrize(
+    ("sentence", "atom", "operator"),
+    [
+        ("Never walk into water", "robotAtWater", "G"),
+        ("Don't bump into walls", "robotAtWall", None),
+        ("avoid hitting the wall", "robotAtWall", None),
+        ("Always don\u2019t hit into walls", "robotAtWall", "G"),
+        ("stay away from the water at all times", "robotAtWater", "G"),
+    ],
+)
+def test_negation_scope(read, sentence, atom, operator):
+    result = read(sentence)
+    assert atoms(result) == [atom]
+    assert result.clauses[0].negated
+    assert [a.operator for a in result.adverbs] == ([operator] if operator else [])
+
+
+def test_polarity_is_not_a_different_atom(read):
+    assert atoms(read("turn the light off")) == ["lampOff"]
+    assert atoms(read("turn the light on")) == ["lampOn"]
+    assert atoms(read("the lamp is lit")) == ["lampOn"]
+    assert atoms(read("put out the fire")) == ["fireOff"]
+
+
+@pytest.mark.parametrize(
+    "sentence",
+    [
+        "please pick up the purple cube",
+        "Remember to pick up the purple cube",
+        "make sure to pick up the purple cube, thanks",
+        "you pick up the purple cube",
+        "Could you please grab the violet block for me",
+    ],
+)
+def test_filler_around_a_task(read, sentence):
+    assert atoms(read(sentence)) == ["itemOnRobot(purpleCube)"]
+
+
+def test_you_can_either(read):
+    result = read("You can either sit on the chair or pick up the purple cube")
+    assert atoms(result) == ["robotSittingOnChair", "itemOnRobot(purpleCube)"]
+    assert relations(result) == [("or", "|", 0, 1)]
+
+
+def test_telegraphic_text(read):
+    result = read("go to 7 4 take green cube")
+    assert atoms(result) == ["robotAt(7,4)", "itemOnRobot(greenCube)"]
+    assert result.order == ((0, 1),)
+    assert atoms(read("fire off then key")) == ["fireOff", "itemOnRobot(key)"]
+
+
+@pytest.mark.parametrize(
+    ("sentence", "kind", "order"),
+    [
+        ("Open the door and charge yourself", "and", ()),
+        ("Open the door then charge yourself", "then", ((0, 1),)),
+        ("Open the door and then charge yourself", "then", ((0, 1),)),
+        ("First open the door, then charge yourself", "then", ((0, 1),)),
+        ("Open the door before you charge yourself", "before", ((0, 1),)),
+        ("Charge yourself after you open the door", "after", ((1, 0),)),
+        ("Once the door is open, charge yourself", "once", ((0, 1),)),
+        ("Open the door or charge yourself", "or", ()),
+        ("Either open the door or charge yourself", "or", ()),
+        ("When the door is open, charge yourself", "if", ((0, 1),)),
+        ("Keep the door open until you charge yourself", "until", ((0, 1),)),
+        ("Open the door unless you charge yourself", "unless", ()),
+        ("Open the door while you charge yourself", "while", ()),
+    ],
+)
+def test_connectives(read, sentence, kind, order):
+    result = read(sentence)
+    assert [c.top.name for c in result.clauses] == (
+        ["doorOpen", "chargerPlugged"] if "after" not in sentence else ["chargerPlugged", "doorOpen"]
+    )
+    assert [k.kind for k in result.connectives] == [kind]
+    assert result.order == order
+    assert result.order_known == (kind != "and")
+
+
+def test_first_then_settles_the_order_of_and(read):
+    result = read("Turn on the lamp first and pick up the purple cube")
+    assert result.order == ((0, 1),) and result.order_known
+
+
+@pytest.mark.parametrize(("sentence", "operator"), [("eventually open the door", "F"), ("always keep off the walls", "G")])
+def test_temporal_adverbs(read, sentence, operator):
+    assert [a.operator for a in read(sentence).adverbs] == [operator]
+
+
+def test_immediately_is_a_one_step_deadline(read):
+    result = read("open the door immediately")
+    assert [(t.seconds, t.kind) for t in result.times] == [(1, "within")]
+
+
+def test_time_bounds(read):
+    result = read("Open the door within 8 seconds and then charge yourself in 6 s")
+    assert [(t.seconds, t.kind, t.clause) for t in result.times] == [(8, "within", 0), (6, "within", 1)]
+    result = read("Never walk into water for one thousand five hundred seconds")
+    assert [(t.seconds, t.kind) for t in result.times] == [(1500, "for")]
+
+
+@pytest.mark.parametrize(
+    ("sentence", "atom"),
+    [
+        ("grab the violet block", "itemOnRobot(purpleCube)"),
+        ("take the green box", "itemOnRobot(greenCube)"),
+        ("pick up the green square", "itemOnRobot(greenCube)"),
+        ("fetch the purple cuboid", "itemOnRobot(purpleCube)"),
+        ("get the key", "itemOnRobot(key)"),
+        ("go to (2,3)", "robotAt(2,3)"),
+        ("put the key at location 6 1", "itemAt(key,6,1)"),
+    ],
+)
+def test_parameters_from_words(read, sentence, atom):
+    assert atoms(read(sentence)) == [atom]
+
+
+def test_missing_parameters_say_what_to_ask(read):
+    clause = read("pick up the cube").clauses[0]
+    assert clause.top.text == "itemOnRobot(?)" and clause.top.atom is None
+    (slot,) = clause.slots
+    assert slot.value is None and slot.choices == ("purpleCube", "greenCube")
+    assert slot.question == "Which cube do you mean: purple cube or green cube?"
+    clause = read("pick up the thing").clauses[0]
+    assert clause.slots[0].choices == ("key", "purpleCube", "greenCube")
+    go = read("go there").clauses[0]
+    assert go.top.name == "robotAt" and [s.question for s in go.slots] == ["Which x do you mean?", "Which y do you mean?"]
+
+
+def test_pronoun_after_a_mention(read):
+    result = read("walk to the green cube and pick it up")
+    assert result.clauses[-1].top.text == "itemOnRobot(greenCube)"
+
+
+def test_unclear_phrases_are_marked(read):
+    result = read("bop the flurble")
+    assert result.clauses[0].unclear
+
+
+def test_json_form(read):
+    data = read("Turn on the lamp before picking up the purple cube").to_json()
+    assert [c["atom"] for c in data["clauses"]] == ["lampOn", "itemOnRobot(purpleCube)"]
+    assert data["connectives"][0]["operator"] == "U"
+    assert data["clauses"][0]["confidence"] > 0.5
+    assert isinstance(data["clauses"][0]["runners_up"], list)
