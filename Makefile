@@ -19,6 +19,8 @@ test: setup
 
 bench: setup
 	$(PY) benchmarks/stl_speed.py
+	$(PY) benchmarks/nl_accuracy.py
+	$(PY) benchmarks/nl_speed.py
 
 demo: setup
 	$(VENV)/bin/dialoguestl formula "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))" \

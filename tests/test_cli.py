@@ -117,3 +117,26 @@ def test_formula_on_a_demo_uses_the_worlds_phrases(capsys):
     out = capsys.readouterr().out
     assert "english     Within 15 seconds the lamp is on, and within 10 seconds after that the robot holds the purple cube." in out
     assert "satisfied   yes" in out
+
+
+def test_parse_prints_clauses_connectives_and_order(capsys):
+    assert main(["parse", "Before picking up the cube, turn on the lamp within 15 seconds"]) == 0
+    out = capsys.readouterr().out
+    assert "clause 0    'picking up the cube' -> itemOnRobot(?)" in out
+    assert "ask: Which cube do you mean: purple cube or green cube?" in out
+    assert "connective  'before': before (U) between clause 1 and clause 0, certain" in out
+    assert "time        'within 15 seconds': within 15 seconds (clause 1)" in out
+
+
+def test_parse_json(capsys):
+    assert main(["parse", "Turn off fire, then get key", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [c["atom"] for c in data["clauses"]] == ["fireOff", "itemOnRobot(key)"]
+    assert data["connectives"][0]["kind"] == "then" and data["order"] == [[0, 1]]
+
+
+def test_parse_rejects_empty_and_long_sentences(capsys):
+    assert main(["parse", "  "]) == 2
+    assert capsys.readouterr().err == "dialoguestl: the task is empty\n"
+    assert main(["parse", "a" * 600]) == 2
+    assert "at most 500" in capsys.readouterr().err

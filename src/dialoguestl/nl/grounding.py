@@ -9,11 +9,10 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from dialoguestl.domain import Domain
+from dialoguestl.nl.lexicon import lexicon
 
-_CELL = re.compile(
-    r"(?:\b(?:the |a )?(?:location|position|cell|square|spot|point|coordinates?|tile|place|grid cell) )?"
-    r"\(\s*(\d+)\s*,\s*(\d+)\s*\)"
-)
+_WORDS = "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True))
+_CELL = re.compile(rf"(?:\b(?:the |a )?(?:{_WORDS}) )?\(\s*(\d+)\s*,\s*(\d+)\s*\)")
 _ARTICLES = {"the", "a", "an", "that", "this", "one"}
 
 

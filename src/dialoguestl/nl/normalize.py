@@ -10,6 +10,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from dialoguestl.nl.lexicon import lexicon
+
 MAX_LENGTH = 500
 
 _QUOTES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u00b4": "'", "`": "'"})
@@ -40,7 +42,7 @@ _NUMBER_RUN = re.compile(rf"\b(?:{_NUMBER_WORD})(?:[\s-]+(?:{_NUMBER_WORD}))*\b"
 _SECONDS = r"(?:seconds?|secs?|s|sec\.?|timesteps?|time steps?|steps?)"
 _MINUTES = r"(?:minutes?|mins?|m)"
 _DURATION = re.compile(rf"\b(\d+)\s*(?:({_MINUTES})|{_SECONDS})(?![a-z])")
-_COORDINATE_WORDS = r"(?:location|position|cell|square|spot|point|coordinates?|grid cell|tile|place)"
+_COORDINATE_WORDS = "(?:" + "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True)) + ")"
 # Each pattern captures (prefix, x, y); the match becomes "prefix(x,y)".
 _COORDINATES = [
     re.compile(r"()[(\[]\s*(?:x\s*=\s*)?(\d+)\s*[,;]?\s*(?:y\s*=\s*)?(\d+)\s*[)\]]"),  # (7, 4)  [7,4]  (x=7, y=4)

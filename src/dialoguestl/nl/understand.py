@@ -198,7 +198,7 @@ class DomainLanguage:
         firsts = [text for label, texts in phrases.items() if label != NONE for text in texts]
         verbs = set()
         for doc in self.model.nlp.pipe([normalize(t).text for t in firsts]):
-            # Two-word state phrases ("fire on") may tag a noun as a verb: skip them.
+            # Two-word state phrases ("light on") may tag a noun as a verb: skip them.
             if len(doc) > 2 and doc[0].tag_ == "VB" and doc[0].text not in _STOP_VERBS:
                 verbs.add(doc[0].text)
         return frozenset(verbs)
@@ -296,7 +296,7 @@ class DomainLanguage:
                 kind, confidence = self.model.kind_of(text)
                 certain = False
             elif position > 0 and not attached_forward:
-                kind, text, certain = "then", ",", False  # "turn off the fire, get the key"
+                kind, text, certain = "then", ",", False  # "do this, do that": a list of steps
             attached_forward = bool(clause.marker) and position == 0
             if kind is None:
                 continue
