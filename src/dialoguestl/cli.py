@@ -19,21 +19,13 @@ from dialoguestl.domain import (
     load_demo,
     load_domain,
 )
+from dialoguestl.domain.files import read_json
 from dialoguestl.domain.paper import WorldError
 from dialoguestl.nl.normalize import InputError
 
 
 class UsageError(Exception):
     """Bad input named for the user: a file, a field, a value."""
-
-
-def _read_json(path: str, what: str):
-    try:
-        return json.loads(Path(path).read_text())
-    except FileNotFoundError:
-        raise UsageError(f"{what} file {path!r} does not exist") from None
-    except json.JSONDecodeError as error:
-        raise UsageError(f"{what} file {path!r} is not valid JSON: {error.msg} at line {error.lineno}") from None
 
 
 def _formula_command(args: argparse.Namespace) -> int:
@@ -52,7 +44,7 @@ def _formula_command(args: argparse.Namespace) -> int:
     elif args.world:
         phrases = load_domain(args.world, Path.cwd()).phrases(formula)
     if args.signals:
-        data = _read_json(args.signals, "signals")
+        data = read_json(args.signals, "signals", UsageError)
         if not isinstance(data, dict) or not isinstance(data.get("signals"), dict):
             raise UsageError(f"signals file {args.signals!r} needs an object field 'signals' (atom -> samples)")
         signals = data["signals"]

@@ -1,8 +1,15 @@
 """Domains: state, actions, demonstrations -> traces -> atom signals."""
 
 from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
-from dialoguestl.domain.benchmark import Benchmark, BenchmarkError, Task, load_benchmark, read_benchmark
-from dialoguestl.domain.benchmark import TaskCheck, check_task
+from dialoguestl.domain.benchmark import (
+    Benchmark,
+    BenchmarkError,
+    Task,
+    TaskCheck,
+    check_task,
+    load_benchmark,
+    read_benchmark,
+)
 from dialoguestl.domain.demos import delayed_variants, load_demo, strict_prefixes
 from dialoguestl.domain.registry import load_domain
 

@@ -12,7 +12,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from dialoguestl.domain.base import DemoError, Domain, DomainError
+from dialoguestl.domain.files import read_json
 from dialoguestl.domain.registry import load_domain
 from dialoguestl.stl import Always, And, Formula, ParseError, parse, robustness, satisfies
 
@@ -50,12 +50,7 @@ class Benchmark:
 
 def load_benchmark(path: str | Path) -> Benchmark:
     path = Path(path)
-    try:
-        data = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise BenchmarkError(f"benchmark file {str(path)!r} does not exist") from None
-    except json.JSONDecodeError as error:
-        raise BenchmarkError(f"{path}: not valid JSON: {error.msg} at line {error.lineno}") from None
+    data = read_json(path, "benchmark", BenchmarkError)
     return read_benchmark(data, path.parent, path)
 
 

@@ -7,23 +7,18 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 from dialoguestl.domain.base import DemoError
+from dialoguestl.domain.files import read_json
 
 MAX_STEPS = 500
 
 
 def load_demo(path: str | Path) -> list[str]:
     """A demo file: a JSON list of action tokens."""
-    try:
-        demo = json.loads(Path(path).read_text())
-    except FileNotFoundError:
-        raise DemoError(f"demo file {str(path)!r} does not exist") from None
-    except json.JSONDecodeError as error:
-        raise DemoError(f"demo file {str(path)!r} is not valid JSON: {error.msg} at line {error.lineno}") from None
+    demo = read_json(path, "demo", DemoError)
     if not isinstance(demo, list):
         raise DemoError(f"demo file {str(path)!r} must hold a JSON list of action tokens")
     for number, action in enumerate(demo, start=1):

@@ -62,7 +62,6 @@ class SplitSentence:
 
 
 def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSentence:
-    text = doc.text
     pieces = _time_pieces(doc) + lexicon.pieces(doc)
     pieces = _resolve(pieces)
     by_start = {piece.start: piece for piece in pieces}

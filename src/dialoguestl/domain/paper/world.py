@@ -16,6 +16,7 @@ from importlib import resources
 from pathlib import Path
 
 from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
+from dialoguestl.domain.files import read_json
 
 Cell = tuple[int, int]
 MOVES = {"up": (0, -1), "down": (0, 1), "left": (-1, 0), "right": (1, 0)}
@@ -95,12 +96,7 @@ class GridWorld(Domain):
 
     @classmethod
     def from_file(cls, path: str | Path, name: str | None = None) -> GridWorld:
-        try:
-            description = json.loads(Path(path).read_text())
-        except FileNotFoundError:
-            raise WorldError(f"world file {str(path)!r} does not exist") from None
-        except json.JSONDecodeError as error:
-            raise WorldError(f"world file {str(path)!r} is not valid JSON: {error.msg} at line {error.lineno}") from None
+        description = read_json(path, "world", WorldError)
         return cls.from_description(description, name or Path(path).stem)
 
     @classmethod
