@@ -161,6 +161,12 @@ class Domain(ABC):
         """A one-line description of a state, for messages."""
         return repr(state)
 
+    def complement(self, atom: Atom) -> Formula:
+        """What holds exactly when ``atom`` does not: a declared opposite atom, else ``!atom``."""
+        from dialoguestl.stl import Not
+
+        return Not(atom)
+
     def training_phrases(self) -> Mapping[str, Sequence[str]]:
         """Example phrases for each atom name, and for ``none`` (filler): the language
         layer's training data for this domain."""

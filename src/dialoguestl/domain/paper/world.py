@@ -206,6 +206,10 @@ class GridWorld(Domain):
         if state.robot != cell:
             raise DemoError(f"'{action}' at {state.robot}: the {thing} is at {cell}")
 
+    def complement(self, atom):
+        opposite = self._vocabulary["complements"].get(atom.name)
+        return type(atom)(opposite, atom.args) if opposite else super().complement(atom)
+
     def training_phrases(self) -> Mapping[str, Sequence[str]]:
         data = json.loads(resources.files("dialoguestl.domain.paper").joinpath("phrases.json").read_text())
         return {**data["atoms"], "none": data["none"]}

@@ -1,0 +1,427 @@
+"""The DialogueSTL session: a sentence and demonstrations in, a short dialogue, the
+formula out, with its English rendering and what each demonstration ruled out.
+
+1. Understand the sentence; ask for a paraphrase of what is unclear and for parameters
+   the sentence leaves open ("Which cube do you mean?").
+2. Enumerate parametric candidates over the literals and operators; prune them with the
+   task order the sentence gives (or the user confirms).
+3. Keep the candidates that, at their loosest bounds, accept every positive and reject
+   every negative (given, and the strict prefixes of the positives); where the best
+   survivors disagree, ask the user to label a behaviour that tells them apart.
+4. Fill the time bounds from the sentence or by asking; check the result on the examples.
+If nothing survives, widen the search with the runner-up atoms and operators.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from dialoguestl.dialogue.questions import Exchange, Question
+from dialoguestl.dialogue.users import User
+from dialoguestl.domain import DemoError, Domain
+from dialoguestl.nl import Understanding, language_for
+from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
+from dialoguestl.stl import (
+    Always,
+    And,
+    Atom,
+    Eventually,
+    Formula,
+    Implies,
+    Not,
+    Or,
+    Param,
+    INF,
+    Until,
+    bind,
+    canonical,
+    parameters,
+    to_english,
+)
+from dialoguestl.synth.candidates import Candidate, Problem, Relation, enumerate_candidates, fill, precedes, respects
+from dialoguestl.synth.select import Example, Examples, permissive, simplify
+
+MAX_LABELS = 3
+BEAM = 12
+
+
+class SessionError(ValueError):
+    """The dialogue could not find a formula; says why."""
+
+
+@dataclass
+class Result:
+    formula: Formula
+    english: str
+    enumerated: int
+    exchanges: list[Exchange]
+    ruled_out: list[tuple[str, str]]  # (candidate, the example that rules it out)
+    seconds: float = 0.0
+    understanding: Understanding | None = None
+
+    @property
+    def interactions(self) -> int:
+        return len(self.exchanges)
+
+    def to_json(self) -> dict:
+        return {
+            "formula": str(self.formula),
+            "english": self.english,
+            "enumerated": self.enumerated,
+            "interactions": self.interactions,
+            "questions": [e.to_json() for e in self.exchanges],
+            "ruled_out": [{"candidate": c, "by": why} for c, why in self.ruled_out],
+            "seconds": self.seconds,
+        }
+
+
+@dataclass
+class _Task:
+    """The literals and relations read from the sentence, after the first questions."""
+
+    literals: list[Formula]
+    clauses: list[int | None]  # the clause of each literal (None: the else condition)
+    relations: list[Relation]
+    operators: list[str]
+    conditions: set[int] = field(default_factory=set)
+    allow_always: bool = False
+    adverbs: int = 0
+    negations: int = 0
+
+
+class Session:
+    def __init__(
+        self,
+        domain: Domain,
+        sentence: str,
+        positives: Sequence[Sequence[str]],
+        user: User,
+        negatives: Sequence[Sequence[str]] = (),
+        overrides: dict | None = None,
+        language: DomainLanguage | None = None,
+    ) -> None:
+        if not positives:
+            raise SessionError("give at least one demonstration of the task")
+        self.domain = domain
+        self.sentence = sentence
+        self.user = user
+        self.overrides = dict(overrides or {})
+        self.language = language or language_for(domain)
+        self.exchanges: list[Exchange] = []
+        for kind, demos in (("positive", positives), ("negative", negatives)):
+            for number, demo in enumerate(demos, start=1):
+                try:
+                    domain.replay(list(demo), self.overrides)
+                except DemoError as error:
+                    raise DemoError(f"{kind} demo {number}: {error}") from None
+        self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
+        self.positives = [tuple(d) for d in positives]
+
+    def ask(self, question: Question) -> object:
+        answer = self.user.ask(question)
+        self.exchanges.append(Exchange(question, answer))
+        return answer
+
+    # --- the dialogue ---------------------------------------------------------------
+
+    def run(self) -> Result:
+        start = time.perf_counter()
+        understanding = self.understanding = self.language.understand(self.sentence)
+        if not understanding.clauses:
+            raise SessionError("the sentence names no task")
+        clauses = [self._settle_atom(clause, understanding) for clause in understanding.clauses]
+        enumerated = 0
+        tried = []
+        for choice in self._beam(understanding, clauses):
+            task = self._task(understanding, choice)
+            candidates = self._candidates(task)
+            enumerated += len(candidates)
+            order = self._order(understanding, task, candidates)
+            ordered = [c for c in candidates if respects(c.formula, order)] or candidates
+            survivors = self._survivors(ordered, task)
+            tried.append((task, ordered))
+            if survivors:
+                chosen = self._disambiguate(survivors, task)
+                formula = self._fill_bounds(chosen, task, understanding)
+                ruled_out = self._ruled_out(ordered, chosen, task, formula)
+                english = to_english(formula, self.domain.phrases(formula))
+                return Result(formula, english, enumerated, self.exchanges, ruled_out,
+                              time.perf_counter() - start, understanding)
+        raise SessionError(self._why_not(tried))
+
+    def _settle_atom(self, clause: Clause, understanding: Understanding) -> AtomChoice:
+        """The clause's atom, after a paraphrase question if unclear and argument questions."""
+        choice = clause.top
+        slots = clause.slots
+        if clause.unclear:
+            grounded = tuple(c.top.atom for c in understanding.clauses if not c.unclear and c.top.atom is not None)
+            answer = self.ask(Question(
+                "paraphrase", f"I don't understand '{clause.text}'. Could you say it another way?",
+                about=(clause.text,), grounded=grounded,
+            ))
+            reread = self.language.understand(str(answer))
+            if reread.clauses:
+                choice, slots = reread.clauses[0].top, reread.clauses[0].slots
+        if choice.atom is None and slots:
+            args = list(choice.args)
+            taken = tuple(c.top.args for c in understanding.clauses if c.top.name == choice.name and c is not clause)
+            for position, slot in enumerate(slots):
+                if slot.value is not None:
+                    continue
+                names = tuple(self.domain.english(slot.type, v) for v in slot.choices)
+                answer = self.ask(Question(
+                    "argument", slot.question or f"Which {slot.param} do you mean?", slot=f"{choice.name}.{slot.param}",
+                    about=(clause.text,), choices=slot.choices, choice_names=names, atom=choice.name,
+                    position=position, taken=tuple(a[position] for a in taken if a[position] is not None),
+                ))
+                args[position] = answer
+            choice = AtomChoice(choice.name, choice.probability, tuple(args))
+        return choice
+
+    def _beam(self, understanding: Understanding, settled: list[AtomChoice]):
+        """Atom choices per clause: the settled ones, then runner-ups by probability."""
+        yield settled
+        alternatives = []
+        for index, clause in enumerate(understanding.clauses):
+            for other in clause.atoms[1:3]:
+                if other.atom is not None:
+                    alternatives.append((settled[index].probability - other.probability, index, other))
+        alternatives.sort(key=lambda item: item[0])
+        for count, (_, index, other) in enumerate(alternatives):
+            if count >= BEAM:
+                return
+            choice = list(settled)
+            choice[index] = other
+            yield choice
+
+    def _task(self, understanding: Understanding, choice: list[AtomChoice]) -> _Task:
+        literals, owners = [], []
+        for clause, atom_choice in zip(understanding.clauses, choice):
+            atom = atom_choice.atom
+            literals.append(Not(atom) if clause.negated else atom)
+            owners.append(clause.index)
+        task = _Task(literals, owners, [], [])
+        for k in understanding.connectives:
+            if k.kind == "else":
+                condition = literals[k.first]
+                base = condition.arg if isinstance(condition, Not) else condition
+                opposite = base if isinstance(condition, Not) else self.domain.complement(base)
+                task.literals.append(opposite)
+                task.clauses.append(None)
+                extra = len(task.literals) - 1
+                task.relations.append(Relation("else", extra, k.second))
+                task.conditions |= {k.first, extra}
+                task.operators += ["->", "&"]
+                continue
+            task.relations.append(Relation(k.kind, k.first, k.second))
+            task.operators.append(k.operator)
+            if k.kind == "if":
+                task.conditions.add(k.first)
+        while len(task.operators) < len(task.literals) - 1:
+            task.operators.append("&")
+        task.operators = task.operators[: max(len(task.literals) - 1, 0)]
+        negated = [c.negated for c in understanding.clauses]
+        task.negations = sum(negated)
+        task.adverbs = len(understanding.adverbs)
+        task.allow_always = any(a.operator == "G" for a in understanding.adverbs) or (
+            len(literals) == 1 and negated[0]
+        )
+        return task
+
+    def _candidates(self, task: _Task) -> list[Candidate]:
+        problem = Problem(
+            tuple(task.literals), tuple(task.operators), tuple(task.relations), task.allow_always,
+            task.adverbs, task.negations, frozenset(task.conditions),
+        )
+        return [
+            Candidate(fill(c.formula, task.literals), c.size, c.prior) for c in enumerate_candidates(problem)
+        ]
+
+    def _order(self, understanding: Understanding, task: _Task, candidates: list[Candidate]) -> list[tuple]:
+        """(earlier, later) literal pairs: from the sentence, else asked where it matters."""
+        index_of = {clause: i for i, clause in enumerate(task.clauses) if clause is not None}
+        pairs = [(task.literals[index_of[a]], task.literals[index_of[b]]) for a, b in understanding.order
+                 if a in index_of and b in index_of]
+        for relation in task.relations:
+            if relation.kind != "and":
+                continue
+            a, b = task.literals[relation.first], task.literals[relation.second]
+            if any({x, y} == {a, b} for x, y in pairs):
+                continue
+            views = {precedes(c.formula, a, b) for c in candidates[:BEAM]}
+            if len(views) < 2:
+                continue
+            phrase_a, phrase_b = (self._phrase(task, relation.first), self._phrase(task, relation.second))
+            if self.ask(Question("order", f"Should '{phrase_a}' happen before '{phrase_b}'?",
+                                 about=(phrase_a, phrase_b), first=a, second=b)):
+                pairs.append((a, b))
+            elif self.ask(Question("order", f"Should '{phrase_b}' happen before '{phrase_a}'?",
+                                   about=(phrase_b, phrase_a), first=b, second=a)):
+                pairs.append((b, a))
+        return pairs
+
+    def _phrase(self, task: _Task, literal: int) -> str:
+        clause = task.clauses[literal]
+        return str(task.literals[literal]) if clause is None else self.understanding.clauses[clause].text
+
+    def _survivors(self, candidates: list[Candidate], task: _Task) -> list[Candidate]:
+        horizon = self.examples.horizon
+        return [c for c in candidates if self.examples.ruling_out(permissive(c.formula, horizon)) is None]
+
+    def _disambiguate(self, survivors: list[Candidate], task: _Task) -> Candidate:
+        """The best survivor; where the best tie and disagree, ask to label a behaviour."""
+        best = [c for c in survivors if c.prior == survivors[0].prior]
+        horizon = self.examples.horizon
+        for _ in range(MAX_LABELS):
+            if len(best) < 2:
+                break
+            found = self._distinguishing(best, horizon)
+            if found is None:
+                break
+            demo, verdicts = found
+            trace = self.domain.replay(list(demo), self.overrides)
+            accept = bool(self.ask(Question(
+                "label", "Is this behaviour acceptable?", demo=tuple(demo),
+                picture=self._picture(trace, demo),
+            )))
+            self.examples.add(Example(tuple(demo), accept, "your label of a behaviour I showed"), trace)
+            best = [c for c, v in zip(best, verdicts) if v == accept] or best
+        return best[0]
+
+    def _picture(self, trace, demo) -> str | None:
+        try:
+            return self.domain.ascii_art(trace) + "\nactions: " + " ".join(demo)
+        except NotImplementedError:
+            return "actions: " + " ".join(demo)
+
+    def _distinguishing(self, candidates: list[Candidate], horizon: int):
+        """A behaviour near a demonstration (one action inserted) on which the candidates
+        disagree most evenly, with each candidate's verdict."""
+        pool = []
+        for demo in self.positives:
+            for position, action in itertools.product(range(1, len(demo)), self.domain.actions):
+                variant = demo[:position] + (action,) + demo[position:]
+                try:
+                    trace = self.domain.replay(list(variant), self.overrides)
+                except DemoError:
+                    continue
+                pool.append((variant, trace))
+        if not pool:
+            return None
+        probe = Examples(self.domain, self.overrides)
+        for variant, trace in pool:
+            probe.add(Example(variant, True, ""), trace)
+        table = [probe.verdicts(permissive(c.formula, horizon + 1)) for c in candidates]
+        best, best_split = None, 0
+        for column in range(len(pool)):
+            votes = [bool(row[column]) for row in table]
+            split = min(votes.count(True), votes.count(False))
+            if split > best_split:
+                best, best_split = column, split
+        if best is None:
+            return None
+        return pool[best][0], [bool(row[best]) for row in table]
+
+    def _fill_bounds(self, chosen: Candidate, task: _Task, understanding: Understanding) -> Formula:
+        formula = chosen.formula
+        values: dict[str, int] = {}
+        times = list(understanding.times)
+        for node, role in _temporal_nodes(formula):
+            name = node.interval.hi.name if isinstance(node.interval.hi, Param) else None
+            if name is None:
+                continue
+            given = self._time_from_sentence(node, role, times, task)
+            if given is not None:
+                values[name] = given
+                continue
+            values[name] = int(self.ask(self._time_question(node, role, task)))
+        return simplify(bind(formula, values))
+
+    def _time_from_sentence(self, node, role: str, times: list, task: _Task) -> int | None:
+        """A bound the sentence states: the task's, or the one of this operator's clause."""
+        single = len({c for c in task.clauses if c is not None}) == 1
+        operand = node if isinstance(node, Until) else node.arg
+        own = {task.clauses[i] for i, literal in enumerate(task.literals) if _mentions(operand, literal)}
+        for bound in times:
+            if role == "task":
+                fits = single or (bound.edge and bound.clause in (0, None))
+            else:
+                fits = not single and bound.clause in own
+            if fits:
+                times.remove(bound)
+                return bound.seconds
+        return None
+
+    def _time_question(self, node, role: str, task: _Task) -> Question:
+        phrases = self.domain.phrases(_strip_params(node))
+        if role == "task":
+            if isinstance(node, Always):
+                text = "For how many seconds must the constraint hold?"
+            else:
+                text = "Within how many seconds should the task be done?"
+            operator = "G" if isinstance(node, Always) else "F"
+            return Question("time", text, slot=str(node.interval.hi), operand=node, operator=operator, role="task")
+        if isinstance(node, Until):
+            left = to_english(_strip_params(node.left), phrases).rstrip(".")
+            right = to_english(_strip_params(node.right), phrases).rstrip(".").lower()
+            text = f"How many seconds at most may pass, with '{left.lower()}' holding, until '{right}'?"
+            return Question("time", text, slot=str(node.interval.hi), operand=node, operator="U")
+        operand = to_english(_strip_params(node.arg), phrases).rstrip(".").lower()
+        if isinstance(node, Always):
+            text = f"For how many seconds must '{operand}' hold?"
+            return Question("time", text, slot=str(node.interval.hi), operand=node.arg, operator="G")
+        text = f"How many seconds after that may it take until '{operand}'? (0 if at the same time)"
+        return Question("time", text, slot=str(node.interval.hi), operand=node.arg, operator="F")
+
+    def _ruled_out(self, candidates, chosen, task, formula) -> list[tuple[str, str]]:
+        horizon = self.examples.horizon
+        out = []
+        for candidate in candidates:
+            if candidate is chosen or len(out) >= 5:
+                continue
+            index = self.examples.ruling_out(permissive(candidate.formula, horizon))
+            if index is not None:
+                out.append((str(candidate.formula), self.examples.items[index].description))
+        return out
+
+    def _why_not(self, tried) -> str:
+        task, candidates = tried[0]
+        if not candidates:
+            return "no candidate formula fits the words of the sentence"
+        closest = candidates[0]
+        index = self.examples.ruling_out(permissive(closest.formula, self.examples.horizon))
+        why = self.examples.items[index].description if index is not None else "the examples"
+        return f"no formula fits both the sentence and the demonstrations: the closest, {closest.formula}, is ruled out by {why}"
+
+
+def _temporal_nodes(formula: Formula):
+    """Temporal operators in pre-order with their role: 'task' for the outermost."""
+    first = True
+    stack = [formula]
+    while stack:
+        node = stack.pop(0)
+        if isinstance(node, (Eventually, Always, Until)):
+            yield node, "task" if first else "inner"
+            first = False
+        from dialoguestl.stl.ast import children
+
+        stack[0:0] = list(children(node))
+
+
+def _mentions(formula: Formula, literal: Formula) -> bool:
+    from dialoguestl.stl.ast import children
+
+    if formula == literal:
+        return True
+    return any(_mentions(child, literal) for child in children(formula))
+
+
+def _strip_params(formula: Formula) -> Formula:
+    """The formula with each parametric bound read as unbounded (for English phrases)."""
+    return bind(formula, {p.name: INF for p in parameters(formula)})
+
+
+__all__ = ["Result", "Session", "SessionError", "And", "Atom", "Implies", "Or", "canonical"]

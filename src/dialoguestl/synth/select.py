@@ -1,0 +1,112 @@
+"""Selection: candidates against examples (positive and negative traces) in batches."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dialoguestl.domain import Domain, strict_prefixes
+from dialoguestl.stl import Always, And, Atom, Eventually, Formula, Implies, Not, Or, Until, atoms, bind, parameters, satisfies
+
+
+@dataclass(frozen=True)
+class Example:
+    demo: tuple[str, ...]
+    accept: bool
+    description: str  # "positive demo 1", "prefix of positive demo 1 (3 actions)", ...
+    prefix: bool = False  # a "no excessive effort" negative: not used against invariants
+
+
+@dataclass
+class Examples:
+    """Demonstrations replayed once; signals computed once per atom."""
+
+    domain: Domain
+    overrides: dict
+    items: list[Example] = field(default_factory=list)
+    traces: list[list] = field(default_factory=list)
+    _signals: dict = field(default_factory=dict)
+
+    @classmethod
+    def from_demos(cls, domain: Domain, overrides: dict, positives: Sequence[Sequence[str]],
+                   negatives: Sequence[Sequence[str]] = ()) -> Examples:
+        examples = cls(domain, dict(overrides))
+        for number, demo in enumerate(positives, start=1):
+            examples.add(Example(tuple(demo), True, f"positive demo {number}"))
+            for prefix in strict_prefixes(demo):
+                examples.add(Example(tuple(prefix), False, f"the first {len(prefix)} action(s) of positive demo {number}", True))
+        for number, demo in enumerate(negatives, start=1):
+            examples.add(Example(tuple(demo), False, f"negative demo {number}"))
+        return examples
+
+    def add(self, example: Example, trace=None) -> None:
+        self.items.append(example)
+        self.traces.append(trace if trace is not None else self.domain.replay(list(example.demo), self.overrides))
+        self._signals.clear()
+
+    def signals(self, formula: Formula):
+        wanted = [a for a in atoms(formula) if str(a) not in self._signals]
+        if wanted:
+            batch, lengths = self.domain.batch_signals(self.traces, wanted)
+            self._signals.update(batch)
+            self._signals["__lengths__"] = lengths
+        if "__lengths__" not in self._signals:
+            self._signals["__lengths__"] = np.array([len(t) for t in self.traces])
+        return self._signals, self._signals["__lengths__"]
+
+    @property
+    def horizon(self) -> int:
+        return max(len(trace) for trace in self.traces)
+
+    def verdicts(self, formula: Formula) -> np.ndarray:
+        signals, lengths = self.signals(formula)
+        return np.asarray(satisfies(formula, signals, lengths))
+
+    def ruling_out(self, formula: Formula) -> int | None:
+        """The first example the formula gets wrong, or None."""
+        verdicts = self.verdicts(formula)
+        invariant = is_invariant(formula)
+        for index, (example, verdict) in enumerate(zip(self.items, verdicts)):
+            if example.prefix and invariant:
+                continue
+            if bool(verdict) != example.accept:
+                return index
+        return None
+
+
+def permissive(formula: Formula, horizon: int) -> Formula:
+    """Every time bound at the horizon: the loosest reading of a parametric formula."""
+    return bind(formula, {p.name: horizon for p in parameters(formula)})
+
+
+def is_invariant(formula: Formula) -> bool:
+    if isinstance(formula, And):
+        return all(map(is_invariant, formula.args))
+    return isinstance(formula, Always)
+
+
+def simplify(formula: Formula) -> Formula:
+    """``F[0,0] x`` and ``G[0,0] x`` are ``x``: an answer of 0 seconds means "at once"."""
+    match formula:
+        case Eventually(interval, arg) | Always(interval, arg) if interval.lo == 0 and interval.hi == 0:
+            return simplify(arg)
+        case Eventually(interval, arg):
+            return Eventually(interval, simplify(arg))
+        case Always(interval, arg):
+            return Always(interval, simplify(arg))
+        case Until(interval, left, right):
+            return Until(interval, simplify(left), simplify(right))
+        case And(args):
+            return And(tuple(map(simplify, args)))
+        case Or(args):
+            return Or(tuple(map(simplify, args)))
+        case Implies(left, right):
+            return Implies(simplify(left), simplify(right))
+        case Not(arg):
+            return Not(simplify(arg))
+    return formula
+
+
+__all__ = ["Atom", "Example", "Examples", "is_invariant", "permissive", "simplify"]
