@@ -21,10 +21,14 @@ bench: setup
 	$(PY) benchmarks/stl_speed.py
 	$(PY) benchmarks/nl_accuracy.py
 	$(PY) benchmarks/nl_speed.py
+	$(VENV)/bin/dialoguestl bench benchmarks/dev.json --json benchmarks/results/dev.json --markdown benchmarks/results/dev.md
+	$(VENV)/bin/dialoguestl bench ../shared/paper/tasks.json --json benchmarks/results/paper_tasks.json \
+		--markdown benchmarks/results/paper_tasks.md
 
 demo: setup
-	$(VENV)/bin/dialoguestl formula "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))" \
-		--state lamp=off --demo examples/running_example_demo.json
+	$(VENV)/bin/dialoguestl learn "Turn on the lamp and then pick up the purple cube" \
+		--state lamp=off --demo examples/running_example_demo.json \
+		--user "oracle:F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache .hypothesis

@@ -140,3 +140,68 @@ def test_parse_rejects_empty_and_long_sentences(capsys):
     assert capsys.readouterr().err == "dialoguestl: the task is empty\n"
     assert main(["parse", "a" * 600]) == 2
     assert "at most 500" in capsys.readouterr().err
+
+
+DEMO = Path(__file__).parent.parent / "examples" / "running_example_demo.json"
+RUNNING_SENTENCE = "Turn on the lamp and then pick up the purple cube"
+
+
+def test_learn_with_the_oracle(capsys):
+    assert main(["learn", RUNNING_SENTENCE, "--state", "lamp=off", "--demo", str(DEMO), "--user", f"oracle:{RUNNING}"]) == 0
+    out = capsys.readouterr().out
+    assert "Q: Within how many seconds should the task be done?\nA: 15" in out
+    assert f"formula       {RUNNING}" in out
+    assert "english       Within 15 seconds the lamp is on, and within 10 seconds after that the robot holds" in out
+    assert "ruled out" in out and "by the order: lampOn before itemOnRobot(purpleCube)" in out
+
+
+def test_learn_scripted_json(capsys, tmp_path):
+    answers = tmp_path / "answers.json"
+    answers.write_text('["15", "10"]')
+    assert main(["learn", RUNNING_SENTENCE, "--state", "lamp=off", "--demo", str(DEMO), "--user", f"scripted:{answers}",
+                 "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["formula"] == RUNNING and result["interactions"] == 2
+    assert [q["answer"] for q in result["questions"]] == [15, 10]
+
+
+def test_learn_in_a_terminal_asks_again_on_a_bad_answer(tmp_path):
+    process = subprocess.run(
+        [sys.executable, "-m", "dialoguestl", "learn", RUNNING_SENTENCE, "--state", "lamp=off", "--demo", str(DEMO)],
+        input="soon\n15\n10\n", capture_output=True, text=True, timeout=120,
+    )
+    assert process.returncode == 0, process.stderr
+    assert "(please give a whole number of seconds, e.g. 10)" in process.stdout
+    assert f"formula       {RUNNING}" in process.stdout
+
+
+def test_learn_errors_are_one_line(capsys, tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text('["up", "pick:key"]')
+    assert main(["learn", "pick up the key", "--demo", str(bad), "--user", "oracle:F[0,5](itemOnRobot(key))"]) == 2
+    assert capsys.readouterr().err == "dialoguestl: positive demo 1: step 2: 'pick:key' at (3, 4): the key is at (0, 5)\n"
+    assert main(["learn", "pick up the key", "--demo", str(DEMO), "--user", "wizard"]) == 2
+    assert "expected terminal, scripted:FILE or oracle:FORMULA" in capsys.readouterr().err
+    assert main(["learn", "pick up the key", "--demo", str(DEMO), "--user", "oracle:F[0,5](itemOnRobot(key)"]) == 2
+    assert "formula ends early" in capsys.readouterr().err
+
+
+def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_dir):
+    tasks = json.loads((paper_dir / "tasks.json").read_text())
+    small = {"world": "paper", "tasks": [tasks["tasks"][2], tasks["tasks"][6]]}
+    small["tasks"][0]["sentences"] = ["Grab the purple block", "Zzzz the qqqq"]
+    bench = tmp_path / "bench.json"
+    bench.write_text(json.dumps(small))
+    out_json, out_md = tmp_path / "report.json", tmp_path / "report.md"
+    assert main(["bench", str(bench), "--json", str(out_json), "--markdown", str(out_md)]) == 0
+    text = capsys.readouterr().out
+    assert "#EFs" in text and "#UIs" in text and "overall" in text
+    report = json.loads(out_json.read_text())
+    rows = report["sentences"]
+    assert [r["correct"] for r in rows] == [True, True, True]
+    assert {"task", "sentence", "predicted", "correct", "enumerated", "interactions", "questions", "seconds"} <= set(rows[0])
+    assert report["overall"]["sentences"] == 3 and report["overall"]["success_rate"] == 1.0
+    assert {"sentences", "success_rate", "mean_enumerated", "mean_interactions", "median_seconds", "mean_seconds"} <= set(
+        report["tasks"][0])
+    assert report["load_seconds"] >= 0
+    assert out_md.read_text().startswith("| task | type |")

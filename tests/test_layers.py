@@ -51,9 +51,14 @@ GENERIC = [p for p in MODULES if _layer(p) in ORDER[2:6]] + [
 
 @pytest.mark.parametrize("path", GENERIC, ids=lambda p: str(p.relative_to(PACKAGE)))
 def test_generic_layers_do_not_name_the_grid_world(path):
-    code = path.read_text()
-    docstrings = {ast.get_docstring(n) for n in ast.walk(ast.parse(code)) if isinstance(n, (ast.Module, ast.FunctionDef, ast.ClassDef))}
-    for text in filter(None, docstrings):
-        code = code.replace(text, "")
+    lines = path.read_text().splitlines()
+    # Docstrings may name the grid world as an example; code, comments included, may not.
+    for node in ast.walk(ast.parse("\n".join(lines))):
+        body = getattr(node, "body", None)
+        if isinstance(body, list) and body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+            if isinstance(body[0].value.value, str):
+                for number in range(body[0].lineno - 1, body[0].end_lineno):
+                    lines[number] = ""
+    code = "\n".join(lines)
     found = sorted({m.group(0) for m in GRID_WORDS.finditer(code)})
     assert not found, f"{path.relative_to(PACKAGE)} names {found}"

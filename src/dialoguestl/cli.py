@@ -10,6 +10,8 @@ from pathlib import Path
 import numpy as np
 
 from dialoguestl import __version__, stl
+from dialoguestl.dialogue.session import SessionError
+from dialoguestl.dialogue.users import AnswerError
 from dialoguestl.domain import (
     BenchmarkError,
     DemoError,
@@ -145,6 +147,59 @@ def _parse_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def _user(spec: str, domain, overrides):
+    from dialoguestl.dialogue import OracleUser, ScriptedUser, TerminalUser
+
+    kind, _, rest = spec.partition(":")
+    if kind == "terminal" and not rest:
+        return TerminalUser()
+    if kind == "scripted" and rest:
+        return ScriptedUser.from_file(rest)
+    if kind == "oracle" and rest:
+        return OracleUser(stl.parse(rest), domain, overrides)
+    raise UsageError(f"--user {spec!r}: expected terminal, scripted:FILE or oracle:FORMULA")
+
+
+def _learn_command(args: argparse.Namespace) -> int:
+    from dialoguestl.dialogue import Session
+
+    domain = load_domain(args.world or "paper", Path.cwd())
+    overrides = _overrides(args.state)
+    domain.initial_state(overrides)
+    positives = [load_demo(path) for path in args.demo]
+    negatives = [load_demo(path) for path in args.negative or []]
+    user = _user(args.user, domain, overrides)
+    result = Session(domain, args.sentence, positives, user, negatives, overrides).run()
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2))
+        return 0
+    if args.user != "terminal":
+        for exchange in result.exchanges:
+            answer = exchange.answer
+            shown = ("yes" if answer else "no") if isinstance(answer, bool) else answer
+            print(f"Q: {exchange.question.text}\nA: {shown}")
+    print(f"formula       {result.formula}")
+    print(f"english       {result.english}")
+    if result.ruled_out:
+        print("ruled out")
+        for candidate, why in result.ruled_out:
+            print(f"  {candidate}  by {why}")
+    print(f"interactions  {result.interactions}, candidates enumerated {result.enumerated}, {result.seconds * 1e3:.0f} ms")
+    return 0
+
+
+def _bench_command(args: argparse.Namespace) -> int:
+    from dialoguestl.dialogue.benchmark import markdown_table, run_benchmark, text_table
+
+    report = run_benchmark(load_benchmark(args.benchmark))
+    print(text_table(report))
+    if args.json:
+        Path(args.json).write_text(json.dumps(report, indent=2) + "\n")
+    if args.markdown:
+        Path(args.markdown).write_text(markdown_table(report))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="dialoguestl", description=__doc__)
     parser.add_argument("--version", action="version", version=f"dialoguestl {__version__}")
@@ -163,6 +218,22 @@ def build_parser() -> argparse.ArgumentParser:
     parse.add_argument("--world", help="built-in domain name or world file (default: paper)")
     parse.add_argument("--json", action="store_true", help="print the result as JSON")
     parse.set_defaults(run=_parse_command)
+
+    learn = commands.add_parser("learn", help="the dialogue: a sentence and demonstrations in, an STL formula out")
+    learn.add_argument("sentence", help='e.g. "Turn on the lamp, then pick up the purple cube"')
+    learn.add_argument("--demo", action="append", required=True, help="demo file of a positive demonstration")
+    learn.add_argument("--negative", action="append", help="demo file of a negative demonstration")
+    learn.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    learn.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override, e.g. lamp=off")
+    learn.add_argument("--user", default="terminal", help="terminal (default), scripted:FILE or oracle:FORMULA")
+    learn.add_argument("--json", action="store_true", help="print the result as JSON")
+    learn.set_defaults(run=_learn_command)
+
+    bench = commands.add_parser("bench", help="every sentence of a benchmark file with the oracle user")
+    bench.add_argument("benchmark", help="benchmark JSON file")
+    bench.add_argument("--json", help="write the full report here")
+    bench.add_argument("--markdown", help="write the summary table here")
+    bench.set_defaults(run=_bench_command)
 
     check = commands.add_parser("check", help="replay every demonstration of a benchmark file against its targets")
     check.add_argument("benchmark", help="benchmark JSON file")
@@ -185,7 +256,8 @@ def main(argv: list[str] | None = None) -> int:
     except stl.ParseError as error:
         caret = "\n".join("  " + line for line in error.caret().splitlines())
         print(f"dialoguestl: formula: {error}\n{caret}", file=sys.stderr)
-    except (stl.SignalError, UsageError, BenchmarkError, DemoError, DomainError, WorldError, InputError) as error:
+    except (stl.SignalError, UsageError, BenchmarkError, DemoError, DomainError, WorldError, InputError,
+            SessionError, AnswerError) as error:
         print(f"dialoguestl: {error}", file=sys.stderr)
     return 2
 

@@ -12,7 +12,7 @@ from dialoguestl.stl import Formula
 class Question:
     kind: str  # order, argument, time, paraphrase, label
     text: str
-    slot: str | None = None  # the parameter it fills: "tau2", "itemOnRobot.item"
+    slot: str | None = None  # the parameter it fills: "tau2", "atomName.param"
     about: tuple[str, ...] = ()  # the phrases it concerns
     choices: tuple = ()  # for argument questions: the symbols; english in choice_names
     choice_names: tuple[str, ...] = ()

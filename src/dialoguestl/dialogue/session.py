@@ -25,6 +25,7 @@ from dialoguestl.domain import DemoError, Domain
 from dialoguestl.nl import Understanding, language_for
 from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
 from dialoguestl.stl import (
+    INF,
     Always,
     And,
     Atom,
@@ -34,13 +35,13 @@ from dialoguestl.stl import (
     Not,
     Or,
     Param,
-    INF,
     Until,
     bind,
     canonical,
     parameters,
     to_english,
 )
+from dialoguestl.stl.ast import children
 from dialoguestl.synth.candidates import Candidate, Problem, Relation, enumerate_candidates, fill, precedes, respects
 from dialoguestl.synth.select import Example, Examples, permissive, simplify
 
@@ -146,7 +147,7 @@ class Session:
             if survivors:
                 chosen = self._disambiguate(survivors, task)
                 formula = self._fill_bounds(chosen, task, understanding)
-                ruled_out = self._ruled_out(ordered, chosen, task, formula)
+                ruled_out = self._ruled_out(candidates, chosen, order)
                 english = to_english(formula, self.domain.phrases(formula))
                 return Result(formula, english, enumerated, self.exchanges, ruled_out,
                               time.perf_counter() - start, understanding)
@@ -198,10 +199,12 @@ class Session:
             yield choice
 
     def _task(self, understanding: Understanding, choice: list[AtomChoice]) -> _Task:
+        """The literals, relations and operators of one choice of atoms."""
         literals, owners = [], []
-        for clause, atom_choice in zip(understanding.clauses, choice):
+        negated = [c.negated for c in understanding.clauses]
+        for index, (clause, atom_choice) in enumerate(zip(understanding.clauses, choice)):
             atom = atom_choice.atom
-            literals.append(Not(atom) if clause.negated else atom)
+            literals.append(Not(atom) if negated[index] else atom)
             owners.append(clause.index)
         task = _Task(literals, owners, [], [])
         for k in understanding.connectives:
@@ -223,7 +226,6 @@ class Session:
         while len(task.operators) < len(task.literals) - 1:
             task.operators.append("&")
         task.operators = task.operators[: max(len(task.literals) - 1, 0)]
-        negated = [c.negated for c in understanding.clauses]
         task.negations = sum(negated)
         task.adverbs = len(understanding.adverbs)
         task.allow_always = any(a.operator == "G" for a in understanding.adverbs) or (
@@ -329,7 +331,7 @@ class Session:
         formula = chosen.formula
         values: dict[str, int] = {}
         times = list(understanding.times)
-        for node, role in _temporal_nodes(formula):
+        for node, role, context in _temporal_nodes(formula):
             name = node.interval.hi.name if isinstance(node.interval.hi, Param) else None
             if name is None:
                 continue
@@ -337,7 +339,7 @@ class Session:
             if given is not None:
                 values[name] = given
                 continue
-            values[name] = int(self.ask(self._time_question(node, role, task)))
+            values[name] = int(self.ask(self._time_question(node, role, context)))
         return simplify(bind(formula, values))
 
     def _time_from_sentence(self, node, role: str, times: list, task: _Task) -> int | None:
@@ -355,8 +357,8 @@ class Session:
                 return bound.seconds
         return None
 
-    def _time_question(self, node, role: str, task: _Task) -> Question:
-        phrases = self.domain.phrases(_strip_params(node))
+    def _time_question(self, node, role: str, context: Formula | None) -> Question:
+        phrases = self.domain.phrases(_strip_params(And((node, context)) if context is not None else node))
         if role == "task":
             if isinstance(node, Always):
                 text = "For how many seconds must the constraint hold?"
@@ -373,19 +375,27 @@ class Session:
         if isinstance(node, Always):
             text = f"For how many seconds must '{operand}' hold?"
             return Question("time", text, slot=str(node.interval.hi), operand=node.arg, operator="G")
-        text = f"How many seconds after that may it take until '{operand}'? (0 if at the same time)"
+        if context is not None:
+            since = to_english(_strip_params(context), phrases).rstrip(".").lower()
+            text = f"How many seconds after '{since}' may it take until '{operand}'? (0 if at the same time)"
+        else:
+            text = f"Within how many seconds must '{operand}'?"
         return Question("time", text, slot=str(node.interval.hi), operand=node.arg, operator="F")
 
-    def _ruled_out(self, candidates, chosen, task, formula) -> list[tuple[str, str]]:
+    def _ruled_out(self, candidates, chosen, order) -> list[tuple[str, str]]:
+        """Close candidates and what rules each out: an example, or the order of the tasks."""
         horizon = self.examples.horizon
-        out = []
+        by_example, by_order = [], []
         for candidate in candidates:
-            if candidate is chosen or len(out) >= 5:
+            if candidate.formula == chosen.formula:
                 continue
             index = self.examples.ruling_out(permissive(candidate.formula, horizon))
             if index is not None:
-                out.append((str(candidate.formula), self.examples.items[index].description))
-        return out
+                by_example.append((str(candidate.formula), self.examples.items[index].description))
+            elif not respects(candidate.formula, order):
+                a, b = next((a, b) for a, b in order if precedes(candidate.formula, a, b) is not True)
+                by_order.append((str(candidate.formula), f"the order: {a} before {b}"))
+        return (by_example + by_order)[:6]
 
     def _why_not(self, tried) -> str:
         task, candidates = tried[0]
@@ -398,22 +408,34 @@ class Session:
 
 
 def _temporal_nodes(formula: Formula):
-    """Temporal operators in pre-order with their role: 'task' for the outermost."""
+    """Temporal operators in pre-order: (node, role, context), role 'task' for the
+    outermost, context what the operator's time counts from (its sibling, or the
+    condition of an implication), if anything."""
     first = True
-    stack = [formula]
+    stack: list[tuple[Formula, Formula | None]] = [(formula, None)]
     while stack:
-        node = stack.pop(0)
+        node, context = stack.pop(0)
         if isinstance(node, (Eventually, Always, Until)):
-            yield node, "task" if first else "inner"
+            yield node, "task" if first else "inner", context
             first = False
-        from dialoguestl.stl.ast import children
+        match node:
+            case And(args):
+                below = [(arg, _siblings(args, i)) for i, arg in enumerate(args)]
+            case Implies(left, right):
+                below = [(left, None), (right, left)]
+            case _:
+                below = [(child, None) for child in children(node)]
+        stack[0:0] = below
 
-        stack[0:0] = list(children(node))
+
+def _siblings(args: tuple, index: int) -> Formula | None:
+    others = [a for i, a in enumerate(args) if i != index and not isinstance(a, (Eventually, Always, Until))]
+    if not others:
+        return None
+    return others[0] if len(others) == 1 else And(tuple(others))
 
 
 def _mentions(formula: Formula, literal: Formula) -> bool:
-    from dialoguestl.stl.ast import children
-
     if formula == literal:
         return True
     return any(_mentions(child, literal) for child in children(formula))

@@ -19,7 +19,6 @@ formula:
 from __future__ import annotations
 
 import json
-import sys
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from pathlib import Path

@@ -89,10 +89,11 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSent
             i += 1
             continue
         if piece is not None:
-            current["pieces"].append(piece)
+            if piece.kind != "ignored":
+                current["pieces"].append(piece)
             i = piece.end
             continue
-        if _starts_task(doc, i, current, action_verbs):
+        if _starts_task(doc, i, current, action_verbs, lexicon.subordinators):
             segments.append(current)
             current = _new_segment()
         current["content"].append(i)
@@ -138,14 +139,21 @@ def _unknown_connective(token, lexicon: Lexicon) -> bool:
     return token.pos_ in ("SCONJ", "CCONJ") and token.dep_ in ("mark", "cc") and not token.is_punct
 
 
-def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str]) -> bool:
+def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], subordinators) -> bool:
     """A new verb phrase begins at ``i`` with no connective before it."""
     content = segment["content"]
     if len(content) < 2 or content[-1] != i - 1:
         return False
     token, before = doc[i], doc[i - 1]
-    if token.text not in action_verbs or before.pos_ in _NO_SPLIT_BEFORE or before.text in ("to", "not", "and"):
+    if token.text not in action_verbs or before.text in ("to", "not", "and", "you"):
         return False
+    condition = segment["connective"] is not None and segment["connective"][0] in subordinators
+    if condition and before.pos_ not in ("AUX", "PART", "DET", "PRON"):
+        return True  # "if light on switch light off": a condition is short; the task follows
+    if before.pos_ in _NO_SPLIT_BEFORE:
+        return False
+    if token.dep_ in ("ccomp", "xcomp") and token.head.i < i and token.head.i in content:
+        return False  # "make the music stop playing": a verb that completes the one before
     if token.pos_ == "VERB":
         return True
     # A verb the tagger missed ("if the gate is open close it"): only after a finished phrase.

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from functools import cache
 from importlib import resources
 
@@ -221,6 +221,7 @@ class DomainLanguage:
             mapping[index] = len(kept)
             kept.append(self._clause(len(kept), clause, ground, ranking))
         connectives = self._connectives(raw, mapping)
+        kept, connectives = _merge_repeats(kept, connectives)
         order, known = _order(kept, connectives)
         adverbs = tuple(
             Adverb(text, operator.rstrip("!"), operator.endswith("!"), mapping.get(clause))
@@ -310,13 +311,36 @@ class DomainLanguage:
                 first, second = _roles(kind, main, new)
                 if kind == "if":
                     last_condition = first
-            elif kind == "else":
-                condition = last_condition if last_condition is not None else new - 1
-                first, second = condition, new
+            elif kind == "else" and last_condition is not None:
+                first, second = last_condition, new
+            elif kind == "else":  # "do this, or else that" with no condition: a choice
+                kind, operator = "or", self.model.kind_operator["or"]
+                first, second = mapping[kept[position - 1]], new
             else:
                 first, second = mapping[kept[position - 1]], new
             out.append(Connective(text, kind, operator, confidence, certain, first, second))
         return tuple(out)
+
+
+def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...]):
+    """"The purple cube, pick it up", "open the door, and once it is open, charge": two
+    neighbouring clauses that ground the same atom are one task; the later one goes, and
+    its relations pass to the earlier."""
+    for a, b in zip(clauses, clauses[1:]):
+        if a.top.atom is None or a.top.atom != b.top.atom or a.negated != b.negated:
+            continue
+        keep, drop = a.index, b.index
+        kept = [c for c in clauses if c.index != drop]
+        renumber = {c.index: i for i, c in enumerate(kept)}
+        renumber[drop] = renumber[keep]
+        kept = [replace(c, index=renumber[c.index]) for c in kept]
+        rest = tuple(
+            replace(k, first=renumber[k.first], second=renumber[k.second])
+            for k in connectives
+            if {k.first, k.second} != {keep, drop}
+        )
+        return _merge_repeats(kept, rest)
+    return clauses, connectives
 
 
 def _roles(kind: str, main: int, sub: int) -> tuple[int, int]:

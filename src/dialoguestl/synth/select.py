@@ -8,7 +8,21 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dialoguestl.domain import Domain, strict_prefixes
-from dialoguestl.stl import Always, And, Atom, Eventually, Formula, Implies, Not, Or, Until, atoms, bind, parameters, satisfies
+from dialoguestl.stl import (
+    Always,
+    And,
+    Atom,
+    Eventually,
+    Formula,
+    Implies,
+    Not,
+    Or,
+    Until,
+    atoms,
+    bind,
+    parameters,
+    satisfies,
+)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,94 @@
+import pytest
+
+from dialoguestl.dialogue import OracleUser, ScriptedUser, Session, SessionError
+from dialoguestl.domain import DemoError, load_benchmark, load_domain
+from dialoguestl.stl import canonical, parse
+from dialoguestl.synth import Candidate
+
+
+@pytest.fixture(scope="module")
+def paper_tasks(paper_dir):
+    return load_benchmark(paper_dir / "tasks.json")
+
+
+def _learn(benchmark, task, sentence, user=None):
+    user = user or OracleUser(task.target, benchmark.domain, task.overrides)
+    return Session(benchmark.domain, sentence, task.positives, user, task.negatives, task.overrides).run()
+
+
+def test_every_pre_paraphrase_sentence_gives_its_target(paper_tasks):
+    wrong = []
+    for task in paper_tasks.tasks:
+        result = _learn(paper_tasks, task, task.sentences[0])
+        if canonical(result.formula) != canonical(task.target):
+            wrong.append((task.id, str(result.formula)))
+        assert result.english.endswith(".")
+    assert wrong == []
+
+
+def test_questions_and_english(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_4")
+    result = _learn(paper_tasks, task, task.sentences[0])
+    assert [e.question.text for e in result.exchanges] == [
+        "Within how many seconds should the task be done?",
+        "How many seconds after 'the door is open' may it take until 'the robot is plugged into the charger'? "
+        "(0 if at the same time)",
+    ]
+    assert result.english == ("Within 8 seconds the door is open, and within 6 seconds after that the robot is "
+                              "plugged into the charger.")
+    assert result.interactions == 2
+
+
+def test_times_in_the_sentence_are_not_asked(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_2")
+    result = _learn(paper_tasks, task, "Pick up the purple cube within 12 seconds")
+    assert str(result.formula) == "F[0,12](itemOnRobot(purpleCube))" and result.interactions == 0
+
+
+def test_an_ambiguous_cube_is_asked(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_2")
+    result = _learn(paper_tasks, task, "Pick up the cube")
+    assert result.exchanges[0].question.text == "Which cube do you mean: purple cube or green cube?"
+    assert result.exchanges[0].answer == "purpleCube"
+    assert canonical(result.formula) == canonical(task.target)
+
+
+def test_an_unclear_phrase_is_asked_again(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_3")
+    result = _learn(paper_tasks, task, "Zorp the blaze")
+    assert result.exchanges[0].question.kind == "paraphrase"
+    assert result.exchanges[0].answer == "the fire is out"
+    assert str(result.formula) == "F[0,5](fireOff)"
+
+
+def test_order_is_asked_only_when_the_sentence_leaves_it_open(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_5")
+    kinds = [e.question.kind for e in _learn(paper_tasks, task, task.sentences[0]).exchanges]
+    assert kinds == ["order", "time", "time"]
+    kinds = [e.question.kind for e in _learn(paper_tasks, task, "Go to (7,4), then pick up the green cube").exchanges]
+    assert kinds == ["time", "time"]
+
+
+def test_a_label_question_tells_tied_candidates_apart(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_16")  # F[0,5](fireOff & itemOnRobot(key))
+    user = OracleUser(task.target, paper_tasks.domain, task.overrides)
+    session = Session(paper_tasks.domain, task.sentences[0], task.positives, user, (), task.overrides)
+    later = Candidate(parse("F[0,tau1](fireOff & F[0,tau2](itemOnRobot(key)))"), 5, 1.0)
+    together = Candidate(parse("F[0,tau1](fireOff & itemOnRobot(key))"), 4, 1.0)
+    assert session._disambiguate([later, together], None) is together
+    (exchange,) = session.exchanges
+    assert exchange.question.kind == "label" and exchange.answer is False
+    assert "fireOn" in exchange.question.demo  # the fire burns again before the key is taken
+    assert exchange.question.picture.startswith("   0 1 2")
+
+
+def test_bad_demonstrations_and_impossible_tasks():
+    world = load_domain("paper")
+    user = ScriptedUser([])
+    with pytest.raises(DemoError, match="positive demo 1: step 1: 'pick:key'"):
+        Session(world, "Pick up the key", [["pick:key"]], user)
+    with pytest.raises(SessionError, match="at least one demonstration"):
+        Session(world, "Pick up the key", [], user)
+    # The demonstration never holds the key: no formula over "pick up the key" fits it.
+    with pytest.raises(SessionError, match="is ruled out by positive demo 1"):
+        Session(world, "Pick up the key", [["up", "up"]], ScriptedUser(["5"])).run()

@@ -1,0 +1,69 @@
+import pytest
+
+from dialoguestl.dialogue import AnswerError, OracleUser, Question, ScriptedUser, TerminalUser, parse_answer
+from dialoguestl.domain import load_domain
+from dialoguestl.stl import parse
+
+TARGET = parse("F[0,12](lampOn U[0,8] itemOnRobot(purpleCube))")
+
+
+@pytest.fixture(scope="module")
+def oracle():
+    return OracleUser(TARGET, load_domain("paper"), {"lamp": "off"})
+
+
+def test_order_from_nesting(oracle):
+    lamp, cube = parse("lampOn"), parse("itemOnRobot(purpleCube)")
+    assert oracle.ask(Question("order", "?", first=lamp, second=cube)) is True
+    assert oracle.ask(Question("order", "?", first=cube, second=lamp)) is False
+
+
+def test_time_from_the_operator_asked_about(oracle):
+    assert oracle.ask(Question("time", "?", role="task", operator="F", operand=TARGET.arg)) == 12
+    until = parse("lampOn U[0,t] itemOnRobot(purpleCube)")
+    assert oracle.ask(Question("time", "?", operator="U", operand=until)) == 8
+    # Nothing of the kind in the target: no delay.
+    assert oracle.ask(Question("time", "?", operator="F", operand=parse("itemOnRobot(purpleCube)"))) == 0
+
+
+def test_argument_and_paraphrase_and_label(oracle):
+    assert oracle.ask(Question("argument", "?", atom="itemOnRobot", position=0)) == "purpleCube"
+    phrase = oracle.ask(Question("paraphrase", "?", grounded=(parse("lampOn"),)))
+    assert phrase == "the robot holds the purple cube"
+    good = ("up", "up", "left", "up", "up", "left", "up", "left", "lampOn", "right", "right", "right", "right", "pick:purpleCube")
+    assert oracle.ask(Question("label", "?", demo=good)) is True
+    lamp_off_again = good[:9] + ("lampOff",) + good[9:]
+    assert oracle.ask(Question("label", "?", demo=lamp_off_again)) is False
+
+
+def test_parse_answer():
+    order = Question("order", "?")
+    assert parse_answer(order, "Yes") is True and parse_answer(order, "n") is False
+    with pytest.raises(AnswerError, match="yes or no"):
+        parse_answer(order, "maybe")
+    assert parse_answer(Question("time", "?"), "12 seconds") == 12
+    with pytest.raises(AnswerError, match="whole number"):
+        parse_answer(Question("time", "?"), "soon")
+    which = Question("argument", "?", choices=("purpleCube", "greenCube"), choice_names=("purple cube", "green cube"))
+    assert parse_answer(which, "green") == "greenCube"
+    with pytest.raises(AnswerError, match="purple cube, green cube"):
+        parse_answer(which, "red")
+
+
+def test_terminal_asks_again_with_a_hint():
+    answers = iter(["soon", "twelve", "12"])
+    shown = []
+    user = TerminalUser(read=lambda prompt: next(answers), write=shown.append)
+    assert user.ask(Question("time", "Within how many seconds?")) == 12
+    assert shown == ["  (please give a whole number of seconds, e.g. 10)"] * 2
+
+
+def test_scripted_answers_in_order(tmp_path):
+    path = tmp_path / "answers.json"
+    path.write_text('["12", 8, true]')
+    user = ScriptedUser.from_file(path)
+    assert user.ask(Question("time", "?")) == 12
+    assert user.ask(Question("time", "?")) == 8
+    assert user.ask(Question("order", "?")) is True
+    with pytest.raises(AnswerError, match="no answer left"):
+        user.ask(Question("time", "?"))

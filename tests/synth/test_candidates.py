@@ -1,0 +1,65 @@
+import pytest
+
+from dialoguestl.stl import bind, canonical, parameters, parse
+from dialoguestl.synth import Problem, Relation, enumerate_candidates, fill, precedes, respects
+
+A, B = parse("doorOpen"), parse("chargerPlugged")
+
+
+def _filled(problem):
+    return [fill(c.formula, problem.literals) for c in enumerate_candidates(problem)]
+
+
+def _shapes(formulas):
+    """Each candidate with its bounds erased, for comparing against targets."""
+    return {str(canonical(bind(f, {p.name: 1 for p in parameters(f)}))) for f in formulas}
+
+
+@pytest.mark.parametrize(
+    ("literals", "operators", "relations", "allow_always", "target"),
+    [
+        (["!robotAtWall"], [], [], True, "G[0,1](!robotAtWall)"),
+        (["fireOff"], [], [], False, "F[0,1](fireOff)"),
+        (["doorOpen", "chargerPlugged"], ["&"], [("then", 0, 1)], False, "F[0,1](doorOpen & F[0,1](chargerPlugged))"),
+        (["lampOn", "itemOnRobot(purpleCube)"], ["U"], [("before", 0, 1)], False, "F[0,1](lampOn U[0,1] itemOnRobot(purpleCube))"),
+        (["lampOn", "fireOn"], ["|"], [("or", 0, 1)], False, "F[0,1](fireOn | lampOn)"),
+        (["fireOn", "fireOff"], ["->"], [("if", 0, 1)], False, "F[0,1](fireOn -> F[0,1](fireOff))"),
+        (["fireOff", "itemOnRobot(key)"], ["&"], [("then", 0, 1)], False, "F[0,1](fireOff & itemOnRobot(key))"),
+    ],
+)
+def test_targets_are_enumerated(literals, operators, relations, allow_always, target):
+    problem = Problem(tuple(map(parse, literals)), tuple(operators), tuple(Relation(*r) for r in relations), allow_always,
+                      negations=sum(l.startswith("!") for l in literals), adverbs=int(allow_always),
+                      conditions=frozenset(r[1] for r in relations if r[0] == "if"))
+    assert str(canonical(parse(target))) in _shapes(_filled(problem))
+
+
+def test_if_else_shares_the_complement_literal():
+    literals = tuple(map(parse, ["fireOn", "fireOff", "fireOff", "itemOnRobot(key)"]))
+    problem = Problem(literals, ("->", "->", "&"), (Relation("if", 0, 1), Relation("else", 2, 3)), False,
+                      conditions=frozenset({0, 2}))
+    candidates = enumerate_candidates(problem)
+    best = fill(candidates[0].formula, literals)
+    assert str(best) == "F[0,tau1]((fireOn -> F[0,tau2](fireOff)) & (fireOff -> F[0,tau3](itemOnRobot(key))))"
+    assert len({canonical(c.formula) for c in candidates}) == len(candidates)  # no duplicates
+
+
+def test_candidates_are_unique_within_the_size_bounds_and_ranked():
+    problem = Problem((A, B), ("&",), (Relation("then", 0, 1),), False)
+    candidates = enumerate_candidates(problem)
+    low, high = problem.size_bounds
+    assert all(low <= c.size <= high for c in candidates)
+    assert [c.prior for c in candidates] == sorted((c.prior for c in candidates), reverse=True)
+    assert str(fill(candidates[0].formula, (A, B))) == "F[0,tau1](doorOpen & F[0,tau2](chargerPlugged))"
+
+
+def test_order_pruning_keeps_only_what_forces_the_order():
+    problem = Problem((A, B), ("&",), (Relation("and", 0, 1),), False)
+    kept = [str(f) for f in _filled(problem) if respects(f, [(A, B)])]
+    assert kept == ["F[0,tau1](doorOpen & F[0,tau2](chargerPlugged))"]
+    # dropped: F(A) & F(B) shapes, B & F(A), F(A & B)
+    assert precedes(parse("F(F a & F b)"), parse("a"), parse("b")) is None
+    assert precedes(parse("F(b & F a)"), parse("a"), parse("b")) is False
+    assert precedes(parse("F(a & b)"), parse("a"), parse("b")) is None
+    assert precedes(parse("F(a U b)"), parse("a"), parse("b")) is True
+    assert precedes(parse("F(a -> F b)"), parse("a"), parse("b")) is True
