@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 INSTALLED := $(VENV)/.installed
 
-.PHONY: setup test bench demo clean
+.PHONY: setup test bench bench-rl demo clean
 
 setup: $(INSTALLED)
 
@@ -24,6 +24,9 @@ bench: setup
 	$(VENV)/bin/dialoguestl bench benchmarks/dev.json --json benchmarks/results/dev.json --markdown benchmarks/results/dev.md
 	$(VENV)/bin/dialoguestl bench ../shared/paper/tasks.json --json benchmarks/results/paper_tasks.json \
 		--markdown benchmarks/results/paper_tasks.md
+
+bench-rl: setup
+	$(PY) benchmarks/rl.py
 
 demo: setup
 	$(VENV)/bin/dialoguestl learn "Turn on the lamp and then pick up the purple cube" \

@@ -205,3 +205,23 @@ def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_dir):
         report["tasks"][0])
     assert report["load_seconds"] >= 0
     assert out_md.read_text().startswith("| task | type |")
+
+
+def test_plan_prints_the_shortest_sequence_or_a_proof(capsys):
+    assert main(["plan", "F[0,5](fireOff)"]) == 0
+    assert capsys.readouterr().out.startswith("3 actions: left left fireOff")
+    assert main(["plan", "F[0,3](itemOnRobot(purpleCube))"]) == 1
+    assert "no plan exists within the horizon of 3 steps" in capsys.readouterr().out
+    assert main(["plan", "F[0,3](flying)"]) == 2
+    assert "unknown atom 'flying'" in capsys.readouterr().err
+
+
+def test_policy_trains_and_writes_model_and_pictures(capsys, tmp_path):
+    model = tmp_path / "fire.zip"
+    assert main(["policy", "F[0,5](fireOff)", "--steps", "800", "--seed", "1", "-o", str(model), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert model.exists() and Path(report["learning_curve"]).exists() and Path(report["path_picture"]).exists()
+    assert report["optimum_length"] == 3 and report["episodes"] > 0
+    from PIL import Image
+
+    assert Image.open(report["path_picture"]).size == (600, 472)

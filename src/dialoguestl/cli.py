@@ -200,6 +200,72 @@ def _bench_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def _policy_command(args: argparse.Namespace) -> int:
+    from dialoguestl.rl import evaluate, make_env, plan, train_dqn
+    from dialoguestl.rl.figures import learning_curve
+
+    formula = stl.parse(args.formula)
+    domain = load_domain(args.world or "paper", Path.cwd())
+    overrides = _overrides(args.state)
+    domain.initial_state(overrides)
+    domain.signals([domain.initial_state(overrides)], formula)  # every atom must be the domain's
+    training = train_dqn(domain, formula, overrides, steps=args.steps, seed=args.seed, reward=args.reward,
+                         progress_bar=not args.json)
+    env = make_env(domain, formula, overrides, args.reward)
+    greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
+    optimum = plan(domain, formula, overrides)
+    output = Path(args.output)
+    training.model.save(output)
+    stem = output.with_suffix("")
+    curve_png, path_png = Path(f"{stem}_curve.png"), Path(f"{stem}_path.png")
+    learning_curve(training.curve.points, curve_png, f"DQN on {formula}")
+    domain.picture(greedy.trace).save(path_png)
+    report = {
+        "formula": str(formula),
+        "satisfied": greedy.success_rate == 1.0,
+        "robustness": greedy.mean_robustness,
+        "episode_length": len(greedy.actions),
+        "actions": greedy.actions,
+        "optimum_length": None if optimum.actions is None else len(optimum.actions),
+        "episodes": training.curve.done_episodes,
+        "first_perfect_episode": training.curve.first_perfect,
+        "seconds": training.seconds,
+        "model": str(output), "learning_curve": str(curve_png), "path_picture": str(path_png),
+    }
+    if args.json:
+        print(json.dumps(report, indent=2))
+        return 0
+    print(f"formula         {formula}")
+    print(f"greedy policy   {'satisfies' if report['satisfied'] else 'violates'} it (robustness {report['robustness']:g}), "
+          f"{report['episode_length']} steps; the planner's optimum: {report['optimum_length']}")
+    print(f"actions         {' '.join(greedy.actions)}")
+    print(f"training        {report['episodes']} episodes, {training.seconds:.0f} s; first 100% greedy success "
+          f"after {report['first_perfect_episode']} episodes")
+    print(f"wrote           {output}, {curve_png}, {path_png}")
+    return 0
+
+
+def _plan_command(args: argparse.Namespace) -> int:
+    from dialoguestl.rl import plan
+
+    formula = stl.parse(args.formula)
+    domain = load_domain(args.world or "paper", Path.cwd())
+    overrides = _overrides(args.state)
+    domain.signals([domain.initial_state(overrides)], formula)
+    result = plan(domain, formula, overrides)
+    if args.json:
+        print(json.dumps({"formula": str(formula), "actions": result.actions, "explored": result.explored,
+                          "horizon": result.horizon, "complete": result.complete}, indent=2))
+        return 0 if result.actions is not None else 1
+    if result.actions is None:
+        proof = "no plan exists" if result.complete else "no plan found (search stopped at its node limit)"
+        print(f"{proof} within the horizon of {result.horizon} steps ({result.explored} states explored)")
+        return 1
+    print(f"{len(result.actions)} actions: {' '.join(result.actions) or '(none: the start already satisfies it)'}")
+    print(f"({result.explored} states explored, horizon {result.horizon})")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="dialoguestl", description=__doc__)
     parser.add_argument("--version", action="version", version=f"dialoguestl {__version__}")
@@ -234,6 +300,24 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--json", help="write the full report here")
     bench.add_argument("--markdown", help="write the summary table here")
     bench.set_defaults(run=_bench_command)
+
+    policy = commands.add_parser("policy", help="learn a policy for a formula with deep Q-learning")
+    policy.add_argument("formula")
+    policy.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    policy.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override")
+    policy.add_argument("--steps", type=int, default=30_000, help="training steps (default 30000)")
+    policy.add_argument("--seed", type=int, default=0)
+    policy.add_argument("--reward", default="shaped", choices=["shaped", "flag", "sparse", "dense"])
+    policy.add_argument("-o", "--output", required=True, help="model file (.zip); pictures are written beside it")
+    policy.add_argument("--json", action="store_true", help="print the figures as JSON")
+    policy.set_defaults(run=_policy_command)
+
+    plan = commands.add_parser("plan", help="the shortest action sequence that satisfies a formula")
+    plan.add_argument("formula")
+    plan.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    plan.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override")
+    plan.add_argument("--json", action="store_true")
+    plan.set_defaults(run=_plan_command)
 
     check = commands.add_parser("check", help="replay every demonstration of a benchmark file against its targets")
     check.add_argument("benchmark", help="benchmark JSON file")

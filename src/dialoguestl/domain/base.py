@@ -167,6 +167,14 @@ class Domain(ABC):
 
         return Not(atom)
 
+    def features(self, state: State) -> np.ndarray:
+        """The state as numbers in [0, 1], for learning."""
+        raise NotImplementedError(f"the {self.name} domain has no numeric features")
+
+    def randomize(self, state: State, rng: np.random.Generator) -> State:
+        """A random variant of ``state`` (e.g. another start cell), drawn from ``rng``."""
+        return state
+
     def training_phrases(self) -> Mapping[str, Sequence[str]]:
         """Example phrases for each atom name, and for ``none`` (filler): the language
         layer's training data for this domain."""

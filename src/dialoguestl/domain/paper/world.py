@@ -16,6 +16,8 @@ from importlib import resources
 from pathlib import Path
 
 from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
+import numpy as np
+
 from dialoguestl.domain.files import read_json
 
 Cell = tuple[int, int]
@@ -205,6 +207,23 @@ class GridWorld(Domain):
             raise DemoError(f"'{action}' at {state.robot}: this world has no {thing}")
         if state.robot != cell:
             raise DemoError(f"'{action}' at {state.robot}: the {thing} is at {cell}")
+
+    def features(self, state: GridState) -> np.ndarray:
+        """Robot cell, each item's cell and whether it is carried, each object's state."""
+        w, h = self.layout.width - 1, self.layout.height - 1
+        values = [state.robot[0] / w, state.robot[1] / h]
+        for _, cell in state.items:
+            x, y = cell if cell is not None else state.robot
+            values += [x / w, y / h, float(cell is None)]
+        values += [float(state.lamp_on), float(state.fire_on), float(state.door_open), float(state.charger_plugged),
+                   float(state.sitting)]
+        return np.array(values, dtype=np.float32)
+
+    def randomize(self, state: GridState, rng: np.random.Generator) -> GridState:
+        """The robot on a random floor cell (neither wall nor water)."""
+        free = [(x, y) for x in range(self.layout.width) for y in range(self.layout.height)
+                if (x, y) not in self.layout.walls and (x, y) not in self.layout.water]
+        return replace(state, robot=free[int(rng.integers(len(free)))], sitting=False)
 
     def complement(self, atom):
         opposite = self._vocabulary["complements"].get(atom.name)

@@ -1,0 +1,121 @@
+"""Reward wrappers: the same environment, three ways to reward it.
+
+- ``flag``: +1 when the monitor decides the formula holds, -1 when it decides it fails
+  (or the horizon ends unsatisfied); 0 otherwise. With a discount, shorter is better.
+- ``sparse``: the robustness of the whole trajectory, once, at the end (the paper's).
+- ``dense``: each step, the change in robustness of the partial trajectory.
+Robustness is clipped to ``[-CLIP, CLIP]`` (an empty window is infinite).
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+
+CLIP = 10.0
+
+
+def _clip(value: float) -> float:
+    return float(np.clip(value, -CLIP, CLIP))
+
+
+class FlagReward(gym.Wrapper):
+    def step(self, action):
+        obs, _, terminated, truncated, info = self.env.step(action)
+        reward = 0.0
+        if terminated or truncated:
+            reward = 1.0 if info["is_success"] else -1.0
+        return obs, reward, terminated, truncated, info
+
+
+class SparseRobustnessReward(gym.Wrapper):
+    def step(self, action):
+        obs, _, terminated, truncated, info = self.env.step(action)
+        reward = _clip(info["robustness"]) if terminated or truncated else 0.0
+        return obs, reward, terminated, truncated, info
+
+
+class DenseRobustnessReward(gym.Wrapper):
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self.last = _clip(self.env.unwrapped.partial_robustness())
+        return obs, info
+
+    def step(self, action):
+        obs, _, terminated, truncated, info = self.env.step(action)
+        now = _clip(self.env.unwrapped.partial_robustness())
+        reward, self.last = now - self.last, now
+        return obs, reward, terminated, truncated, info
+
+
+REWARDS = {"flag": FlagReward, "sparse": SparseRobustnessReward, "dense": DenseRobustnessReward}
+
+
+def distance_to_satisfaction(residual, signal) -> float:
+    """A heuristic robustness of a monitor residual in the current state (<= 0, 0 when
+    done): how far each pending obligation's atoms are from holding, summed over what
+    must all happen, the best of what may happen instead. ``signal(atom)`` is the atom's
+    signal now."""
+    from dialoguestl.stl import Always, And, Atom, Bottom, Eventually, Implies, Not, Or, Top, Until
+
+    def h(f) -> float:
+        match f:
+            case Top():
+                return 0.0
+            case Bottom():
+                return -CLIP
+            case Atom():
+                return min(signal(f), 0.0)
+            case Not(Atom() as atom):
+                return min(-signal(atom), 0.0) if signal(atom) >= 0 else 0.0
+            case Not(_):
+                return 0.0
+            case And(args):
+                return max(sum(h(a) for a in args), -CLIP)
+            case Or(args):
+                return max(h(a) for a in args)
+            case Implies(left, right):
+                return max(0.0 if isinstance(left, Atom) and signal(left) < 0 else -CLIP, h(right))
+            case Eventually(_, arg) | Always(_, arg):
+                return h(arg)
+            case Until(_, _, right):
+                return h(right)
+        return 0.0
+
+    return h(residual)
+
+
+class ShapedFlagReward(gym.Wrapper):
+    """The flag reward plus potential-based shaping (Ng et al. 1999) with the potential
+    ``distance_to_satisfaction(residual, state)``: it keeps the optimal policies of the
+    flag reward while pointing the way to the next obligation. An impossible action
+    (a no-op no optimal policy needs) costs a little."""
+
+    def __init__(self, env, gamma: float = 0.98, scale: float = 0.1, invalid: float = 0.02) -> None:
+        super().__init__(env)
+        self.gamma = gamma
+        self.scale = scale
+        self.invalid = invalid
+
+    def _potential(self) -> float:
+        env = self.env.unwrapped
+        state = env.trace[-1]
+        return self.scale * distance_to_satisfaction(env.residual, lambda atom: env.domain.signal(atom, state))
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self.last = self._potential()
+        return obs, info
+
+    def step(self, action):
+        obs, _, terminated, truncated, info = self.env.step(action)
+        reward = 0.0
+        now = 0.0 if terminated or truncated else self._potential()
+        if terminated or truncated:
+            reward = 1.0 if info["is_success"] else -1.0
+        reward += self.gamma * now - self.last - (self.invalid if info["invalid"] else 0.0)
+        self.last = now
+        return obs, reward, terminated, truncated, info
+
+
+REWARDS["shaped"] = ShapedFlagReward

@@ -1,0 +1,143 @@
+"""Training with Stable-Baselines3's DQN (configured, not forked), greedy evaluation,
+and a tiny tabular Q-learning baseline on the same environment."""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+from dataclasses import dataclass, field
+
+import numpy as np
+from stable_baselines3 import DQN
+from stable_baselines3.common.callbacks import BaseCallback
+
+from dialoguestl.domain import Domain
+from dialoguestl.rl.env import STLEnv
+from dialoguestl.rl.rewards import REWARDS
+from dialoguestl.stl import Formula
+
+DEFAULT_REWARD = "shaped"
+
+
+def gamma_for(horizon: int) -> float:
+    return 0.98 if horizon < 200 else 0.995
+
+
+def make_env(domain: Domain, formula: Formula, overrides=None, reward: str = DEFAULT_REWARD, random_start=False,
+             render_mode=None):
+    env = STLEnv(domain, formula, overrides, random_start=random_start, render_mode=render_mode)
+    if reward == "shaped":
+        return REWARDS[reward](env, gamma=gamma_for(env.horizon))
+    return REWARDS[reward](env)
+
+
+@dataclass
+class Evaluation:
+    success_rate: float
+    mean_robustness: float
+    mean_length: float
+    episodes: int
+    trace: list = field(default_factory=list, repr=False)  # the last rollout's states
+    actions: list = field(default_factory=list)
+
+
+def rollout(policy, env, seed: int) -> tuple[dict, list, list]:
+    obs, _ = env.reset(seed=seed)
+    actions = []
+    while True:
+        action = policy(obs)
+        obs, _, terminated, truncated, info = env.step(action)
+        actions.append(env.unwrapped.domain.actions[int(action)])
+        if terminated or truncated:
+            return info, list(env.unwrapped.trace), actions
+
+
+def evaluate(policy, env, episodes: int = 1, seed: int = 0) -> Evaluation:
+    """Greedy rollouts; each episode starts from ``seed + i`` (a random start if the env has them)."""
+    infos, trace, actions = [], [], []
+    for i in range(episodes):
+        info, trace, actions = rollout(policy, env, seed + i)
+        infos.append(info)
+    return Evaluation(
+        float(np.mean([i["is_success"] for i in infos])),
+        float(np.mean([np.clip(i["robustness"], -1e6, 1e6) for i in infos])),
+        float(np.mean([len(t) - 1 for t in [trace]])) if episodes == 1 else float("nan"),
+        episodes, trace, actions,
+    )
+
+
+class LearningCurve(BaseCallback):
+    """Every ``every`` episodes, a greedy evaluation: (episodes, success rate, robustness)."""
+
+    def __init__(self, eval_env, every: int = 25, episodes: int = 1, stop_at_success: bool = False) -> None:
+        super().__init__()
+        self.eval_env = eval_env
+        self.every = every
+        self.episodes = episodes
+        self.stop_at_success = stop_at_success
+        self.points: list[tuple[int, float, float]] = []
+        self.done_episodes = 0
+        self.first_perfect: int | None = None
+
+    def _on_step(self) -> bool:
+        self.done_episodes += int(np.sum(self.locals["dones"]))
+        if self.locals["dones"].any() and self.done_episodes % self.every == 0:
+            result = evaluate(lambda o: self.model.predict(o, deterministic=True)[0], self.eval_env, self.episodes)
+            self.points.append((self.done_episodes, result.success_rate, result.mean_robustness))
+            if result.success_rate == 1.0 and self.first_perfect is None:
+                self.first_perfect = self.done_episodes
+                if self.stop_at_success:
+                    return False
+        return True
+
+
+@dataclass
+class Training:
+    model: DQN
+    curve: LearningCurve
+    seconds: float
+    steps: int
+
+
+def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_000, seed: int = 0,
+              reward: str = DEFAULT_REWARD, random_start: bool = False, progress_bar: bool = False,
+              stop_at_success: bool = False, eval_every: int = 25, eval_episodes: int = 1) -> Training:
+    env = make_env(domain, formula, overrides, reward, random_start)
+    eval_env = make_env(domain, formula, overrides, reward, random_start)
+    horizon = env.unwrapped.horizon
+    model = DQN(
+        "MlpPolicy", env, seed=seed, learning_rate=1e-3, buffer_size=50_000, learning_starts=500, batch_size=64,
+        gamma=gamma_for(horizon), train_freq=1, target_update_interval=250, exploration_fraction=0.4,
+        exploration_final_eps=0.05, policy_kwargs={"net_arch": [128, 128]}, verbose=0, device="cpu",
+    )
+    curve = LearningCurve(eval_env, every=eval_every, episodes=eval_episodes, stop_at_success=stop_at_success)
+    start = time.perf_counter()
+    model.learn(total_timesteps=steps, callback=curve, progress_bar=progress_bar)
+    return Training(model, curve, time.perf_counter() - start, model.num_timesteps)
+
+
+def train_tabular(domain: Domain, formula: Formula, overrides=None, episodes: int = 2_000, seed: int = 0,
+                  alpha: float = 0.5, gamma: float = 0.98, epsilon: float = 0.2):
+    """Q-learning over (world state, monitor state) keys: the baseline. Returns a policy."""
+    env = make_env(domain, formula, overrides)
+    rng = np.random.default_rng(seed)
+    q: dict = defaultdict(lambda: np.zeros(env.action_space.n))
+
+    def key() -> tuple:
+        return env.unwrapped.trace[-1], env.unwrapped.residual
+
+    for episode in range(episodes):
+        env.reset(seed=seed + episode)
+        while True:
+            state = key()
+            action = int(rng.integers(env.action_space.n)) if rng.random() < epsilon else int(np.argmax(q[state]))
+            _, reward, terminated, truncated, _ = env.step(action)
+            target = reward if terminated or truncated else reward + gamma * q[key()].max()
+            q[state][action] += alpha * (target - q[state][action])
+            if terminated or truncated:
+                break
+
+    def policy(_obs):
+        return int(np.argmax(q[key()]))
+
+    return policy, env
