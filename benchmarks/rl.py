@@ -27,16 +27,18 @@ TASKS = ROOT.parent.parent / "shared" / "paper" / "tasks.json"
 RESULTS = ROOT / "results" / "rl.json"
 DOCS = ROOT.parent / "docs"
 RUNNING = "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
-STEPS = 25_000
+STEPS = 75_000  # the budget; training stops once the greedy policy is as short as the optimum
 RANDOM_START_STEPS = 80_000
 SEED = 0
 
 
 def one(domain, formula, overrides, name: str) -> dict:
-    training = train_dqn(domain, formula, overrides, steps=STEPS, seed=SEED)
-    env = make_env(domain, formula, overrides)
-    greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
     optimum = plan(domain, formula, overrides)
+    env = make_env(domain, formula, overrides)
+    # An invariant's episodes last its whole horizon, however short its optimum.
+    target = env.unwrapped.horizon if optimum.actions == () else len(optimum.actions or ())
+    training = train_dqn(domain, formula, overrides, steps=STEPS, seed=SEED, stop_length=target)
+    greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
     row = {
         "task": name, "formula": str(formula), "success": greedy.success_rate, "robustness": greedy.mean_robustness,
         "length": len(greedy.actions), "optimum": None if optimum.actions is None else len(optimum.actions),
@@ -80,12 +82,18 @@ def main() -> None:
     DOCS.mkdir(exist_ok=True)
     benchmark = load_benchmark(TASKS)
     only = set(sys.argv[1:])
-    rows = [one(benchmark.domain, parse(RUNNING), {"lamp": "off"}, "running example")]
+    rows = [] if only else [one(benchmark.domain, parse(RUNNING), {"lamp": "off"}, "running example")]
     for task in benchmark.tasks:
         if not only or task.id in only:
             rows.append(one(benchmark.domain, task.target, task.overrides, task.id))
     result = {"benchmark": "rl", "command": "python benchmarks/rl.py", "steps": STEPS, "seed": SEED, "formulas": rows}
-    if not only:
+    if only and RESULTS.exists():  # re-run some tasks: keep the other rows
+        earlier = json.loads(RESULTS.read_text())
+        fresh = {row["task"] for row in rows}
+        earlier["formulas"] = [r if r["task"] not in fresh else next(x for x in rows if x["task"] == r["task"])
+                               for r in earlier["formulas"]]
+        result = earlier
+    else:
         result["random_starts"] = random_starts(load_domain("paper"))
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(result, indent=2) + "\n")

@@ -3,6 +3,7 @@ and a tiny tabular Q-learning baseline on the same environment."""
 
 from __future__ import annotations
 
+import copy
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -17,6 +18,7 @@ from dialoguestl.rl.rewards import REWARDS
 from dialoguestl.stl import Formula
 
 DEFAULT_REWARD = "shaped"
+MAX_STEPS_BETWEEN_EVALS = 2_000  # long episodes (invariants) are evaluated at least this often
 
 
 def gamma_for(horizon: int) -> float:
@@ -67,27 +69,42 @@ def evaluate(policy, env, episodes: int = 1, seed: int = 0) -> Evaluation:
 
 
 class LearningCurve(BaseCallback):
-    """Every ``every`` episodes, a greedy evaluation: (episodes, success rate, robustness)."""
+    """Every ``every`` episodes, a greedy evaluation: (episodes, success rate, robustness).
+    Keeps the network of the best evaluation (all successful, then shortest), as
+    Stable-Baselines3's EvalCallback keeps a best model: DQN's greedy policy can drift."""
 
-    def __init__(self, eval_env, every: int = 25, episodes: int = 1, stop_at_success: bool = False) -> None:
+    def __init__(self, eval_env, every: int = 25, episodes: int = 1, stop_at_success: bool = False,
+                 stop_length: int | None = None) -> None:
         super().__init__()
         self.eval_env = eval_env
         self.every = every
         self.episodes = episodes
         self.stop_at_success = stop_at_success
+        self.stop_length = stop_length
         self.points: list[tuple[int, float, float]] = []
         self.done_episodes = 0
         self.first_perfect: int | None = None
+        self.best: tuple[float, float] | None = None  # (success rate, -length)
+        self.best_weights = None
+        self.last_eval_step = 0
 
     def _on_step(self) -> bool:
         self.done_episodes += int(np.sum(self.locals["dones"]))
-        if self.locals["dones"].any() and self.done_episodes % self.every == 0:
+        long_episodes = self.num_timesteps - self.last_eval_step >= MAX_STEPS_BETWEEN_EVALS
+        if self.locals["dones"].any() and (self.done_episodes % self.every == 0 or long_episodes):
+            self.last_eval_step = self.num_timesteps
             result = evaluate(lambda o: self.model.predict(o, deterministic=True)[0], self.eval_env, self.episodes)
             self.points.append((self.done_episodes, result.success_rate, result.mean_robustness))
+            score = (result.success_rate, -len(result.actions))
+            if self.best is None or score > self.best:
+                self.best = score
+                self.best_weights = copy.deepcopy(self.model.policy.state_dict())
             if result.success_rate == 1.0 and self.first_perfect is None:
                 self.first_perfect = self.done_episodes
-                if self.stop_at_success:
-                    return False
+            if result.success_rate == 1.0 and (
+                self.stop_at_success or (self.stop_length is not None and len(result.actions) <= self.stop_length)
+            ):
+                return False
         return True
 
 
@@ -101,7 +118,10 @@ class Training:
 
 def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_000, seed: int = 0,
               reward: str = DEFAULT_REWARD, random_start: bool = False, progress_bar: bool = False,
-              stop_at_success: bool = False, eval_every: int = 25, eval_episodes: int = 1) -> Training:
+              stop_at_success: bool = False, eval_every: int = 25, eval_episodes: int = 1,
+              stop_length: int | None = None) -> Training:
+    """Train DQN for at most ``steps``; stop early once the greedy policy succeeds (with
+    ``stop_at_success``) or succeeds in at most ``stop_length`` steps."""
     env = make_env(domain, formula, overrides, reward, random_start)
     eval_env = make_env(domain, formula, overrides, reward, random_start)
     horizon = env.unwrapped.horizon
@@ -110,9 +130,12 @@ def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_
         gamma=gamma_for(horizon), train_freq=1, target_update_interval=250, exploration_fraction=0.4,
         exploration_final_eps=0.05, policy_kwargs={"net_arch": [128, 128]}, verbose=0, device="cpu",
     )
-    curve = LearningCurve(eval_env, every=eval_every, episodes=eval_episodes, stop_at_success=stop_at_success)
+    curve = LearningCurve(eval_env, every=eval_every, episodes=eval_episodes, stop_at_success=stop_at_success,
+                          stop_length=stop_length)
     start = time.perf_counter()
     model.learn(total_timesteps=steps, callback=curve, progress_bar=progress_bar)
+    if curve.best_weights is not None:
+        model.policy.load_state_dict(curve.best_weights)
     return Training(model, curve, time.perf_counter() - start, model.num_timesteps)
 
 

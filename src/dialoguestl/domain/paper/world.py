@@ -15,9 +15,9 @@ from functools import cached_property
 from importlib import resources
 from pathlib import Path
 
-from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
 import numpy as np
 
+from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
 from dialoguestl.domain.files import read_json
 
 Cell = tuple[int, int]
