@@ -1,7 +1,8 @@
 """Deep Q-learning on the 17 target formulas of the paper, against the exact planner.
 
 Run with ``python benchmarks/rl.py`` (``make bench-rl``; it takes about 20 minutes on 2
-cores, so ``make bench`` leaves it out). For each target (with its task's initial-state
+cores, so ``make bench`` leaves it out); ``python benchmarks/rl.py task_4 running`` re-runs
+some formulas and keeps the other rows. For each target (with its task's initial-state
 overrides): train Stable-Baselines3 DQN, evaluate the greedy policy, and report success,
 episodes until the first greedy evaluation at 100%, wall time, and the policy's length
 against the planner's optimum. Then the paper's running example from 100 random start
@@ -82,7 +83,9 @@ def main() -> None:
     DOCS.mkdir(exist_ok=True)
     benchmark = load_benchmark(TASKS)
     only = set(sys.argv[1:])
-    rows = [] if only else [one(benchmark.domain, parse(RUNNING), {"lamp": "off"}, "running example")]
+    rows = []
+    if not only or "running" in only:
+        rows.append(one(benchmark.domain, parse(RUNNING), {"lamp": "off"}, "running example"))
     for task in benchmark.tasks:
         if not only or task.id in only:
             rows.append(one(benchmark.domain, task.target, task.overrides, task.id))

@@ -18,6 +18,7 @@ from dialoguestl.rl.rewards import REWARDS
 from dialoguestl.stl import Formula
 
 DEFAULT_REWARD = "shaped"
+EXPLORATION_STEPS = 10_000  # epsilon falls from 1 to its floor over this many steps, whatever the budget
 MAX_STEPS_BETWEEN_EVALS = 2_000  # long episodes (invariants) are evaluated at least this often
 
 
@@ -127,7 +128,7 @@ def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_
     horizon = env.unwrapped.horizon
     model = DQN(
         "MlpPolicy", env, seed=seed, learning_rate=1e-3, buffer_size=50_000, learning_starts=500, batch_size=64,
-        gamma=gamma_for(horizon), train_freq=1, target_update_interval=250, exploration_fraction=0.4,
+        gamma=gamma_for(horizon), train_freq=1, target_update_interval=250, exploration_fraction=min(0.4, EXPLORATION_STEPS / steps),
         exploration_final_eps=0.05, policy_kwargs={"net_arch": [128, 128]}, verbose=0, device="cpu",
     )
     curve = LearningCurve(eval_env, every=eval_every, episodes=eval_episodes, stop_at_success=stop_at_success,
