@@ -28,16 +28,13 @@ from dialoguestl.stl import (
     INF,
     Always,
     And,
-    Atom,
     Eventually,
     Formula,
     Implies,
     Not,
-    Or,
     Param,
     Until,
     bind,
-    canonical,
     parameters,
     to_english,
 )
@@ -446,4 +443,4 @@ def _strip_params(formula: Formula) -> Formula:
     return bind(formula, {p.name: INF for p in parameters(formula)})
 
 
-__all__ = ["Result", "Session", "SessionError", "And", "Atom", "Implies", "Or", "canonical"]
+__all__ = ["Result", "Session", "SessionError"]

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from dialoguestl.dialogue.questions import Question
 from dialoguestl.domain import Domain
-from dialoguestl.stl import Always, Atom, Eventually, Formula, Not, Until, atoms, canonical, satisfies
+from dialoguestl.stl import Always, Eventually, Formula, Until, atoms, canonical, satisfies
 from dialoguestl.stl.ast import children
 from dialoguestl.synth.candidates import precedes
 
@@ -176,4 +176,4 @@ def _bound(node: Formula) -> int:
     return int(hi) if hi != float("inf") else 0
 
 
-__all__ = ["AnswerError", "Atom", "Not", "OracleUser", "ScriptedUser", "TerminalUser", "User", "parse_answer"]
+__all__ = ["AnswerError", "OracleUser", "ScriptedUser", "TerminalUser", "User", "parse_answer"]

@@ -9,6 +9,8 @@ pending copy has left), so that a reward from the monitor is Markov.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import gymnasium as gym
 import numpy as np
 
@@ -16,20 +18,16 @@ from dialoguestl.domain import DemoError, Domain
 from dialoguestl.stl import (
     INF,
     Always,
-    And,
     Eventually,
     Formula,
-    Implies,
     Interval,
-    Not,
-    Or,
     Until,
     atoms,
     canonical,
     robustness,
     satisfies,
 )
-from dialoguestl.stl.ast import children
+from dialoguestl.stl.ast import children, map_children
 from dialoguestl.stl.progression import decided, progress, verdict_at_end
 
 SAFETY_CAP = 2_000
@@ -47,27 +45,9 @@ def horizon(formula: Formula) -> float:
 
 def _skeleton(formula: Formula) -> Formula:
     """The formula with every interval erased: what a residual copy shares with its origin."""
-    match formula:
-        case Eventually(_, arg):
-            return Eventually(Interval(), _skeleton(arg))
-        case Always(_, arg):
-            return Always(Interval(), _skeleton(arg))
-        case Until(_, left, right):
-            return Until(Interval(), _skeleton(left), _skeleton(right))
-    return _rebuild(formula, [_skeleton(c) for c in children(formula)])
-
-
-def _rebuild(formula: Formula, kids: list[Formula]) -> Formula:
-    match formula:
-        case Not():
-            return Not(kids[0])
-        case And():
-            return And(tuple(kids))
-        case Or():
-            return Or(tuple(kids))
-        case Implies():
-            return Implies(kids[0], kids[1])
-    return formula
+    if isinstance(formula, (Eventually, Always, Until)):
+        formula = replace(formula, interval=Interval())
+    return map_children(formula, _skeleton)
 
 
 def _temporal(formula: Formula):

@@ -81,7 +81,7 @@ def distance_to_satisfaction(residual, signal) -> float:
                 return 0.0
             case And(args):
                 # What must hold now counts in full; what comes after it, less: the way
-                # to the next obligation first (towards the door before the charger).
+                # to the next obligation first (to where A holds before where B does).
                 return max(sum(h(a) * (LATER if _temporal(a) else 1.0) for a in args), -CLIP)
             case Or(args):
                 return max(h(a) for a in args)

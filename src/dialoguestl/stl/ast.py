@@ -171,6 +171,26 @@ def children(formula: Formula) -> tuple[Formula, ...]:
     return ()
 
 
+def map_children(formula: Formula, function) -> Formula:
+    """The same node with ``function`` applied to each direct sub-formula."""
+    match formula:
+        case Not(arg):
+            return Not(function(arg))
+        case And(args):
+            return And(tuple(map(function, args)))
+        case Or(args):
+            return Or(tuple(map(function, args)))
+        case Implies(left, right):
+            return Implies(function(left), function(right))
+        case Eventually(interval, arg):
+            return Eventually(interval, function(arg))
+        case Always(interval, arg):
+            return Always(interval, function(arg))
+        case Until(interval, left, right):
+            return Until(interval, function(left), function(right))
+    return formula
+
+
 def atoms(formula: Formula) -> list[Atom]:
     """Every distinct atom of a formula, in order of first appearance."""
     seen: dict[Atom, None] = {}

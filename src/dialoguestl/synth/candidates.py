@@ -15,6 +15,7 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 from dialoguestl.stl import Always, And, Atom, Eventually, Formula, Implies, Interval, Not, Or, Param, Until, canonical
+from dialoguestl.stl.ast import map_children
 
 COMMUTATIVE = {"&", "|"}
 
@@ -177,27 +178,9 @@ def enumerate_candidates(problem: Problem) -> list[Candidate]:
 
 def fill(formula: Formula, literals: Sequence[Formula]) -> Formula:
     """Put the real literals in place of the placeholders."""
-    from dialoguestl.stl.ast import children
-
-    match formula:
-        case Atom(name, ()) if name.startswith("L") and name[1:].isdigit():
-            return literals[int(name[1:])]
-        case Not(arg):
-            return Not(fill(arg, literals))
-        case And(args):
-            return And(tuple(fill(a, literals) for a in args))
-        case Or(args):
-            return Or(tuple(fill(a, literals) for a in args))
-        case Implies(left, right):
-            return Implies(fill(left, literals), fill(right, literals))
-        case Eventually(interval, arg):
-            return Eventually(interval, fill(arg, literals))
-        case Always(interval, arg):
-            return Always(interval, fill(arg, literals))
-        case Until(interval, left, right):
-            return Until(interval, fill(left, literals), fill(right, literals))
-    del children
-    return formula
+    if isinstance(formula, Atom) and not formula.args and formula.name[:1] == "L" and formula.name[1:].isdigit():
+        return literals[int(formula.name[1:])]
+    return map_children(formula, lambda child: fill(child, literals))
 
 
 def _conditions_lead(formula: Formula, conditions: frozenset[int]) -> bool:

@@ -11,18 +11,14 @@ from dialoguestl.domain import Domain, strict_prefixes
 from dialoguestl.stl import (
     Always,
     And,
-    Atom,
     Eventually,
     Formula,
-    Implies,
-    Not,
-    Or,
-    Until,
     atoms,
     bind,
     parameters,
     satisfies,
 )
+from dialoguestl.stl.ast import map_children
 
 
 @dataclass(frozen=True)
@@ -103,24 +99,9 @@ def is_invariant(formula: Formula) -> bool:
 
 def simplify(formula: Formula) -> Formula:
     """``F[0,0] x`` and ``G[0,0] x`` are ``x``: an answer of 0 seconds means "at once"."""
-    match formula:
-        case Eventually(interval, arg) | Always(interval, arg) if interval.lo == 0 and interval.hi == 0:
-            return simplify(arg)
-        case Eventually(interval, arg):
-            return Eventually(interval, simplify(arg))
-        case Always(interval, arg):
-            return Always(interval, simplify(arg))
-        case Until(interval, left, right):
-            return Until(interval, simplify(left), simplify(right))
-        case And(args):
-            return And(tuple(map(simplify, args)))
-        case Or(args):
-            return Or(tuple(map(simplify, args)))
-        case Implies(left, right):
-            return Implies(simplify(left), simplify(right))
-        case Not(arg):
-            return Not(simplify(arg))
-    return formula
+    if isinstance(formula, (Eventually, Always)) and formula.interval.lo == 0 and formula.interval.hi == 0:
+        return simplify(formula.arg)
+    return map_children(formula, simplify)
 
 
-__all__ = ["Atom", "Example", "Examples", "is_invariant", "permissive", "simplify"]
+__all__ = ["Example", "Examples", "is_invariant", "permissive", "simplify"]
