@@ -75,7 +75,7 @@ def test_a_label_question_tells_tied_candidates_apart(paper_tasks):
     session = Session(paper_tasks.domain, task.sentences[0], task.positives, user, (), task.overrides)
     later = Candidate(parse("F[0,tau1](fireOff & F[0,tau2](itemOnRobot(key)))"), 5, 1.0)
     together = Candidate(parse("F[0,tau1](fireOff & itemOnRobot(key))"), 4, 1.0)
-    assert session._disambiguate([later, together], None) is together
+    assert session._disambiguate([later, together]) is together
     (exchange,) = session.exchanges
     assert exchange.question.kind == "label" and exchange.answer is False
     assert "fireOn" in exchange.question.demo  # the fire burns again before the key is taken

@@ -139,10 +139,10 @@ class Session:
             enumerated += len(candidates)
             order = self._order(understanding, task, candidates)
             ordered = [c for c in candidates if respects(c.formula, order)] or candidates
-            survivors = self._survivors(ordered, task)
+            survivors = self._survivors(ordered)
             tried.append((task, ordered))
             if survivors:
-                chosen = self._disambiguate(survivors, task)
+                chosen = self._disambiguate(survivors)
                 formula = self._fill_bounds(chosen, task, understanding)
                 ruled_out = self._ruled_out(candidates, chosen, order)
                 english = to_english(formula, self.domain.phrases(formula))
@@ -266,11 +266,11 @@ class Session:
         clause = task.clauses[literal]
         return str(task.literals[literal]) if clause is None else self.understanding.clauses[clause].text
 
-    def _survivors(self, candidates: list[Candidate], task: _Task) -> list[Candidate]:
+    def _survivors(self, candidates: list[Candidate]) -> list[Candidate]:
         horizon = self.examples.horizon
         return [c for c in candidates if self.examples.ruling_out(permissive(c.formula, horizon)) is None]
 
-    def _disambiguate(self, survivors: list[Candidate], task: _Task) -> Candidate:
+    def _disambiguate(self, survivors: list[Candidate]) -> Candidate:
         """The best survivor; where the best tie and disagree, ask to label a behaviour."""
         best = [c for c in survivors if c.prior == survivors[0].prior]
         horizon = self.examples.horizon

@@ -305,9 +305,9 @@ class DomainLanguage:
             operator = self.model.kind_operator[kind]
             if clause.marker:
                 # A subordinate clause attaches to the next clause when it opens the sentence.
-                main = mapping[kept[position + 1]] if position == 0 and len(kept) > 1 else mapping[kept[position - 1]] if position > 0 else None
-                if main is None:
+                if position == 0 and len(kept) == 1:
                     continue
+                main = mapping[kept[position + 1]] if position == 0 else mapping[kept[position - 1]]
                 first, second = _roles(kind, main, new)
                 if kind == "if":
                     last_condition = first

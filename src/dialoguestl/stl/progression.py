@@ -116,31 +116,25 @@ def _not(f: Formula) -> Formula:
 
 
 def _and(parts: list[Formula]) -> Formula:
-    flat: list[Formula] = []
-    for part in parts:
-        if isinstance(part, Bottom):
-            return FALSE
-        if isinstance(part, Top):
-            continue
-        flat.extend(part.args if isinstance(part, And) else (part,))
-    flat = list(dict.fromkeys(flat))
-    if not flat:
-        return TRUE
-    return flat[0] if len(flat) == 1 else And(tuple(flat))
+    return _combine(And, parts, unit=TRUE, zero=FALSE)
 
 
 def _or(parts: list[Formula]) -> Formula:
+    return _combine(Or, parts, unit=FALSE, zero=TRUE)
+
+
+def _combine(kind: type[And] | type[Or], parts: list[Formula], unit: Formula, zero: Formula) -> Formula:
+    """An n-ary ``&`` or ``|``, flattened, without duplicates or its unit; ``zero`` absorbs."""
     flat: list[Formula] = []
     for part in parts:
-        if isinstance(part, Top):
-            return TRUE
-        if isinstance(part, Bottom):
-            continue
-        flat.extend(part.args if isinstance(part, Or) else (part,))
+        if part == zero:
+            return zero
+        if part != unit:
+            flat.extend(part.args if isinstance(part, kind) else (part,))
     flat = list(dict.fromkeys(flat))
     if not flat:
-        return FALSE
-    return flat[0] if len(flat) == 1 else Or(tuple(flat))
+        return unit
+    return flat[0] if len(flat) == 1 else kind(tuple(flat))
 
 
 @lru_cache(maxsize=100_000)

@@ -57,14 +57,12 @@ class Examples:
         self._signals.clear()
 
     def signals(self, formula: Formula):
+        """The batch signals of the formula's atoms (each computed once) and the lengths."""
         wanted = [a for a in atoms(formula) if str(a) not in self._signals]
         if wanted:
-            batch, lengths = self.domain.batch_signals(self.traces, wanted)
+            batch, _ = self.domain.batch_signals(self.traces, wanted)
             self._signals.update(batch)
-            self._signals["__lengths__"] = lengths
-        if "__lengths__" not in self._signals:
-            self._signals["__lengths__"] = np.array([len(t) for t in self.traces])
-        return self._signals, self._signals["__lengths__"]
+        return self._signals, np.array([len(trace) for trace in self.traces])
 
     @property
     def horizon(self) -> int:
