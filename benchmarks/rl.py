@@ -1,12 +1,15 @@
 """Deep Q-learning on the 17 target formulas of the paper, against the exact planner.
 
-Run with ``python benchmarks/rl.py`` (``make bench-rl``; it takes about 20 minutes on 2
-cores, so ``make bench`` leaves it out); ``python benchmarks/rl.py task_4 running`` re-runs
-some formulas and keeps the other rows. For each target (with its task's initial-state
-overrides): train Stable-Baselines3 DQN, evaluate the greedy policy, and report success,
-episodes until the first greedy evaluation at 100%, wall time, and the policy's length
-against the planner's optimum. Then the paper's running example from 100 random start
-cells. Writes ``benchmarks/results/rl.json`` and pictures in ``docs/``.
+Run with ``python benchmarks/rl.py`` (``make bench-rl``; about 25 minutes on 2 cores, so
+``make bench`` leaves it out); ``python benchmarks/rl.py task_4 running`` re-runs some
+formulas and keeps the other rows. For each target (with its task's initial-state
+overrides) and each of three seeds: train Stable-Baselines3 DQN, evaluate the greedy
+policy, and record success, episodes until the first greedy evaluation at 100%, wall
+time, and the policy's length against the planner's optimum. DQN's runs differ much
+from seed to seed, so the table reports every seed's verdict and the median episodes.
+Then the paper's running example from 100 random start cells. Writes
+``benchmarks/results/rl.json``, the table ``benchmarks/results/rl.md`` (the README's)
+and pictures in ``docs/`` (seed 0's).
 """
 
 from __future__ import annotations
@@ -14,56 +17,99 @@ from __future__ import annotations
 import json
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
 
-from dialoguestl.domain import load_benchmark, load_domain
-from dialoguestl.rl import evaluate, make_env, plan, train_dqn
-from dialoguestl.rl.figures import learning_curve
-from dialoguestl.stl import parse
-
 ROOT = Path(__file__).resolve().parent
 TASKS = ROOT.parent.parent / "shared" / "paper" / "tasks.json"
 RESULTS = ROOT / "results" / "rl.json"
+TABLE = ROOT / "results" / "rl.md"
 DOCS = ROOT.parent / "docs"
 RUNNING = "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
 STEPS = 75_000  # the budget; training stops once the greedy policy is as short as the optimum
 RANDOM_START_STEPS = 80_000
-SEED = 0
+SEEDS = (0, 1, 2)
 
 
-def one(domain, formula, overrides, name: str) -> dict:
+def _targets():
+    from dialoguestl.domain import load_benchmark
+    from dialoguestl.stl import parse
+
+    benchmark = load_benchmark(TASKS)
+    targets = {"running example": (parse(RUNNING), {"lamp": "off"})}
+    targets.update({task.id: (task.target, task.overrides) for task in benchmark.tasks})
+    return benchmark.domain, targets
+
+
+def run(job: tuple[str, int]) -> dict:
+    """One formula, one seed (in a worker process, one thread: two run side by side)."""
+    import torch
+
+    from dialoguestl.rl import evaluate, make_env, plan, train_dqn
+    from dialoguestl.rl.figures import learning_curve
+
+    torch.set_num_threads(1)
+    name, seed = job
+    domain, targets = _targets()
+    formula, overrides = targets[name]
     optimum = plan(domain, formula, overrides)
     env = make_env(domain, formula, overrides)
     # An invariant's episodes last its whole horizon, however short its optimum.
     target = env.unwrapped.horizon if optimum.actions == () else len(optimum.actions or ())
-    training = train_dqn(domain, formula, overrides, steps=STEPS, seed=SEED, stop_length=target)
+    training = train_dqn(domain, formula, overrides, steps=STEPS, seed=seed, stop_length=target)
     greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
-    row = {
-        "task": name, "formula": str(formula), "success": greedy.success_rate, "robustness": greedy.mean_robustness,
-        "length": len(greedy.actions), "optimum": None if optimum.actions is None else len(optimum.actions),
-        "first_perfect_episode": training.curve.first_perfect, "episodes": training.curve.done_episodes,
-        "seconds": training.seconds, "actions": greedy.actions,
-    }
-    if name == "running example":
+    if name == "running example" and seed == SEEDS[0]:
         learning_curve(training.curve.points, DOCS / "running_example_curve.png", f"DQN on {formula} (lamp off)")
         domain.picture(greedy.trace).save(DOCS / "running_example_policy.png")
-    print(f"{name:<16} success {row['success']:.0%}  length {row['length']} (optimum {row['optimum']})  "
-          f"first 100% after {row['first_perfect_episode']} episodes  {row['seconds']:.0f} s", flush=True)
-    return row
+    row = {
+        "seed": seed, "success": greedy.success_rate, "robustness": greedy.mean_robustness,
+        "length": len(greedy.actions), "first_perfect_episode": training.curve.first_perfect,
+        "episodes": training.curve.done_episodes, "seconds": round(training.seconds, 1), "actions": greedy.actions,
+    }
+    print(f"{name:<16} seed {seed}  success {row['success']:.0%}  length {row['length']} (optimum "
+          f"{None if optimum.actions is None else len(optimum.actions)})  first 100% after "
+          f"{row['first_perfect_episode']} episodes  {row['seconds']:.0f} s", flush=True)
+    return {"task": name, "formula": str(formula), "optimum": None if optimum.actions is None else len(optimum.actions),
+            **row}
 
 
-def random_starts(domain) -> dict:
-    formula = parse(RUNNING)
-    overrides = {"lamp": "off"}
+def combine(runs: list[dict]) -> list[dict]:
+    """One row per formula: every seed's run, and the medians."""
+    rows = []
+    for name in dict.fromkeys(r["task"] for r in runs):
+        mine = [r for r in runs if r["task"] == name]
+        firsts = [r["first_perfect_episode"] for r in mine if r["first_perfect_episode"] is not None]
+        rows.append({
+            "task": name, "formula": mine[0]["formula"], "optimum": mine[0]["optimum"],
+            "successes": sum(r["success"] == 1.0 for r in mine), "optimal": sum(
+                r["success"] == 1.0 and (r["length"] == r["optimum"] or r["optimum"] == 0) for r in mine),
+            "lengths": [r["length"] for r in mine],
+            "median_first_perfect_episode": float(np.median(firsts)) if len(firsts) == len(mine) else None,
+            "max_first_perfect_episode": max(firsts) if len(firsts) == len(mine) else None,
+            "median_seconds": float(np.median([r["seconds"] for r in mine])),
+            "runs": [{k: v for k, v in r.items() if k not in ("task", "formula", "optimum")} for r in mine],
+        })
+    return rows
+
+
+def random_starts() -> dict:
+    import torch
+
+    from dialoguestl.domain import load_domain
+    from dialoguestl.rl import make_env, plan, train_dqn
+    from dialoguestl.stl import parse
+
+    torch.set_num_threads(1)
+    domain, formula, overrides = load_domain("paper"), parse(RUNNING), {"lamp": "off"}
     start = time.perf_counter()
-    training = train_dqn(domain, formula, overrides, steps=RANDOM_START_STEPS, seed=SEED, random_start=True,
+    training = train_dqn(domain, formula, overrides, steps=RANDOM_START_STEPS, seed=SEEDS[0], random_start=True,
                          eval_every=100, eval_episodes=10)
     env = make_env(domain, formula, overrides, random_start=True)
-    rng = np.random.default_rng(SEED)
+    rng = np.random.default_rng(SEEDS[0])
     possible = successes = 0
-    for episode in range(100):
+    for _ in range(100):
         obs, _ = env.reset(seed=int(rng.integers(2**31)))
         if plan(domain, formula, overrides, start=env.unwrapped.trace[0]).actions is None:
             continue
@@ -79,28 +125,50 @@ def random_starts(domain) -> dict:
     return row
 
 
+def table(result: dict) -> str:
+    seeds = len(result["seeds"])
+    lines = [f"| formula | greedy success ({seeds} seeds) | lengths (optimum) | episodes to first 100%: median (worst) "
+             "| training, median |", "|---|---|---|---|---|"]
+    for row in result["formulas"]:
+        formula = row["formula"].replace("|", "\\|")
+        lengths = ", ".join(str(n) for n in row["lengths"])
+        optimum = "the horizon; optimum 0" if row["optimum"] == 0 else row["optimum"]
+        median, worst = row["median_first_perfect_episode"], row["max_first_perfect_episode"]
+        first = "not in every seed" if median is None else f"{median:,.0f} ({worst:,})"
+        lines.append(f"| {row['task']}: `{formula}` | {row['successes']}/{seeds} | {lengths} ({optimum}) | {first} "
+                     f"| {row['median_seconds']:.0f} s |")
+    starts = result.get("random_starts")
+    if starts:
+        lines += ["", f"The running example from {starts['starts']} random start cells (seed {SEEDS[0]}): the greedy "
+                      f"policy satisfies it from {starts['success_rate']:.0%} of the {starts['possible']} starts where "
+                      f"the planner finds a plan ({starts['seconds']:.0f} s, training included)."]
+    return "\n".join(lines) + "\n"
+
+
 def main() -> None:
     DOCS.mkdir(exist_ok=True)
-    benchmark = load_benchmark(TASKS)
     only = set(sys.argv[1:])
-    rows = []
-    if not only or "running" in only:
-        rows.append(one(benchmark.domain, parse(RUNNING), {"lamp": "off"}, "running example"))
-    for task in benchmark.tasks:
-        if not only or task.id in only:
-            rows.append(one(benchmark.domain, task.target, task.overrides, task.id))
-    result = {"benchmark": "rl", "command": "python benchmarks/rl.py", "steps": STEPS, "seed": SEED, "formulas": rows}
-    if only and RESULTS.exists():  # re-run some tasks: keep the other rows
+    if "running" in only:
+        only = (only - {"running"}) | {"running example"}
+    _, targets = _targets()
+    names = [name for name in targets if not only or name in only]
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        jobs = [(name, seed) for name in names for seed in SEEDS]
+        starts = pool.submit(random_starts) if not only else None
+        rows = combine(list(pool.map(run, jobs)))
+        result = {"benchmark": "rl", "command": "python benchmarks/rl.py", "steps": STEPS, "seeds": list(SEEDS),
+                  "formulas": rows}
+        if starts is not None:
+            result["random_starts"] = starts.result()
+    if only and RESULTS.exists():  # re-run some formulas: keep the other rows
         earlier = json.loads(RESULTS.read_text())
-        fresh = {row["task"] for row in rows}
-        earlier["formulas"] = [r if r["task"] not in fresh else next(x for x in rows if x["task"] == r["task"])
-                               for r in earlier["formulas"]]
+        fresh = {row["task"]: row for row in rows}
+        earlier["formulas"] = [fresh.get(r["task"], r) for r in earlier["formulas"]]
         result = earlier
-    else:
-        result["random_starts"] = random_starts(load_domain("paper"))
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {RESULTS}")
+    TABLE.write_text(table(result))
+    print(f"wrote {RESULTS} and {TABLE}")
 
 
 if __name__ == "__main__":

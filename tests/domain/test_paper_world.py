@@ -157,3 +157,30 @@ def test_action_vocabulary(world):
                   "unplugCharger", "sit", "standUp"):
         assert token in actions
     assert len(actions) == len(set(actions))
+
+
+def test_features_mark_the_robots_cell_and_stay_in_the_unit_box(world):
+    start = world.initial_state()
+    moved = world.replay(["up", "right"])[-1]
+    cells = world.layout.width * world.layout.height
+    for state in (start, moved):
+        features = world.features(state)
+        assert ((0 <= features) & (features <= 1)).all()
+        assert features[:cells].sum() == 1
+        x, y = state.robot
+        assert features[y * world.layout.width + x] == 1
+    assert (world.features(start)[:cells] != world.features(moved)[:cells]).any()
+
+
+def test_keys_take_the_action_that_does_something(world):
+    at_lamp = world.replay(["up"] * 5 + ["left"] * 3, {"lamp": "off"})[-1]
+    assert world.resolve_key(at_lamp, "l") == "lampOn"
+    assert world.resolve_key(world.step(at_lamp, "lampOn"), "l") == "lampOff"
+    at_cube = world.replay(["up"] * 5 + ["right"])[-1]
+    assert world.resolve_key(at_cube, "p") == "pick:purpleCube"
+    assert world.resolve_key(at_cube, "ArrowUp") == "up"
+    with pytest.raises(DemoError, match="the key is at"):
+        world.resolve_key(world.initial_state(), "p")
+    with pytest.raises(DemoError, match="no action is bound to the key 'q'"):
+        world.resolve_key(world.initial_state(), "q")
+    assert set(world.settings["lamp"]) == {"on", "off"}

@@ -167,6 +167,36 @@ class Domain(ABC):
 
         return Not(atom)
 
+    @property
+    def settings(self) -> Mapping[str, Sequence[str]]:
+        """The start-state settings ``initial_state`` takes, each with its words."""
+        return {}
+
+    @property
+    def keys(self) -> Mapping[str, Sequence[str]]:
+        """Keyboard bindings for recording demonstrations: a key, as browsers name it, and
+        the actions it stands for; :meth:`resolve_key` takes the first that does something."""
+        return {}
+
+    def resolve_key(self, state: State, key: str) -> str:
+        """The first of ``key``'s actions that changes ``state``, else the first possible
+        one; if none is possible here, the first one's DemoError."""
+        if key not in self.keys:
+            raise DemoError(f"no action is bound to the key {key!r}")
+        possible, errors = [], []
+        for action in self.keys[key]:
+            try:
+                after = self.step(state, action)
+            except DemoError as error:
+                errors.append(error)
+                continue
+            if after != state:
+                return action
+            possible.append(action)
+        if possible:
+            return possible[0]
+        raise errors[0]
+
     def features(self, state: State) -> np.ndarray:
         """The state as numbers in [0, 1], for learning."""
         raise NotImplementedError(f"the {self.name} domain has no numeric features")

@@ -51,15 +51,6 @@ class DenseRobustnessReward(gym.Wrapper):
 REWARDS = {"flag": FlagReward, "sparse": SparseRobustnessReward, "dense": DenseRobustnessReward}
 
 
-LATER = 0.3
-
-
-def _temporal(formula) -> bool:
-    from dialoguestl.stl import Always, Eventually, Until
-
-    return isinstance(formula, (Eventually, Always, Until))
-
-
 def distance_to_satisfaction(residual, signal) -> float:
     """A heuristic robustness of a monitor residual in the current state (<= 0, 0 when
     done): how far each pending obligation's atoms are from holding, summed over what
@@ -80,9 +71,9 @@ def distance_to_satisfaction(residual, signal) -> float:
             case Not(_):
                 return 0.0
             case And(args):
-                # What must hold now counts in full; what comes after it, less: the way
-                # to the next obligation first (to where A holds before where B does).
-                return max(sum(h(a) * (LATER if _temporal(a) else 1.0) for a in args), -CLIP)
+                # Every obligation counts, what is due now and what comes after it alike:
+                # the order in which to meet them is the learner's to find.
+                return max(sum(h(a) for a in args), -CLIP)
             case Or(args):
                 return max(h(a) for a in args)
             case Implies(left, right):

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from stable_baselines3 import DQN
-from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 
 from dialoguestl.domain import Domain
 from dialoguestl.rl.env import STLEnv
@@ -120,9 +120,10 @@ class Training:
 def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_000, seed: int = 0,
               reward: str = DEFAULT_REWARD, random_start: bool = False, progress_bar: bool = False,
               stop_at_success: bool = False, eval_every: int = 25, eval_episodes: int = 1,
-              stop_length: int | None = None) -> Training:
+              stop_length: int | None = None, callback: BaseCallback | None = None) -> Training:
     """Train DQN for at most ``steps``; stop early once the greedy policy succeeds (with
-    ``stop_at_success``) or succeeds in at most ``stop_length`` steps."""
+    ``stop_at_success``) or succeeds in at most ``stop_length`` steps, or when
+    ``callback`` (say, a progress bar with a cancel button) says stop."""
     env = make_env(domain, formula, overrides, reward, random_start)
     eval_env = make_env(domain, formula, overrides, reward, random_start)
     horizon = env.unwrapped.horizon
@@ -134,7 +135,8 @@ def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_
     curve = LearningCurve(eval_env, every=eval_every, episodes=eval_episodes, stop_at_success=stop_at_success,
                           stop_length=stop_length)
     start = time.perf_counter()
-    model.learn(total_timesteps=steps, callback=curve, progress_bar=progress_bar)
+    model.learn(total_timesteps=steps, callback=CallbackList([curve, callback]) if callback else curve,
+                progress_bar=progress_bar)
     if curve.best_weights is not None:
         model.policy.load_state_dict(curve.best_weights)
     return Training(model, curve, time.perf_counter() - start, model.num_timesteps)

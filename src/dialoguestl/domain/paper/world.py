@@ -208,10 +208,28 @@ class GridWorld(Domain):
         if state.robot != cell:
             raise DemoError(f"'{action}' at {state.robot}: the {thing} is at {cell}")
 
+    @property
+    def settings(self) -> Mapping[str, Sequence[str]]:
+        return {name: tuple(words) for name, (_, words) in OVERRIDES.items()}
+
+    @property
+    def keys(self) -> Mapping[str, Sequence[str]]:
+        items = [symbol for symbol, _ in self._initial.items]
+        return {
+            "ArrowUp": ("up",), "ArrowDown": ("down",), "ArrowLeft": ("left",), "ArrowRight": ("right",),
+            "p": tuple(f"pick:{item}" for item in items), "d": tuple(f"drop:{item}" for item in items),
+            "l": ("lampOn", "lampOff"), "f": ("fireOff", "fireOn"), "o": ("openDoor", "closeDoor"),
+            "c": ("plugCharger", "unplugCharger"), "s": ("sit",), "u": ("standUp",), "w": (self.idle_action,),
+        }
+
     def features(self, state: GridState) -> np.ndarray:
-        """Robot cell, each item's cell and whether it is carried, each object's state."""
+        """The robot's cell one-hot (a network tells neighbouring cells apart far more easily
+        than from two coordinates) and as coordinates, each item's cell and whether it is
+        carried, each object's state."""
         w, h = self.layout.width - 1, self.layout.height - 1
-        values = [state.robot[0] / w, state.robot[1] / h]
+        cell = np.zeros(self.layout.width * self.layout.height)
+        cell[state.robot[1] * self.layout.width + state.robot[0]] = 1.0
+        values = [*cell, state.robot[0] / w, state.robot[1] / h]
         for _, cell in state.items:
             x, y = cell if cell is not None else state.robot
             values += [x / w, y / h, float(cell is None)]
