@@ -4,8 +4,12 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 INSTALLED := $(VENV)/.installed
+# The browser tests drive Debian's Chromium (never a browser download).
+CHROMIUM := /usr/bin/chromium
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+APT := DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get
 
-.PHONY: setup test bench bench-rl demo clean
+.PHONY: setup test bench bench-rl demo serve screenshots clean
 
 setup: $(INSTALLED)
 
@@ -14,7 +18,11 @@ $(INSTALLED): pyproject.toml constraints.txt
 	$(PY) -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[test]'
 	touch $@
 
-test: setup
+$(CHROMIUM):
+	$(APT) install -y -qq --no-install-recommends chromium || \
+		($(APT) update -qq && $(APT) install -y -qq --no-install-recommends chromium)
+
+test: setup $(CHROMIUM)
 	$(PY) -m pytest
 
 bench: setup
@@ -32,6 +40,12 @@ demo: setup
 	$(VENV)/bin/dialoguestl learn "Turn on the lamp and then pick up the purple cube" \
 		--state lamp=off --demo examples/running_example_demo.json \
 		--user "oracle:F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
+
+serve: setup
+	$(VENV)/bin/dialoguestl serve
+
+screenshots: setup $(CHROMIUM)
+	DIALOGUESTL_SCREENSHOTS=docs $(PY) -m pytest tests/web/test_browser.py
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache .hypothesis

@@ -225,3 +225,9 @@ def test_policy_trains_and_writes_model_and_pictures(capsys, tmp_path):
     from PIL import Image
 
     assert Image.open(report["path_picture"]).size == (600, 472)
+
+
+def test_serve_refuses_an_unknown_world_in_one_line(capsys):
+    assert main(["serve", "--world", "nowhere.json"]) == 2
+    assert capsys.readouterr().err == ("dialoguestl: world 'nowhere.json' is neither a built-in domain (paper) "
+                                       "nor a file\n")

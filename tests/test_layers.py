@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "src" / "dialoguestl"
-ORDER = ["stl", "domain", "nl", "synth", "dialogue", "rl", "cli", "web"]
+ORDER = ["stl", "domain", "nl", "synth", "dialogue", "rl", "web", "cli"]  # cli starts the web server
 # A thing's name as a word ("the door", "lampOn") or a camelCase part ("purpleCube",
 # "GridWorld"), but not inside another word ("clamp").
 GRID_WORDS = re.compile(

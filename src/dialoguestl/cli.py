@@ -266,6 +266,19 @@ def _plan_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def _serve_command(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from dialoguestl.web import create_app
+    from dialoguestl.web.app import default_db
+
+    db = Path(args.db) if args.db else default_db()
+    app = create_app(db, load_domain(args.world or "paper", Path.cwd()))
+    print(f"DialogueSTL on http://{args.host}:{args.port}/ (sessions in {db})", file=sys.stderr)
+    uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="dialoguestl", description=__doc__)
     parser.add_argument("--version", action="version", version=f"dialoguestl {__version__}")
@@ -330,6 +343,13 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("-o", "--output", help="PNG file to write")
     render.add_argument("--ascii", action="store_true", help="print the picture as text")
     render.set_defaults(run=_render_command)
+
+    serve = commands.add_parser("serve", help="the web page: type, demonstrate, answer, watch the robot learn")
+    serve.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
+    serve.add_argument("--port", type=int, default=8000)
+    serve.add_argument("--db", help="SQLite file for the sessions (default ~/.local/share/dialoguestl/sessions.sqlite3)")
+    serve.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    serve.set_defaults(run=_serve_command)
     return parser
 
 

@@ -37,3 +37,18 @@ def test_ascii_art():
     assert rows[1 + 5].split()[1:] == ["K", "F", ".", "R", ".", "#", ".", ".", "z"]
     assert rows[1 + 3].split()[1:][3] == "*" and rows[1 + 3].split()[1:][5] == "d"
     assert "R robot" in text
+
+
+def test_the_current_picture_shows_the_world_at_the_end_of_the_trace():
+    world = load_domain("paper")
+    trace = world.replay(["up"] * 5 + ["left"] * 3 + ["lampOn"], {"lamp": "off"})
+    at_start, now = np.asarray(world.picture(trace)), np.asarray(world.picture(trace, current=True))
+    lamp = (slice(MARGIN, MARGIN + CELL), slice(MARGIN, MARGIN + CELL))
+    assert (at_start[lamp] != now[lamp]).any()  # lit, and the robot stands at it
+    start_cell = (slice(MARGIN + 5 * CELL, MARGIN + 6 * CELL), slice(MARGIN + 3 * CELL, MARGIN + 4 * CELL))
+    assert _blue(at_start[start_cell]) > _blue(now[start_cell])  # the robot has left its start cell
+
+
+def _blue(cell: np.ndarray) -> int:
+    """Pixels of the robot's blue body."""
+    return int(((cell[..., 2] > 150) & (cell[..., 0] < 120)).sum())

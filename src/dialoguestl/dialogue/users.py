@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import json
 from abc import ABC, abstractmethod
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from dialoguestl.dialogue.questions import Question
@@ -107,6 +107,34 @@ class ScriptedUser(User):
             raise AnswerError(f"the answers file has no answer left for: {question.text}")
         answer = self.answers.pop(0)
         return parse_answer(question, answer if isinstance(answer, str) else json.dumps(answer).lower())
+
+
+class Unanswered(Exception):
+    """The dialogue reached a question nobody has answered yet."""
+
+    def __init__(self, question: Question) -> None:
+        super().__init__(question.text)
+        self.question = question
+
+
+class ReplayUser(User):
+    """A person in a browser, one answer per request: replays the answers given so far
+    (each to the question it was given for) and raises :class:`Unanswered` at the first
+    new question. The session is deterministic, so replaying rebuilds it exactly."""
+
+    def __init__(self, answered: Sequence[tuple[str, object]]) -> None:
+        self.answered = list(answered)  # (question text, typed answer)
+        self.position = 0
+
+    def ask(self, question: Question) -> object:
+        if self.position == len(self.answered):
+            raise Unanswered(question)
+        text, answer = self.answered[self.position]
+        if text != question.text:
+            raise AnswerError(f"answer {self.position + 1} was given to {text!r}, but the dialogue now asks "
+                              f"{question.text!r}")
+        self.position += 1
+        return answer
 
 
 class OracleUser(User):

@@ -210,8 +210,9 @@ class Domain(ABC):
         layer's training data for this domain."""
         raise NotImplementedError(f"the {self.name} domain has no training phrases")
 
-    def picture(self, trace: Sequence[State]):
-        """A PIL image of the world in the trace's first state with the trace drawn over it."""
+    def picture(self, trace: Sequence[State], current: bool = False):
+        """A PIL image of the world in the trace's first state (``current``: its last) with
+        the trace drawn over it."""
         raise NotImplementedError(f"the {self.name} domain has no pictures")
 
     def ascii_art(self, trace: Sequence[State]) -> str:

@@ -20,9 +20,10 @@ def picture_size(world: GridWorld) -> tuple[int, int]:
     return MARGIN + world.layout.width * CELL, MARGIN + world.layout.height * CELL
 
 
-def draw(world: GridWorld, trace: Sequence[GridState]) -> Image.Image:
-    """The world in the trace's first state, with the robot's path over it (if it moves)."""
-    state = trace[0]
+def draw(world: GridWorld, trace: Sequence[GridState], current: bool = False) -> Image.Image:
+    """The world in the trace's first state (``current``: its last, for animation), with
+    the robot's path over it (if it moves)."""
+    state = trace[-1] if current else trace[0]
     image = Image.new("RGB", picture_size(world), FLOOR)
     pen = ImageDraw.Draw(image)
     font = ImageFont.load_default(size=13)

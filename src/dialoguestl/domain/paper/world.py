@@ -254,10 +254,10 @@ class GridWorld(Domain):
     def describe(self, state: GridState) -> str:
         return f"robot at {state.robot}"
 
-    def picture(self, trace: Sequence[GridState]):
+    def picture(self, trace: Sequence[GridState], current: bool = False):
         from dialoguestl.domain.paper.render import draw
 
-        return draw(self, trace)
+        return draw(self, trace, current)
 
     def ascii_art(self, trace: Sequence[GridState]) -> str:
         from dialoguestl.domain.paper.render import ascii_art

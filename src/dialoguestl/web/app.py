@@ -1,0 +1,363 @@
+"""The web app: one page where a person types the task, demonstrates it, answers the
+questions and watches the robot learn; a JSON API under ``/api`` behind it.
+
+The dialogue is replayed from the stored answers on every request (it is deterministic
+and takes milliseconds), so the server holds no dialogue state of its own: a restart,
+or a second tab, sees exactly what was answered.
+"""
+
+from __future__ import annotations
+
+import io
+import logging
+from contextlib import asynccontextmanager
+from importlib import resources
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import HTMLResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
+
+from dialoguestl import stl
+from dialoguestl.dialogue import AnswerError, Question, ReplayUser, Session, SessionError, Unanswered, parse_answer
+from dialoguestl.domain import DemoError, Domain, DomainError, load_domain
+from dialoguestl.nl import language_for
+from dialoguestl.nl.normalize import InputError
+from dialoguestl.web.store import Store, StoredSession
+from dialoguestl.web.training import Busy, Trainer
+
+MAX_SENTENCE = 500
+MAX_STEPS = 500
+MAX_DEMOS = 20
+WIDGETS = {"order": "yesno", "label": "yesno", "time": "number", "argument": "choice", "paraphrase": "text"}
+
+log = logging.getLogger("dialoguestl.web")
+
+Token = Annotated[str, StringConstraints(min_length=1, max_length=60)]
+Word = Annotated[str, StringConstraints(min_length=1, max_length=60)]
+Settings = Annotated[dict[Word, Word], Field(default_factory=dict, max_length=20)]
+
+
+class Problem(Exception):
+    """Bad input, said in one line for the person; ``status`` is the HTTP status."""
+
+    def __init__(self, message: str, status: int = 422) -> None:
+        super().__init__(message)
+        self.status = status
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class Demo(Strict):
+    actions: Annotated[list[Token], Field(max_length=MAX_STEPS)]
+    positive: bool = True
+
+
+class NewSession(Strict):
+    sentence: Annotated[str, StringConstraints(strip_whitespace=True, min_length=1, max_length=MAX_SENTENCE)]
+    demos: Annotated[list[Demo], Field(min_length=1, max_length=MAX_DEMOS)]
+    settings: Settings
+
+
+class Answer(Strict):
+    answer: Annotated[str, StringConstraints(max_length=MAX_SENTENCE)]
+
+
+class Step(Strict):
+    settings: Settings
+    actions: Annotated[list[Token], Field(max_length=MAX_STEPS)]
+    key: Token | None = None
+    action: Token | None = None
+
+    @model_validator(mode="after")
+    def one_of_key_and_action(self) -> Step:
+        if (self.key is None) == (self.action is None):
+            raise ValueError("give a key or an action, not both or neither")
+        return self
+
+
+class Trace(Strict):
+    settings: Settings
+    actions: Annotated[list[Token], Field(max_length=MAX_STEPS)]
+
+
+class PolicyRequest(Strict):
+    steps: int = Field(50_000, ge=1_000, le=200_000)
+    seed: int = Field(0, ge=0, le=2**31 - 1)
+
+
+def default_db() -> Path:
+    return Path.home() / ".local" / "share" / "dialoguestl" / "sessions.sqlite3"
+
+
+def create_app(db: str | Path | None = None, domain: Domain | None = None, language=None) -> FastAPI:
+    """The app over one domain (the paper's world unless given) and one SQLite file."""
+    domain = domain or load_domain("paper")
+    store = Store(db or default_db())
+    trainer = Trainer(store, domain)
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):
+        app.state.language = language or language_for(domain)  # loads the models once, before the first request
+        yield
+
+    app = FastAPI(title="DialogueSTL", lifespan=lifespan)
+    app.state.store, app.state.trainer, app.state.domain = store, trainer, domain
+    static = resources.files("dialoguestl.web").joinpath("static")
+    app.mount("/static", StaticFiles(directory=str(static)), name="static")
+
+    @app.exception_handler(Problem)
+    async def problem(_: Request, error: Problem):
+        return JSONResponse({"error": str(error)}, status_code=error.status)
+
+    @app.exception_handler(RequestValidationError)
+    async def invalid(_: Request, error: RequestValidationError):
+        return JSONResponse({"error": _validation_message(error)}, status_code=422)
+
+    @app.exception_handler(Exception)
+    async def unexpected(_: Request, error: Exception):
+        log.error("unexpected error", exc_info=error)
+        return JSONResponse({"error": f"internal error ({type(error).__name__}); the server log has the details"},
+                            status_code=500)
+
+    # --- the page and the world --------------------------------------------------------
+
+    @app.get("/", response_class=HTMLResponse)
+    def page() -> str:
+        return static.joinpath("index.html").read_text()
+
+    @app.get("/api/world")
+    def world() -> dict:
+        return {"name": domain.name, "settings": {k: list(v) for k, v in domain.settings.items()},
+                "actions": list(domain.actions), "keys": {k: list(v) for k, v in domain.keys.items()},
+                "limits": {"sentence": MAX_SENTENCE, "steps": MAX_STEPS, "demos": MAX_DEMOS}}
+
+    @app.post("/api/world/step")
+    def step(body: Step) -> dict:
+        trace = _replay(domain, body.actions, body.settings, "the demonstration")
+        if len(body.actions) >= MAX_STEPS:
+            raise Problem(f"a demonstration has at most {MAX_STEPS} steps")
+        try:
+            action = domain.resolve_key(trace[-1], body.key) if body.key else body.action
+            if action not in domain.actions:
+                raise DemoError(f"unknown action {action!r}")
+            state = domain.step(trace[-1], action)
+        except DemoError as error:
+            raise Problem(f"step {len(body.actions) + 1}: {error}") from None
+        return {"actions": [*body.actions, action], "state": domain.describe(state)}
+
+    @app.post("/api/world/picture")
+    def picture(body: Trace) -> Response:
+        trace = _replay(domain, body.actions, body.settings, "the demonstration")
+        buffer = io.BytesIO()
+        domain.picture(trace, current=True).save(buffer, format="PNG")  # the robot where it is now
+        return Response(buffer.getvalue(), media_type="image/png")
+
+    # --- sessions -----------------------------------------------------------------------
+
+    @app.get("/api/sessions")
+    def sessions() -> list[dict]:
+        return store.list()
+
+    @app.post("/api/sessions", status_code=201)
+    def create(body: NewSession, request: Request) -> dict:
+        settings = dict(body.settings)
+        for kind in ("positive", "negative"):
+            demos = [d for d in body.demos if d.positive == (kind == "positive")]
+            for number, demo in enumerate(demos, start=1):
+                _replay(domain, demo.actions, settings, f"{kind} demonstration {number}")
+        if not any(d.positive for d in body.demos):
+            raise Problem("mark at least one demonstration as positive: a demonstration of the task done right")
+        stored = store.create(domain.name, body.sentence, settings, [d.model_dump() for d in body.demos])
+        return _advance(stored, request)
+
+    @app.get("/api/sessions/{number}")
+    def show(number: int, request: Request) -> dict:
+        return _advance(_session(number), request)
+
+    @app.post("/api/sessions/{number}/answers")
+    def answer(number: int, body: Answer, request: Request) -> dict:
+        stored = _session(number)
+        question = _pending(stored, request)
+        if question is None:
+            raise Problem("this session has no open question", 409)
+        try:
+            value = parse_answer(question, body.answer)
+        except AnswerError as error:
+            raise Problem(f"{question.text} — {error}") from None
+        stored.answers.append({"kind": question.kind, "question": question.text, "answer": value})
+        store.save(stored)
+        return _advance(stored, request)
+
+    @app.delete("/api/sessions/{number}/answers/last")
+    def take_back(number: int, request: Request) -> dict:
+        stored = _session(number)
+        if not stored.answers:
+            raise Problem("this session has no answer to take back", 409)
+        stored.answers.pop()
+        stored.result, stored.error = None, None
+        return _advance(stored, request)
+
+    @app.get("/api/sessions/{number}/export")
+    def export(number: int) -> JSONResponse:
+        stored = _session(number)
+        policy = store.policy(number)
+        data = {**stored.__dict__, "policy": policy.__dict__ if policy else None}
+        return JSONResponse(data, headers={"Content-Disposition": f'attachment; filename="dialoguestl-{number}.json"'})
+
+    # --- policies -----------------------------------------------------------------------
+
+    @app.post("/api/sessions/{number}/policy", status_code=202)
+    def learn(number: int, body: PolicyRequest) -> dict:
+        stored = _session(number)
+        if stored.status != "done":
+            raise Problem("this session has no formula yet; answer its questions first", 409)
+        try:
+            trainer.start(number, stl.parse(stored.result["formula"]), stored.settings, body.steps, body.seed)
+        except Busy as error:
+            raise Problem(str(error), 409) from None
+        return _policy(number)
+
+    @app.get("/api/sessions/{number}/policy")
+    def policy(number: int) -> dict:
+        _session(number)
+        return _policy(number)
+
+    @app.delete("/api/sessions/{number}/policy")
+    def cancel(number: int) -> dict:
+        _session(number)
+        if not trainer.cancel(number):
+            raise Problem("no policy is training for this session", 409)
+        return _policy(number)
+
+    # --- the dialogue, replayed ---------------------------------------------------------
+
+    def _session(number: int) -> StoredSession:
+        stored = store.get(number)
+        if stored is None:
+            raise Problem(f"there is no session {number}", 404)
+        if stored.domain != domain.name:
+            raise Problem(f"session {number} was made in the {stored.domain!r} world; this server runs "
+                          f"{domain.name!r} (dialoguestl serve --world {stored.domain})", 409)
+        return stored
+
+    def _run(stored: StoredSession, request: Request):
+        """The dialogue with the answers given: its result, or the first open question."""
+        positives = [d["actions"] for d in stored.demos if d["positive"]]
+        negatives = [d["actions"] for d in stored.demos if not d["positive"]]
+        user = ReplayUser([(a["question"], a["answer"]) for a in stored.answers])
+        session = Session(domain, stored.sentence, positives, user, negatives, stored.settings,
+                          request.app.state.language)
+        try:
+            return session.run()
+        except Unanswered as open_question:
+            return open_question.question
+
+    def _pending(stored: StoredSession, request: Request) -> Question | None:
+        try:
+            outcome = _run(stored, request)
+        except (SessionError, AnswerError, DemoError, DomainError, InputError):
+            return None
+        return outcome if isinstance(outcome, Question) else None
+
+    def _advance(stored: StoredSession, request: Request) -> dict:
+        question = None
+        try:
+            outcome = _run(stored, request)
+        except (SessionError, AnswerError, DemoError, DomainError, InputError) as error:
+            stored.status, stored.result, stored.error = "failed", None, str(error)
+        else:
+            if isinstance(outcome, Question):
+                stored.status, stored.result, stored.error, question = "asking", None, None, outcome
+            else:
+                stored.status, stored.result, stored.error = "done", _result(domain, stored, outcome), None
+        store.save(stored)
+        return {
+            "id": stored.id, "created": stored.created, "sentence": stored.sentence, "settings": stored.settings,
+            "demos": stored.demos, "status": stored.status, "error": stored.error,
+            "exchanges": [{**a, "answer": _shown(a["answer"])} for a in stored.answers],
+            "question": _question(question) if question else None,
+            "result": stored.result, "policy": _policy(stored.id),
+        }
+
+    def _policy(number: int) -> dict | None:
+        policy = store.policy(number)
+        if policy is None:
+            return None
+        return {"status": policy.status, "steps": policy.steps, "done_steps": policy.done_steps,
+                "result": policy.result, "error": policy.error}
+
+    return app
+
+
+def _replay(domain: Domain, actions: list[str], settings: dict, what: str) -> list:
+    try:
+        return domain.replay(actions, settings)
+    except DomainError as error:
+        raise Problem(f"start state: {error}") from None
+    except DemoError as error:
+        raise Problem(f"{what}: {error}") from None
+
+
+def _question(question: Question) -> dict:
+    return {
+        "kind": question.kind, "text": question.text, "widget": WIDGETS[question.kind],
+        "choices": [{"value": str(v), "label": name} for v, name in zip(question.choices, question.choice_names)],
+        "demo": list(question.demo) if question.kind == "label" else None,
+    }
+
+
+def _shown(answer) -> str:
+    if isinstance(answer, bool):
+        return "yes" if answer else "no"
+    return str(answer)
+
+
+def _result(domain: Domain, stored: StoredSession, result) -> dict:
+    """The formula, its English, what was ruled out, and each atom's robustness over time
+    on each demonstration."""
+    formula = result.formula
+    demos = []
+    for demo in stored.demos:
+        trace = domain.replay(demo["actions"], stored.settings)
+        signals = domain.signals(trace, formula)
+        rho = stl.robustness(formula, signals)
+        demos.append({
+            "positive": demo["positive"], "satisfied": bool(stl.satisfies(formula, signals)),
+            "robustness": _finite(float(rho[0])),
+            "series": {atom: [_finite(float(v)) for v in values] for atom, values in signals.items()},
+        })
+    phrases = domain.phrases(formula)
+    return {
+        "formula": str(formula), "english": result.english, "enumerated": result.enumerated,
+        "interactions": result.interactions, "seconds": round(result.seconds, 4),
+        "ruled_out": [{"candidate": c, "by": why} for c, why in result.ruled_out],
+        "atoms": [{"atom": str(a), "english": phrases[str(a)].holds if str(a) in phrases else str(a)}
+                  for a in stl.atoms(formula)],
+        "demos": demos,
+    }
+
+
+def _finite(value: float) -> float | None:
+    return value if np.isfinite(value) else None
+
+
+def _validation_message(error: RequestValidationError) -> str:
+    """The first problem, as 'where: what' (``demos.0.actions: at most 500 steps``)."""
+    first = error.errors()[0]
+    where = ".".join(str(part) for part in first["loc"] if part != "body") or "the request"
+    context = first.get("ctx") or {}
+    if first["type"] == "string_too_long":
+        return f"{where}: at most {context['max_length']} characters, not {len(first['input'])}"
+    if first["type"] == "too_long":
+        unit = {"actions": "steps", "demos": "demonstrations"}.get(str(first["loc"][-1]), "entries")
+        return f"{where}: at most {context['max_length']} {unit}, not {context.get('actual_length')}"
+    if first["type"] == "json_invalid":
+        return f"the request body is not valid JSON ({context.get('error', 'unreadable')})"
+    return f"{where}: {first['msg'][0].lower()}{first['msg'][1:]}"

@@ -1,0 +1,105 @@
+"""Policies learned in the background: one thread per session, its progress in the store,
+a cancel button that stops it at the next step (keeping the best network so far)."""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+
+from stable_baselines3.common.callbacks import BaseCallback
+
+from dialoguestl.domain import Domain
+from dialoguestl.rl import evaluate, make_env, plan, train_dqn
+from dialoguestl.stl import Formula
+from dialoguestl.web.store import Store
+
+MAX_RUNNING = 2  # one per core
+REPORT_EVERY = 0.5  # seconds between progress writes
+
+log = logging.getLogger("dialoguestl.web")
+
+
+class Busy(RuntimeError):
+    """Too many policies are training at once."""
+
+
+class _Progress(BaseCallback):
+    def __init__(self, store: Store, session_id: int, cancelled: threading.Event) -> None:
+        super().__init__()
+        self.store = store
+        self.session_id = session_id
+        self.cancelled = cancelled
+        self.last = 0.0
+
+    def _on_step(self) -> bool:
+        now = time.monotonic()
+        if now - self.last >= REPORT_EVERY:
+            self.last = now
+            self.store.update_policy(self.session_id, done_steps=self.num_timesteps)
+        return not self.cancelled.is_set()
+
+
+class Trainer:
+    def __init__(self, store: Store, domain: Domain) -> None:
+        self.store = store
+        self.domain = domain
+        self.jobs: dict[int, tuple[threading.Thread, threading.Event]] = {}
+        self.lock = threading.Lock()
+
+    def running(self, session_id: int) -> bool:
+        job = self.jobs.get(session_id)
+        return job is not None and job[0].is_alive()
+
+    def start(self, session_id: int, formula: Formula, settings: dict, steps: int, seed: int) -> None:
+        with self.lock:
+            if self.running(session_id):
+                raise Busy("a policy for this session is training already")
+            if sum(thread.is_alive() for thread, _ in self.jobs.values()) >= MAX_RUNNING:
+                raise Busy(f"{MAX_RUNNING} policies are training already; wait for one or cancel it")
+            cancelled = threading.Event()
+            self.store.start_policy(session_id, steps)
+            thread = threading.Thread(target=self._run, args=(session_id, formula, settings, steps, seed, cancelled),
+                                      name=f"policy-{session_id}", daemon=True)
+            self.jobs[session_id] = (thread, cancelled)
+            thread.start()
+
+    def cancel(self, session_id: int) -> bool:
+        job = self.jobs.get(session_id)
+        if job is None or not job[0].is_alive():
+            return False
+        job[1].set()
+        return True
+
+    def wait(self, session_id: int, timeout: float | None = None) -> None:
+        job = self.jobs.get(session_id)
+        if job is not None:
+            job[0].join(timeout)
+
+    def _run(self, session_id: int, formula: Formula, settings: dict, steps: int, seed: int,
+             cancelled: threading.Event) -> None:
+        try:
+            optimum = plan(self.domain, formula, settings)
+            if optimum.actions is None:
+                self.store.update_policy(session_id, status="failed",
+                                         error="no behaviour satisfies the formula within its horizon (the planner "
+                                               "searched them all)")
+                return
+            env = make_env(self.domain, formula, settings)
+            # An invariant's episodes last its whole horizon, however short its optimum.
+            target = env.unwrapped.horizon if optimum.actions == () else len(optimum.actions)
+            training = train_dqn(self.domain, formula, settings, steps=steps, seed=seed, stop_length=target,
+                                 callback=_Progress(self.store, session_id, cancelled))
+            greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
+            result = {
+                "success": bool(greedy.success_rate == 1.0), "robustness": greedy.mean_robustness,
+                "length": len(greedy.actions), "actions": greedy.actions,
+                "optimum": list(optimum.actions), "episodes": training.curve.done_episodes,
+                "first_success_episode": training.curve.first_perfect, "seconds": round(training.seconds, 1),
+                "curve": [list(point) for point in training.curve.points],
+            }
+            self.store.update_policy(session_id, status="cancelled" if cancelled.is_set() else "done",
+                                     done_steps=training.steps, result=result)
+        except Exception as error:  # the thread must leave a verdict; the log keeps the traceback
+            log.exception("policy training for session %s failed", session_id)
+            self.store.update_policy(session_id, status="failed", error=f"training failed: {error}")

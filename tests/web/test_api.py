@@ -1,0 +1,209 @@
+import json
+
+import pytest
+from fastapi.testclient import TestClient
+
+from dialoguestl.web import create_app
+from tests.web.conftest import CUBE
+
+FIRE = ["left", "left", "fireOff"]
+
+
+def start(client, sentence="Pick up the purple cube", demos=None, settings=None):
+    body = {"sentence": sentence, "demos": demos or [{"actions": CUBE, "positive": True}], "settings": settings or {}}
+    return client.post("/api/sessions", json=body)
+
+
+def answer(client, number, text):
+    return client.post(f"/api/sessions/{number}/answers", json={"answer": text})
+
+
+def test_the_page_and_its_files_are_served(client):
+    page = client.get("/")
+    assert page.status_code == 200 and 'id="sentence"' in page.text
+    assert client.get("/static/app.js").status_code == 200
+    world = client.get("/api/world").json()
+    assert world["keys"]["ArrowUp"] == ["up"]
+    assert world["settings"]["lamp"] == ["on", "off"]
+    assert world["limits"] == {"sentence": 500, "steps": 500, "demos": 20}
+
+
+def test_keys_become_the_action_that_does_something(client):
+    at_cube = client.post("/api/world/step", json={"settings": {}, "actions": CUBE[:-1], "key": "p"})
+    assert at_cube.json()["actions"] == CUBE
+    lamp = client.post("/api/world/step", json={"settings": {"lamp": "off"}, "actions": ["up"] * 5 + ["left"] * 3,
+                                                "key": "l"})
+    assert lamp.json()["actions"][-1] == "lampOn"
+    nothing_here = client.post("/api/world/step", json={"settings": {}, "actions": ["up"], "key": "p"})
+    assert nothing_here.status_code == 422
+    assert nothing_here.json() == {"error": "step 2: 'pick:key' at (3, 4): the key is at (0, 5)"}
+
+
+def test_pictures_are_the_worlds_pngs(client):
+    response = client.post("/api/world/picture", json={"settings": {"lamp": "off"}, "actions": ["up", "up"]})
+    assert response.headers["content-type"] == "image/png"
+    assert response.content.startswith(b"\x89PNG")
+    assert response.content != client.post("/api/world/picture", json={"settings": {}, "actions": []}).content
+
+
+@pytest.mark.parametrize("body, message", [
+    ({"sentence": "x" * 501, "demos": [{"actions": CUBE}]}, "sentence: at most 500 characters, not 501"),
+    ({"sentence": "   ", "demos": [{"actions": CUBE}]}, "sentence: string should have at least 1 character"),
+    ({"sentence": "Pick it up", "demos": [{"actions": ["wait"] * 501}]}, "demos.0.actions: at most 500 steps, not 501"),
+    ({"sentence": "Pick it up", "demos": []}, "demos: list should have at least 1 item after validation, not 0"),
+    ({"sentence": "Pick it up", "demos": [{"actions": CUBE}], "colour": "red"}, "colour: extra inputs are not permitted"),
+    ({"sentence": "Pick it up", "demos": [{"actions": CUBE, "positive": "maybe"}]},
+     "demos.0.positive: input should be a valid boolean, unable to interpret input"),
+    ({"sentence": "Pick it up", "demos": [{"actions": CUBE}, {"actions": ["up", "fly"], "positive": False}]},
+     "negative demonstration 1: step 2: unknown action 'fly' at (3, 4)"),
+    ({"sentence": "Pick it up", "demos": [{"actions": CUBE, "positive": False}]},
+     "mark at least one demonstration as positive"),
+    ({"sentence": "Pick it up", "demos": [{"actions": CUBE}], "settings": {"lamp": "dim"}},
+     "start state: setting 'lamp' takes on or off, not 'dim'"),
+])
+def test_bad_sessions_get_one_line_saying_what_and_where(client, body, message):
+    response = client.post("/api/sessions", json=body)
+    assert response.status_code == 422
+    assert response.json()["error"].startswith(message)
+    assert client.get("/api/sessions").json() == []  # nothing half-made is stored
+
+
+def test_a_body_that_is_not_json_is_named(client):
+    response = client.post("/api/sessions", content=b"{bad", headers={"Content-Type": "application/json"})
+    assert response.status_code == 422
+    assert response.json()["error"].startswith("the request body is not valid JSON")
+
+
+def test_the_dialogue_asks_keeps_a_bad_answer_out_and_finds_the_formula(client):
+    view = start(client).json()
+    assert view["status"] == "asking" and view["exchanges"] == []
+    question = view["question"]
+    assert (question["kind"], question["widget"]) == ("time", "number")
+
+    bad = answer(client, view["id"], "soon")
+    assert bad.status_code == 422
+    assert bad.json()["error"] == f"{question['text']} — please give a whole number of seconds, e.g. 10"
+    assert client.get(f"/api/sessions/{view['id']}").json()["question"] == question  # still open, nothing lost
+
+    done = answer(client, view["id"], "12").json()
+    assert done["status"] == "done" and done["question"] is None
+    assert done["exchanges"] == [{"kind": "time", "question": question["text"], "answer": "12"}]
+    result = done["result"]
+    assert result["formula"] == "F[0,12](itemOnRobot(purpleCube))"
+    assert result["english"] == "Within 12 seconds the robot holds the purple cube."
+    assert result["atoms"] == [{"atom": "itemOnRobot(purpleCube)", "english": "the robot holds the purple cube"}]
+    demo = result["demos"][0]
+    assert demo["positive"] and demo["satisfied"] and demo["robustness"] == 1.0
+    assert demo["series"]["itemOnRobot(purpleCube)"] == [-7.0, -6.0, -5.0, -4.0, -3.0, -2.0, -1.0, 1.0]
+    assert answer(client, view["id"], "3").status_code == 409
+    assert client.get("/api/sessions").json()[0]["formula"] == result["formula"]
+
+
+def test_an_answer_can_be_taken_back(client):
+    view = start(client).json()
+    answer(client, view["id"], "12")
+    back = client.delete(f"/api/sessions/{view['id']}/answers/last").json()
+    assert back["status"] == "asking" and back["exchanges"] == [] and back["result"] is None
+    assert answer(client, view["id"], "20").json()["result"]["formula"] == "F[0,20](itemOnRobot(purpleCube))"
+    empty = start(client).json()
+    assert client.delete(f"/api/sessions/{empty['id']}/answers/last").status_code == 409
+
+
+def test_a_restarted_server_continues_where_the_person_left_off(db, world, language):
+    with TestClient(create_app(db, world, language)) as first:
+        number = start(first, "Turn on the lamp, then pick up the purple cube", settings={"lamp": "off"},
+                       demos=[{"actions": ["up"] * 5 + ["left"] * 3 + ["lampOn"] + ["right"] * 4 + ["pick:purpleCube"]}]
+                       ).json()["id"]
+        asked = answer(first, number, "15").json()
+    with TestClient(create_app(db, world, language)) as second:
+        again = second.get(f"/api/sessions/{number}").json()
+        assert again["exchanges"] == asked["exchanges"] and again["question"] == asked["question"]
+        while again["status"] == "asking":
+            again = answer(second, number, "10").json()
+        assert again["result"]["formula"] == "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
+        assert again["settings"] == {"lamp": "off"}
+
+
+def test_two_sessions_do_not_see_each_others_answers(client):
+    one = start(client).json()["id"]
+    two = start(client, "Turn off the fire", [{"actions": FIRE}]).json()["id"]
+    answer(client, one, "12")
+    assert client.get(f"/api/sessions/{two}").json()["exchanges"] == []
+    assert answer(client, two, "5").json()["result"]["formula"] == "F[0,5](fireOff)"
+    assert client.get(f"/api/sessions/{one}").json()["result"]["formula"] == "F[0,12](itemOnRobot(purpleCube))"
+
+
+def test_a_session_exports_as_json(client):
+    number = start(client).json()["id"]
+    answer(client, number, "12")
+    response = client.get(f"/api/sessions/{number}/export")
+    assert 'attachment; filename="dialoguestl-' in response.headers["content-disposition"]
+    data = json.loads(response.content)
+    assert data["sentence"] == "Pick up the purple cube"
+    assert data["demos"] == [{"actions": CUBE, "positive": True}]
+    assert data["answers"][0]["answer"] == 12
+    assert data["result"]["formula"] == "F[0,12](itemOnRobot(purpleCube))"
+    assert client.get("/api/sessions/404/export").json() == {"error": "there is no session 404"}
+
+
+def test_a_policy_is_learned_in_the_background(client):
+    number = start(client, "Turn off the fire", [{"actions": FIRE}]).json()["id"]
+    assert client.post(f"/api/sessions/{number}/policy", json={}).status_code == 409  # no formula yet
+    answer(client, number, "5")
+    assert client.post(f"/api/sessions/{number}/policy", json={"steps": 10}).json()["error"].startswith(
+        "steps: input should be greater than or equal to 1000")
+    started = client.post(f"/api/sessions/{number}/policy", json={"steps": 20_000})
+    assert started.status_code == 202 and started.json()["status"] == "running"
+    client.app.state.trainer.wait(number, timeout=120)
+    policy = client.get(f"/api/sessions/{number}/policy").json()
+    assert policy["status"] == "done", policy
+    assert policy["result"]["success"] is True
+    assert policy["result"]["actions"] == FIRE == policy["result"]["optimum"]
+
+
+def test_training_can_be_cancelled(client):
+    number = start(client).json()["id"]
+    answer(client, number, "12")
+    client.post(f"/api/sessions/{number}/policy", json={"steps": 200_000})
+    assert client.post(f"/api/sessions/{number}/policy", json={}).json()["error"] == (
+        "a policy for this session is training already")
+    assert client.delete(f"/api/sessions/{number}/policy").status_code == 200
+    client.app.state.trainer.wait(number, timeout=60)
+    policy = client.get(f"/api/sessions/{number}/policy").json()
+    assert policy["status"] == "cancelled" and policy["done_steps"] < 200_000
+    assert client.delete(f"/api/sessions/{number}/policy").status_code == 409
+
+
+def test_each_question_comes_with_its_widget(client):
+    which = start(client, "Pick up the cube").json()
+    assert which["question"]["widget"] == "choice"
+    assert which["question"]["choices"] == [{"value": "purpleCube", "label": "purple cube"},
+                                            {"value": "greenCube", "label": "green cube"}]
+    assert answer(client, which["id"], "red").json()["error"].endswith("please choose one of: purple cube, green cube")
+    assert answer(client, which["id"], "purpleCube").json()["question"]["widget"] == "number"
+
+    unclear = start(client, "Zorble the frobnicator").json()
+    assert (unclear["question"]["kind"], unclear["question"]["widget"]) == ("paraphrase", "text")
+    assert answer(client, unclear["id"], "  ").json()["error"].endswith("please type a phrase")
+    reread = answer(client, unclear["id"], "pick up the purple cube").json()
+    assert reread["exchanges"][0]["answer"] == "pick up the purple cube"
+    assert reread["question"]["kind"] == "time"
+
+
+def test_a_behaviour_to_label_is_sent_for_animation():
+    from dialoguestl.dialogue import Question
+    from dialoguestl.web.app import _question
+
+    view = _question(Question("label", "Is this acceptable?", demo=("left", "fireOff")))
+    assert view == {"kind": "label", "text": "Is this acceptable?", "widget": "yesno", "choices": [],
+                    "demo": ["left", "fireOff"]}
+
+
+def test_a_session_of_another_world_is_named_not_replayed(client, db):
+    from dialoguestl.web.store import Store
+
+    number = Store(db).create("kitchen", "Make tea", {}, [{"actions": ["boil"], "positive": True}]).id
+    response = client.get(f"/api/sessions/{number}")
+    assert response.status_code == 409
+    assert response.json()["error"] == (f"session {number} was made in the 'kitchen' world; this server runs 'paper' "
+                                        "(dialoguestl serve --world kitchen)")

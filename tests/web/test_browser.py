@@ -1,0 +1,140 @@
+"""End to end in a real headless Chromium (Debian's, driven by Playwright): type the task,
+record the demonstration with the keyboard, answer the questions, read the formula, learn
+a policy and watch it. With ``DIALOGUESTL_SCREENSHOTS=DIR`` the main states are saved
+there as PNGs (``make screenshots`` writes the README's into ``docs/``)."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import socket
+import tempfile
+import threading
+from pathlib import Path
+
+import pytest
+import uvicorn
+from playwright import sync_api
+
+from dialoguestl.web import create_app
+
+CHROMIUM = "/usr/bin/chromium"
+# Without the networking flags the closed network refuses Chromium's own connections.
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+SHOTS = os.environ.get("DIALOGUESTL_SCREENSHOTS")
+
+if not Path(CHROMIUM).exists():
+    pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium package (.ci/run does)", pytrace=False)
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory, world, language):
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    app = create_app(tmp_path_factory.mktemp("web") / "sessions.sqlite3", world, language)
+    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    while not server.started:
+        if not thread.is_alive():
+            pytest.fail("the web server did not start")
+        thread.join(0.05)
+    yield f"http://127.0.0.1:{port}/"
+    server.should_exit = True
+    thread.join(10)
+
+
+@pytest.fixture
+def page(server):
+    profile = tempfile.mkdtemp(prefix="dialoguestl-chromium-")
+    with sync_api.sync_playwright() as playwright:
+        context = playwright.chromium.launch_persistent_context(
+            profile, executable_path=CHROMIUM, headless=True, args=FLAGS, viewport={"width": 1600, "height": 1100})
+        page = context.new_page()
+        page.goto(server)
+        page.wait_for_selector("body[data-ready=true]")
+        yield page
+        context.close()
+    shutil.rmtree(profile, ignore_errors=True)
+
+
+def shot(page, name: str) -> None:
+    if SHOTS:
+        Path(SHOTS).mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(Path(SHOTS) / f"web_{name}.png"), full_page=True)
+
+
+def demonstrate(page, keys: list[str]) -> None:
+    page.click("#stage")
+    for key in keys:
+        page.keyboard.press(key)
+    expected = f"{len(keys)} steps"
+    sync_api.expect(page.locator("#demo-status")).to_contain_text(expected)
+
+
+def answer_until_done(page, answers: dict[str, str]) -> list[str]:
+    """Answers each question by its widget; returns the questions asked."""
+    asked = []
+    while not page.locator("#result").is_visible():
+        question = page.locator(".message.question").last
+        question.wait_for()
+        text = question.inner_text().strip()
+        asked.append(text)
+        if page.locator("#answer-input").count():
+            page.fill("#answer-input", answers.get(text, answers["number"]))
+            page.keyboard.press("Enter")
+        else:
+            page.locator("#answer button", has_text=answers.get(text, answers["button"])).first.click()
+        page.wait_for_function("n => document.querySelectorAll('.message.person').length > n", arg=len(asked))
+    return asked
+
+
+def test_teach_pick_up_the_purple_cube_with_the_keyboard(page):
+    page.fill("#sentence", "Pick up the purple cube")
+    demonstrate(page, ["ArrowUp"] * 5 + ["ArrowRight", "p"])
+    page.click("#save-positive")
+    sync_api.expect(page.locator("#demos li")).to_have_count(1)
+    page.click("#start")
+    question = page.locator(".message.question").last
+    sync_api.expect(question).to_have_text("Within how many seconds should the task be done?")
+    page.fill("#answer-input", "-3")
+    page.keyboard.press("Enter")
+    sync_api.expect(page.locator("#answer-error")).to_contain_text("please give a whole number of seconds")
+    shot(page, "question")
+    page.fill("#answer-input", "12")
+    page.keyboard.press("Enter")
+
+    sync_api.expect(page.locator("#formula")).to_have_text("F[0,12](itemOnRobot(purpleCube))")
+    sync_api.expect(page.locator("#english")).to_have_text("Within 12 seconds the robot holds the purple cube.")
+    sync_api.expect(page.locator("#plots figure")).to_have_count(1)
+    sync_api.expect(page.locator("#sessions li").first).to_contain_text("F[0,12](itemOnRobot(purpleCube))")
+
+
+def test_teach_the_running_example_and_watch_the_learned_policy(page):
+    page.select_option("#setting-lamp", "off")
+    page.fill("#sentence", "Turn on the lamp, then pick up the purple cube")
+    demonstrate(page, ["ArrowUp"] * 5 + ["ArrowLeft"] * 3 + ["l"] + ["ArrowRight"] * 4 + ["p"])
+    page.click("#save-positive")
+    page.click("#start")
+    asked = answer_until_done(page, {
+        "Within how many seconds should the task be done?": "15", "number": "10", "button": "Yes"})
+    assert asked[0] == "Within how many seconds should the task be done?"
+    sync_api.expect(page.locator("#formula")).to_have_text("F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))")
+    english = page.locator("#english").inner_text()
+    assert "15 seconds" in english and "lamp" in english and "purple cube" in english
+    shot(page, "result")
+
+    page.click("#learn")
+    sync_api.expect(page.locator("#policy-progress")).to_be_visible()
+    sync_api.expect(page.locator("#cancel")).to_be_visible()
+    page.wait_for_function("document.getElementById('policy-progress').value > 0")  # live progress
+    shot(page, "training")
+    status = page.locator("#policy-status[data-success]")
+    status.wait_for(timeout=240_000)
+    assert status.get_attribute("data-success") == "true"
+    sync_api.expect(status).to_contain_text("satisfies the formula in")
+    sync_api.expect(page.locator("#policy-picture")).to_be_visible()
+    page.wait_for_timeout(3_500)  # let the animation reach the end of the path
+    shot(page, "policy")
