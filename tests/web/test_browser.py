@@ -111,6 +111,14 @@ def test_teach_pick_up_the_purple_cube_with_the_keyboard(page):
     sync_api.expect(page.locator("#plots figure")).to_have_count(1)
     sync_api.expect(page.locator("#sessions li").first).to_contain_text("F[0,12](itemOnRobot(purpleCube))")
 
+    page.reload()  # the session's address brings it back, answers and all
+    sync_api.expect(page.locator("#formula")).to_have_text("F[0,12](itemOnRobot(purpleCube))")
+    page.click("#new-session")
+    sync_api.expect(page.locator("#result")).to_be_hidden()
+    page.locator("#sessions li", has_text="Pick up the purple cube").first.click()
+    sync_api.expect(page.locator(".message.person").nth(1)).to_have_text("12")
+    sync_api.expect(page.locator("#formula")).to_have_text("F[0,12](itemOnRobot(purpleCube))")
+
 
 def test_teach_the_running_example_and_watch_the_learned_policy(page):
     page.select_option("#setting-lamp", "off")
@@ -138,3 +146,20 @@ def test_teach_the_running_example_and_watch_the_learned_policy(page):
     sync_api.expect(page.locator("#policy-picture")).to_be_visible()
     page.wait_for_timeout(3_500)  # let the animation reach the end of the path
     shot(page, "policy")
+
+
+def test_two_tabs_teach_two_tasks_at_once(page, server):
+    other = page.context.new_page()
+    other.goto(server)
+    other.wait_for_selector("body[data-ready=true]")
+    for tab, sentence, keys in ((page, "Pick up the purple cube", ["ArrowUp"] * 5 + ["ArrowRight", "p"]),
+                                (other, "Turn off the fire", ["ArrowLeft", "ArrowLeft", "f"])):
+        tab.fill("#sentence", sentence)
+        demonstrate(tab, keys)
+        tab.click("#start")
+        sync_api.expect(tab.locator(".message.question")).to_have_count(1)
+    for tab, seconds in ((other, "5"), (page, "12")):
+        tab.fill("#answer-input", seconds)
+        tab.keyboard.press("Enter")
+    sync_api.expect(page.locator("#formula")).to_have_text("F[0,12](itemOnRobot(purpleCube))")
+    sync_api.expect(other.locator("#formula")).to_have_text("F[0,5](fireOff)")
