@@ -207,3 +207,12 @@ def test_a_session_of_another_world_is_named_not_replayed(client, db):
     assert response.status_code == 409
     assert response.json()["error"] == (f"session {number} was made in the 'kitchen' world; this server runs 'paper' "
                                         "(dialoguestl serve --world kitchen)")
+
+
+def test_a_task_the_demonstration_contradicts_fails_with_the_reason_and_keeps_the_input(client):
+    view = start(client, "Turn off the fire").json()  # but the demonstration fetches the purple cube
+    assert view["status"] == "failed" and view["question"] is None and view["result"] is None
+    assert view["error"] == ("no formula fits both the sentence and the demonstrations: the closest, "
+                             "F[0,tau1](fireOff), is ruled out by positive demo 1")
+    assert view["sentence"] == "Turn off the fire" and view["demos"] == [{"actions": CUBE, "positive": True}]
+    assert client.get("/api/sessions").json()[0]["status"] == "failed"
