@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dialoguestl.stl.ast import Always, And, Eventually, Formula, Implies, Not, Or, Until
+from dialoguestl.stl.ast import Always, And, Eventually, Formula, Not, Or, map_children
 
 
 def canonical(formula: Formula) -> Formula:
@@ -14,21 +14,11 @@ def canonical(formula: Formula) -> Formula:
             return Always(interval, canonical(Not(arg)))
         case Not(Always(interval, arg)):
             return Eventually(interval, canonical(Not(arg)))
-        case Not(arg):
-            return Not(canonical(arg))
         case And(args):
             return And(_flatten(And, args))
         case Or(args):
             return Or(_flatten(Or, args))
-        case Implies(left, right):
-            return Implies(canonical(left), canonical(right))
-        case Eventually(interval, arg):
-            return Eventually(interval, canonical(arg))
-        case Always(interval, arg):
-            return Always(interval, canonical(arg))
-        case Until(interval, left, right):
-            return Until(interval, canonical(left), canonical(right))
-    return formula
+    return map_children(formula, canonical)
 
 
 def _flatten(kind: type[And] | type[Or], args: tuple[Formula, ...]) -> tuple[Formula, ...]:

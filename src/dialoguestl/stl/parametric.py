@@ -3,23 +3,9 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import replace
 
-from dialoguestl.stl.ast import (
-    Always,
-    And,
-    Arg,
-    Atom,
-    Bound,
-    Eventually,
-    Formula,
-    Implies,
-    Interval,
-    Not,
-    Or,
-    Param,
-    Until,
-    children,
-)
+from dialoguestl.stl.ast import Always, Atom, Eventually, Formula, Interval, Param, Until, children, map_children
 
 
 def parameters(formula: Formula) -> list[Param]:
@@ -44,33 +30,15 @@ def parameters(formula: Formula) -> list[Param]:
 def bind(formula: Formula, values: Mapping[str, int | float | str]) -> Formula:
     """Replace each parameter named in ``values``; parameters not named stay parameters."""
 
-    def bound(value: Bound) -> Bound:
-        return values.get(value.name, value) if isinstance(value, Param) else value  # type: ignore[return-value]
-
-    def arg(value: Arg) -> Arg:
-        return values.get(value.name, value) if isinstance(value, Param) else value  # type: ignore[return-value]
-
-    def interval(value: Interval) -> Interval:
-        return Interval(bound(value.lo), bound(value.hi))
+    def fill(value):
+        return values.get(value.name, value) if isinstance(value, Param) else value
 
     def walk(node: Formula) -> Formula:
         match node:
             case Atom(name, args):
-                return Atom(name, tuple(arg(a) for a in args))
-            case Not(inner):
-                return Not(walk(inner))
-            case And(args):
-                return And(tuple(map(walk, args)))
-            case Or(args):
-                return Or(tuple(map(walk, args)))
-            case Implies(left, right):
-                return Implies(walk(left), walk(right))
-            case Eventually(window, inner):
-                return Eventually(interval(window), walk(inner))
-            case Always(window, inner):
-                return Always(interval(window), walk(inner))
-            case Until(window, left, right):
-                return Until(interval(window), walk(left), walk(right))
-        return node
+                return Atom(name, tuple(fill(a) for a in args))
+            case Eventually() | Always() | Until():
+                node = replace(node, interval=Interval(fill(node.interval.lo), fill(node.interval.hi)))
+        return map_children(node, walk)
 
     return walk(formula)
