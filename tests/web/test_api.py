@@ -55,7 +55,7 @@ def test_pictures_are_the_worlds_pngs(client):
     ({"sentence": "Pick it up", "demos": [{"actions": CUBE, "positive": "maybe"}]},
      "demos.0.positive: input should be a valid boolean, unable to interpret input"),
     ({"sentence": "Pick it up", "demos": [{"actions": CUBE}, {"actions": ["up", "fly"], "positive": False}]},
-     "negative demonstration 1: step 2: unknown action 'fly' at (3, 4)"),
+     "negative demo 1: step 2: unknown action 'fly' at (3, 4)"),
     ({"sentence": "Pick it up", "demos": [{"actions": CUBE, "positive": False}]},
      "mark at least one demonstration as positive"),
     ({"sentence": "Pick it up", "demos": [{"actions": CUBE}], "settings": {"lamp": "dim"}},
@@ -216,3 +216,13 @@ def test_a_task_the_demonstration_contradicts_fails_with_the_reason_and_keeps_th
                              "F[0,tau1](fireOff), is ruled out by positive demo 1")
     assert view["sentence"] == "Turn off the fire" and view["demos"] == [{"actions": CUBE, "positive": True}]
     assert client.get("/api/sessions").json()[0]["status"] == "failed"
+
+
+def test_taking_back_one_of_several_answers_is_stored(client, db, world, language):
+    number = start(client, "Turn on the lamp, then pick up the purple cube", settings={"lamp": "off"},
+                   demos=[{"actions": ["up"] * 5 + ["left"] * 3 + ["lampOn"] + ["right"] * 4 + ["pick:purpleCube"]}]
+                   ).json()["id"]
+    answer(client, number, "15")
+    assert client.delete(f"/api/sessions/{number}/answers/last").json()["status"] == "asking"
+    with TestClient(create_app(db, world, language)) as again:
+        assert again.get(f"/api/sessions/{number}").json()["exchanges"] == []

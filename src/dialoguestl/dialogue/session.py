@@ -90,6 +90,18 @@ class _Task:
     negations: int = 0
 
 
+def check_demos(domain: Domain, positives: Sequence[Sequence[str]], negatives: Sequence[Sequence[str]],
+                overrides: dict | None = None) -> None:
+    """Replay every demonstration; a DemoError names the one that fails ("positive demo 2:
+    step 3: ...")."""
+    for kind, demos in (("positive", positives), ("negative", negatives)):
+        for number, demo in enumerate(demos, start=1):
+            try:
+                domain.replay(list(demo), overrides)
+            except DemoError as error:
+                raise DemoError(f"{kind} demo {number}: {error}") from None
+
+
 class Session:
     def __init__(
         self,
@@ -109,12 +121,7 @@ class Session:
         self.overrides = dict(overrides or {})
         self.language = language or language_for(domain)
         self.exchanges: list[Exchange] = []
-        for kind, demos in (("positive", positives), ("negative", negatives)):
-            for number, demo in enumerate(demos, start=1):
-                try:
-                    domain.replay(list(demo), self.overrides)
-                except DemoError as error:
-                    raise DemoError(f"{kind} demo {number}: {error}") from None
+        check_demos(domain, positives, negatives, self.overrides)
         self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
         self.positives = [tuple(d) for d in positives]
 

@@ -23,7 +23,17 @@ from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
 
 from dialoguestl import stl
-from dialoguestl.dialogue import AnswerError, Question, ReplayUser, Session, SessionError, Unanswered, parse_answer
+from dialoguestl.dialogue import (
+    AnswerError,
+    Question,
+    ReplayUser,
+    Result,
+    Session,
+    SessionError,
+    Unanswered,
+    parse_answer,
+)
+from dialoguestl.dialogue.session import check_demos
 from dialoguestl.domain import DemoError, Domain, DomainError, load_domain
 from dialoguestl.nl import language_for
 from dialoguestl.nl.normalize import InputError
@@ -145,8 +155,6 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
             raise Problem(f"a demonstration has at most {MAX_STEPS} steps")
         try:
             action = domain.resolve_key(trace[-1], body.key) if body.key else body.action
-            if action not in domain.actions:
-                raise DemoError(f"unknown action {action!r}")
             state = domain.step(trace[-1], action)
         except DemoError as error:
             raise Problem(f"step {len(body.actions) + 1}: {error}") from None
@@ -166,43 +174,47 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
         return store.list()
 
     @app.post("/api/sessions", status_code=201)
-    def create(body: NewSession, request: Request) -> dict:
+    def create(body: NewSession) -> dict:
         settings = dict(body.settings)
-        for kind in ("positive", "negative"):
-            demos = [d for d in body.demos if d.positive == (kind == "positive")]
-            for number, demo in enumerate(demos, start=1):
-                _replay(domain, demo.actions, settings, f"{kind} demonstration {number}")
-        if not any(d.positive for d in body.demos):
+        positives = [d.actions for d in body.demos if d.positive]
+        if not positives:
             raise Problem("mark at least one demonstration as positive: a demonstration of the task done right")
+        try:
+            check_demos(domain, positives, [d.actions for d in body.demos if not d.positive], settings)
+        except DomainError as error:
+            raise Problem(f"start state: {error}") from None
+        except DemoError as error:
+            raise Problem(str(error)) from None
         stored = store.create(domain.name, body.sentence, settings, [d.model_dump() for d in body.demos])
-        return _advance(stored, request)
+        return _view(stored, _outcome(stored))
 
     @app.get("/api/sessions/{number}")
-    def show(number: int, request: Request) -> dict:
-        return _advance(_session(number), request)
+    def show(number: int) -> dict:
+        stored = _session(number)
+        return _view(stored, _outcome(stored))
 
     @app.post("/api/sessions/{number}/answers")
-    def answer(number: int, body: Answer, request: Request) -> dict:
+    def answer(number: int, body: Answer) -> dict:
         stored = _session(number)
-        question = _pending(stored, request)
-        if question is None:
+        question = _outcome(stored)
+        if not isinstance(question, Question):
             raise Problem("this session has no open question", 409)
         try:
             value = parse_answer(question, body.answer)
         except AnswerError as error:
             raise Problem(f"{question.text} — {error}") from None
         stored.answers.append({"kind": question.kind, "question": question.text, "answer": value})
-        store.save(stored)
-        return _advance(stored, request)
+        store.save(stored)  # the answer is kept before anything else can go wrong
+        return _view(stored, _outcome(stored))
 
     @app.delete("/api/sessions/{number}/answers/last")
-    def take_back(number: int, request: Request) -> dict:
+    def take_back(number: int) -> dict:
         stored = _session(number)
         if not stored.answers:
             raise Problem("this session has no answer to take back", 409)
         stored.answers.pop()
-        stored.result, stored.error = None, None
-        return _advance(stored, request)
+        store.save(stored)
+        return _view(stored, _outcome(stored))
 
     @app.get("/api/sessions/{number}/export")
     def export(number: int) -> JSONResponse:
@@ -247,42 +259,36 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
                           f"{domain.name!r} (dialoguestl serve --world {stored.domain})", 409)
         return stored
 
-    def _run(stored: StoredSession, request: Request):
-        """The dialogue with the answers given: its result, or the first open question."""
+    def _outcome(stored: StoredSession) -> Result | Question | Exception:
+        """The dialogue replayed with the answers given: its result, the first open
+        question, or why it cannot go on."""
         positives = [d["actions"] for d in stored.demos if d["positive"]]
         negatives = [d["actions"] for d in stored.demos if not d["positive"]]
         user = ReplayUser([(a["question"], a["answer"]) for a in stored.answers])
-        session = Session(domain, stored.sentence, positives, user, negatives, stored.settings,
-                          request.app.state.language)
         try:
-            return session.run()
+            return Session(domain, stored.sentence, positives, user, negatives, stored.settings,
+                           app.state.language).run()
         except Unanswered as open_question:
             return open_question.question
-
-    def _pending(stored: StoredSession, request: Request) -> Question | None:
-        try:
-            outcome = _run(stored, request)
-        except (SessionError, AnswerError, DemoError, DomainError, InputError):
-            return None
-        return outcome if isinstance(outcome, Question) else None
-
-    def _advance(stored: StoredSession, request: Request) -> dict:
-        question = None
-        try:
-            outcome = _run(stored, request)
         except (SessionError, AnswerError, DemoError, DomainError, InputError) as error:
-            stored.status, stored.result, stored.error = "failed", None, str(error)
+            return error
+
+    def _view(stored: StoredSession, outcome: Result | Question | Exception) -> dict:
+        """What the page shows; the session's status and result are stored when they change."""
+        before = (stored.status, stored.result, stored.error)
+        if isinstance(outcome, Question):
+            stored.status, stored.result, stored.error = "asking", None, None
+        elif isinstance(outcome, Exception):
+            stored.status, stored.result, stored.error = "failed", None, str(outcome)
         else:
-            if isinstance(outcome, Question):
-                stored.status, stored.result, stored.error, question = "asking", None, None, outcome
-            else:
-                stored.status, stored.result, stored.error = "done", _result(domain, stored, outcome), None
-        store.save(stored)
+            stored.status, stored.result, stored.error = "done", _result(domain, stored, outcome), None
+        if (stored.status, stored.result, stored.error) != before:
+            store.save(stored)
         return {
             "id": stored.id, "created": stored.created, "sentence": stored.sentence, "settings": stored.settings,
             "demos": stored.demos, "status": stored.status, "error": stored.error,
             "exchanges": [{**a, "answer": _shown(a["answer"])} for a in stored.answers],
-            "question": _question(question) if question else None,
+            "question": _question(outcome) if isinstance(outcome, Question) else None,
             "result": stored.result, "policy": _policy(stored.id),
         }
 
