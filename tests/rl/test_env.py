@@ -1,3 +1,5 @@
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
@@ -59,11 +61,31 @@ def test_invalid_actions_change_nothing(world):
     assert info["invalid"] and env.trace[-1] == env.trace[0]
 
 
+def test_action_masks_allow_only_what_changes_the_world(world):
+    env = STLEnv(world, RUNNING, {"lamp": "off"})
+    env.reset(seed=0)
+    allowed = {token for token, ok in zip(world.actions, env.action_masks()) if ok}
+    assert allowed == {"up", "down", "left", "right", "wait"}
+    cube = dict(env.trace[0].items)["purpleCube"]
+    env.reset(options={"state": replace(env.trace[0], robot=cube)})
+    assert "pick:purpleCube" in {token for token, ok in zip(world.actions, env.action_masks()) if ok}
+
+
 def test_random_starts_are_seeded(world):
     env = STLEnv(world, RUNNING, {"lamp": "off"}, random_start=True)
     starts = [env.reset(seed=s)[0].tolist() for s in (1, 2, 1)]
     assert starts[0] == starts[2] and starts[0] != starts[1]
     assert env.trace[0].robot not in world.layout.walls
+
+
+def test_random_starts_can_be_a_share_of_the_episodes(world):
+    env = STLEnv(world, RUNNING, {"lamp": "off"}, random_start=0.5)
+    start = world.initial_state({"lamp": "off"}).robot
+    moved = 0
+    for seed in range(200):
+        env.reset(seed=seed)
+        moved += env.trace[0].robot != start
+    assert 60 < moved < 100  # half of the episodes, less the draws that land on the start cell
 
 
 def test_monitor_features_follow_the_residual(world):

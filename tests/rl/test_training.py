@@ -1,5 +1,7 @@
 """Training smoke runs of a few seconds; heavy training lives in benchmarks/rl.py."""
 
+from stable_baselines3.common.callbacks import BaseCallback
+
 from dialoguestl.domain import load_domain
 from dialoguestl.rl import evaluate, make_env, train_dqn, train_tabular
 from dialoguestl.stl import parse
@@ -15,6 +17,19 @@ def test_dqn_trains_and_records_a_curve():
     env = make_env(world, FIRE)
     result = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
     assert result.episodes == 1 and len(result.actions) <= 5
+
+
+def test_exploration_tries_only_actions_that_do_something():
+    world = load_domain("paper")
+    tried = []
+
+    class Record(BaseCallback):
+        def _on_step(self) -> bool:
+            tried.append(self.locals["infos"][0]["invalid"])
+            return True
+
+    train_dqn(world, FIRE, steps=400, seed=0, callback=Record())  # all 400 in the random warm-up
+    assert len(tried) == 400 and not any(tried)
 
 
 def test_tabular_baseline_learns_a_tiny_formula():

@@ -73,7 +73,7 @@ class STLEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array", "ansi"], "render_fps": 4}
 
-    def __init__(self, domain: Domain, formula: Formula, overrides: dict | None = None, random_start: bool = False,
+    def __init__(self, domain: Domain, formula: Formula, overrides: dict | None = None, random_start: float = 0.0,
                  render_mode: str | None = None, max_steps: int = SAFETY_CAP) -> None:
         self.domain = domain
         self.formula = formula
@@ -98,7 +98,7 @@ class STLEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         state = self.domain.initial_state(self.overrides)
-        if self.random_start:
+        if self.random_start and self.np_random.random() < self.random_start:
             state = self.domain.randomize(state, self.np_random)
         if options and "state" in options:
             state = options["state"]
@@ -122,6 +122,18 @@ class STLEnv(gym.Env):
         if terminated or truncated:
             info.update(self.outcome())
         return self._observation(), 0.0, terminated, truncated, info
+
+    def action_masks(self) -> np.ndarray:
+        """The actions worth trying now (sb3-contrib's name for the mask): those the world
+        allows and that change it, and the idle action. The others leave the world as it is."""
+        state = self.trace[-1]
+        mask = np.zeros(len(self.domain.actions), dtype=bool)
+        for i, token in enumerate(self.domain.actions):
+            try:
+                mask[i] = token == self.domain.idle_action or self.domain.step(state, token) != state
+            except DemoError:
+                pass
+        return mask
 
     def render(self):
         if self.render_mode == "rgb_array":

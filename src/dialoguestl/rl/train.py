@@ -22,15 +22,35 @@ EXPLORATION_STEPS = 10_000  # epsilon falls from 1 to its floor over this many s
 MAX_STEPS_BETWEEN_EVALS = 2_000  # long episodes (invariants) are evaluated at least this often
 
 
+class ExploringDQN(DQN):
+    """Stable-Baselines3's DQN, except that its random actions (the warm-up and each
+    epsilon-greedy step) are drawn from the actions worth trying in the current state
+    (the environment's ``action_masks``) instead of from all of them: in the paper world
+    only 5 or 6 of the 21 actions do anything in most cells. Greedy actions, the targets
+    and the evaluation are DQN's own."""
+
+    def _sample_action(self, learning_starts, action_noise=None, n_envs=1):
+        if self.num_timesteps < learning_starts or np.random.rand() < self.exploration_rate:
+            masks = self.env.env_method("action_masks")
+            action = np.array([self.action_space.np_random.choice(np.flatnonzero(mask)) for mask in masks])
+        else:
+            action, _ = self.predict(self._last_obs, deterministic=True)
+        return action, action
+
+
 def gamma_for(horizon: int) -> float:
-    return 0.98 if horizon < 200 else 0.995
+    """A steep discount for short tasks, so that a shorter way to satisfy the formula is
+    worth clearly more than a longer one (0.98 left DQN on 14-step routes where 12 do)."""
+    return 0.9 if horizon < 200 else 0.995
 
 
-def make_env(domain: Domain, formula: Formula, overrides=None, reward: str = DEFAULT_REWARD, random_start=False,
-             render_mode=None):
+def make_env(domain: Domain, formula: Formula, overrides=None, reward: str = DEFAULT_REWARD, random_start: float = 0.0,
+             render_mode=None, gamma: float | None = None):
+    """The environment with its reward; the shaping potential is discounted with the
+    learner's ``gamma`` (by default ``gamma_for`` the horizon)."""
     env = STLEnv(domain, formula, overrides, random_start=random_start, render_mode=render_mode)
     if reward == "shaped":
-        return REWARDS[reward](env, gamma=gamma_for(env.horizon))
+        return REWARDS[reward](env, gamma=gamma or gamma_for(env.horizon))
     return REWARDS[reward](env)
 
 
@@ -118,18 +138,27 @@ class Training:
 
 
 def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_000, seed: int = 0,
-              reward: str = DEFAULT_REWARD, random_start: bool = False, progress_bar: bool = False,
+              reward: str = DEFAULT_REWARD, random_start: float = 0.0, progress_bar: bool = False,
               stop_at_success: bool = False, eval_every: int = 25, eval_episodes: int = 1,
-              stop_length: int | None = None, callback: BaseCallback | None = None) -> Training:
+              stop_length: int | None = None, callback: BaseCallback | None = None,
+              exploring_starts: float = 0.5, explore_all_actions: bool = False,
+              gamma: float | None = None) -> Training:
     """Train DQN for at most ``steps``; stop early once the greedy policy succeeds (with
     ``stop_at_success``) or succeeds in at most ``stop_length`` steps, or when
-    ``callback`` (say, a progress bar with a cancel button) says stop."""
-    env = make_env(domain, formula, overrides, reward, random_start)
-    eval_env = make_env(domain, formula, overrides, reward, random_start)
-    horizon = env.unwrapped.horizon
-    model = DQN(
+    ``callback`` (say, a progress bar with a cancel button) says stop.
+
+    ``exploring_starts`` of the training episodes begin from a random variant of the
+    start state (``Domain.randomize``: another start cell), as in Monte Carlo exploring
+    starts: the learner then sees the states near every obligation early, not only those
+    its current route passes; it is evaluated from the real start (or from random starts
+    when ``random_start`` is 1, what it is then trained for). ``explore_all_actions``
+    explores as plain DQN does; ``gamma`` overrides ``gamma_for`` the horizon."""
+    env = make_env(domain, formula, overrides, reward, max(random_start, exploring_starts), gamma=gamma)
+    eval_env = make_env(domain, formula, overrides, reward, random_start, gamma=gamma)
+    gamma = gamma or gamma_for(env.unwrapped.horizon)
+    model = (DQN if explore_all_actions else ExploringDQN)(
         "MlpPolicy", env, seed=seed, learning_rate=1e-3, buffer_size=50_000, learning_starts=500, batch_size=64,
-        gamma=gamma_for(horizon), train_freq=1, target_update_interval=250, exploration_fraction=min(0.4, EXPLORATION_STEPS / steps),
+        gamma=gamma, train_freq=1, target_update_interval=250, exploration_fraction=min(0.4, EXPLORATION_STEPS / steps),
         exploration_final_eps=0.05, policy_kwargs={"net_arch": [128, 128]}, verbose=0, device="cpu",
     )
     curve = LearningCurve(eval_env, every=eval_every, episodes=eval_episodes, stop_at_success=stop_at_success,
