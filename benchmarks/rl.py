@@ -21,58 +21,29 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
+from rl_common import RUNNING, targets, train_run
 
 ROOT = Path(__file__).resolve().parent
-TASKS = ROOT.parent.parent / "shared" / "paper" / "tasks.json"
 RESULTS = ROOT / "results" / "rl.json"
 TABLE = ROOT / "results" / "rl.md"
 DOCS = ROOT.parent / "docs"
-RUNNING = "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
 STEPS = 75_000  # the budget; training stops once the greedy policy is as short as the optimum
 RANDOM_START_STEPS = 80_000
 SEEDS = (0, 1, 2)
 
 
-def _targets():
-    from dialoguestl.domain import load_benchmark
-    from dialoguestl.stl import parse
-
-    benchmark = load_benchmark(TASKS)
-    targets = {"running example": (parse(RUNNING), {"lamp": "off"})}
-    targets.update({task.id: (task.target, task.overrides) for task in benchmark.tasks})
-    return benchmark.domain, targets
-
-
 def run(job: tuple[str, int]) -> dict:
-    """One formula, one seed (in a worker process, one thread: two run side by side)."""
-    import torch
-
-    from dialoguestl.rl import evaluate, make_env, plan, train_dqn
+    """One formula, one seed (in a worker process: two run side by side)."""
     from dialoguestl.rl.figures import learning_curve
 
-    torch.set_num_threads(1)
     name, seed = job
-    domain, targets = _targets()
-    formula, overrides = targets[name]
-    optimum = plan(domain, formula, overrides)
-    env = make_env(domain, formula, overrides)
-    # An invariant's episodes last its whole horizon, however short its optimum.
-    target = env.unwrapped.horizon if optimum.actions == () else len(optimum.actions or ())
-    training = train_dqn(domain, formula, overrides, steps=STEPS, seed=seed, stop_length=target)
-    greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
+    row, training, greedy = train_run(name, seed, STEPS)
     if name == "running example" and seed == SEEDS[0]:
-        learning_curve(training.curve.points, DOCS / "running_example_curve.png", f"DQN on {formula} (lamp off)")
-        domain.picture(greedy.trace).save(DOCS / "running_example_policy.png")
-    row = {
-        "seed": seed, "success": greedy.success_rate, "robustness": greedy.mean_robustness,
-        "length": len(greedy.actions), "first_perfect_episode": training.curve.first_perfect,
-        "episodes": training.curve.done_episodes, "seconds": round(training.seconds, 1), "actions": greedy.actions,
-    }
-    print(f"{name:<16} seed {seed}  success {row['success']:.0%}  length {row['length']} (optimum "
-          f"{None if optimum.actions is None else len(optimum.actions)})  first 100% after "
-          f"{row['first_perfect_episode']} episodes  {row['seconds']:.0f} s", flush=True)
-    return {"task": name, "formula": str(formula), "optimum": None if optimum.actions is None else len(optimum.actions),
-            **row}
+        learning_curve(training.curve.points, DOCS / "running_example_curve.png", f"DQN on {RUNNING} (lamp off)")
+        targets()[0].picture(greedy.trace).save(DOCS / "running_example_policy.png")
+    print(f"{name:<16} seed {seed}  success {row['success']:.0%}  length {row['length']} (optimum {row['optimum']})  "
+          f"first 100% after {row['first_perfect_episode']} episodes  {row['seconds']:.0f} s", flush=True)
+    return row
 
 
 def combine(runs: list[dict]) -> list[dict]:
@@ -97,12 +68,11 @@ def combine(runs: list[dict]) -> list[dict]:
 def random_starts() -> dict:
     import torch
 
-    from dialoguestl.domain import load_domain
     from dialoguestl.rl import make_env, plan, train_dqn
-    from dialoguestl.stl import parse
 
     torch.set_num_threads(1)
-    domain, formula, overrides = load_domain("paper"), parse(RUNNING), {"lamp": "off"}
+    domain, found = targets()
+    formula, overrides = found["running example"]
     start = time.perf_counter()
     training = train_dqn(domain, formula, overrides, steps=RANDOM_START_STEPS, seed=SEEDS[0], random_start=True,
                          eval_every=100, eval_episodes=10)
@@ -150,8 +120,7 @@ def main() -> None:
     only = set(sys.argv[1:])
     if "running" in only:
         only = (only - {"running"}) | {"running example"}
-    _, targets = _targets()
-    names = [name for name in targets if not only or name in only]
+    names = [name for name in targets()[1] if not only or name in only]
     with ProcessPoolExecutor(max_workers=2) as pool:
         jobs = [(name, seed) for name in names for seed in SEEDS]
         starts = pool.submit(random_starts) if not only else None

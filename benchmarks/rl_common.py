@@ -1,0 +1,49 @@
+"""What the two reinforcement-learning benchmarks share: the target formulas (the 17
+tasks' and the paper's running example, with their initial-state overrides) and one
+training run measured against the exact planner."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+TASKS = Path(__file__).resolve().parent.parent.parent / "shared" / "paper" / "tasks.json"
+RUNNING = "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
+
+
+def targets():
+    """The paper world and ``{name: (formula, overrides)}``, the running example first."""
+    from dialoguestl.domain import load_benchmark
+    from dialoguestl.stl import parse
+
+    benchmark = load_benchmark(TASKS)
+    found = {"running example": (parse(RUNNING), {"lamp": "off"})}
+    found.update({task.id: (task.target, task.overrides) for task in benchmark.tasks})
+    return benchmark.domain, found
+
+
+def train_run(name: str, seed: int, steps: int, **options):
+    """Train DQN on one target with one seed (one torch thread, so that two runs share
+    the two cores and a seed repeats), stopping once the greedy policy is as short as
+    the planner's optimum; then roll the greedy policy out. ``options`` go to
+    ``train_dqn`` (the reward, the exploration). Returns the row, the training and the
+    greedy evaluation."""
+    import torch
+
+    from dialoguestl.rl import evaluate, make_env, plan, train_dqn
+
+    torch.set_num_threads(1)
+    domain, found = targets()
+    formula, overrides = found[name]
+    optimum = plan(domain, formula, overrides).actions
+    env = make_env(domain, formula, overrides)
+    # An invariant's episodes last its whole horizon, however short its optimum.
+    stop = env.unwrapped.horizon if optimum == () else len(optimum or ())
+    training = train_dqn(domain, formula, overrides, steps=steps, seed=seed, stop_length=stop, **options)
+    greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
+    row = {
+        "task": name, "formula": str(formula), "optimum": None if optimum is None else len(optimum),
+        "seed": seed, "success": greedy.success_rate, "robustness": greedy.mean_robustness,
+        "length": len(greedy.actions), "first_perfect_episode": training.curve.first_perfect,
+        "episodes": training.curve.done_episodes, "seconds": round(training.seconds, 1), "actions": greedy.actions,
+    }
+    return row, training, greedy
