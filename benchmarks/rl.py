@@ -1,6 +1,6 @@
 """Deep Q-learning on the 17 target formulas of the paper, against the exact planner.
 
-Run with ``python benchmarks/rl.py`` (``make bench-rl``; about 25 minutes on 2 cores, so
+Run with ``python benchmarks/rl.py`` (``make bench-rl``; about 10 minutes on 2 cores, so
 ``make bench`` leaves it out); ``python benchmarks/rl.py task_4 running`` re-runs some
 formulas and keeps the other rows. For each target (with its task's initial-state
 overrides) and each of three seeds: train Stable-Baselines3 DQN, evaluate the greedy

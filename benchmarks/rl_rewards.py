@@ -1,11 +1,12 @@
-"""Which reward to train with: each reward wrapper, same DQN, same budget, on several
-formulas of different shapes and several seeds.
+"""How to train: each reward wrapper, same DQN, same budget, on several formulas of
+different shapes and several seeds; then the default training without one of its
+exploration choices at a time, on the formulas where they matter.
 
 Run with ``python benchmarks/rl_rewards.py [SEED ...]`` (seeds 0 1 2 by default; about
-25 minutes on 2 cores). Each run stops once the greedy policy is as short as the
+30 minutes on 2 cores). Each run stops once the greedy policy is as short as the
 planner's optimum. Writes ``benchmarks/results/rl_rewards.json``: every run, and per
-reward the share of runs whose greedy policy succeeds, the share that reach the
-optimum, and the median episodes until the first greedy success; and the table
+configuration the share of runs whose greedy policy succeeds, the share that reach the
+optimum, and the median episodes until the first greedy success; and the two tables of
 ``benchmarks/results/rl_rewards.md`` (the README's).
 """
 
@@ -21,88 +22,84 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent
 RESULTS = ROOT / "results" / "rl_rewards.json"
 TABLE = ROOT / "results" / "rl_rewards.md"
-TASKS = ROOT.parent.parent / "shared" / "paper" / "tasks.json"
-RUNNING = "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
-FORMULAS = ["running", "task_4", "task_8", "task_16"]  # ordered goals, an until, a tight conjunction
+FORMULAS = ["running example", "task_4", "task_8", "task_16"]  # ordered goals, an until, a tight conjunction
 STEPS = 20_000
-
-
-def _targets():
-    from dialoguestl.domain import load_benchmark
-    from dialoguestl.stl import parse
-
-    benchmark = load_benchmark(TASKS)
-    targets = {"running": (parse(RUNNING), {"lamp": "off"})}
-    targets.update({task.id: (task.target, task.overrides) for task in benchmark.tasks})
-    return benchmark.domain, targets
+# The default (the shaped reward, exploring starts, exploration among the actions that do
+# something, discount 0.9) without one of its choices, on the formulas where order and
+# slack make DQN's exploration hard.
+ABLATIONS = {
+    "shaped, no exploring starts": {"exploring_starts": 0.0},
+    "shaped, exploring all actions": {"explore_all_actions": True},
+    "shaped, discount 0.98": {"gamma": 0.98},
+}
+ABLATION_FORMULAS = ["running example", "task_7", "task_16"]
+CONFIGS = {reward: {"reward": reward} for reward in ("dense", "flag", "shaped", "sparse")} | ABLATIONS
 
 
 def run(job: tuple[str, str, int]) -> dict:
-    import torch
+    from rl_common import train_run
 
-    from dialoguestl.rl import evaluate, make_env, plan, train_dqn
-
-    torch.set_num_threads(1)
-    reward, name, seed = job
-    domain, targets = _targets()
-    formula, overrides = targets[name]
-    optimum = len(plan(domain, formula, overrides).actions)
-    training = train_dqn(domain, formula, overrides, steps=STEPS, seed=seed, reward=reward, stop_length=optimum)
-    greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], make_env(domain, formula, overrides))
-    row = {"reward": reward, "formula": name, "seed": seed, "success": greedy.success_rate,
-           "length": len(greedy.actions), "optimum": optimum, "first_perfect_episode": training.curve.first_perfect,
-           "episodes": training.curve.done_episodes, "seconds": round(training.seconds, 1)}
+    config, name, seed = job
+    row, _, _ = train_run(name, seed, STEPS, **CONFIGS[config])
+    row = {"training": config, **{k: row[k] for k in ("task", "seed", "success", "length", "optimum",
+                                                     "first_perfect_episode", "episodes", "seconds")}}
     print(json.dumps(row), flush=True)
     return row
 
 
-def summary(rows: list[dict]) -> list[dict]:
-    out = []
-    for reward in sorted({r["reward"] for r in rows}):
-        mine = [r for r in rows if r["reward"] == reward]
-        firsts = [r["first_perfect_episode"] for r in mine if r["first_perfect_episode"] is not None]
-        out.append({
-            "reward": reward, "runs": len(mine),
-            "success": sum(r["success"] == 1.0 for r in mine) / len(mine),
-            "optimal": sum(r["success"] == 1.0 and r["length"] == r["optimum"] for r in mine) / len(mine),
-            "median_first_perfect_episode": float(np.median(firsts)) if firsts else None,
-        })
-    return out
+def formulas_for(config: str) -> list[str]:
+    if config in ABLATIONS:
+        return ABLATION_FORMULAS
+    return list(dict.fromkeys(FORMULAS + ABLATION_FORMULAS)) if config == "shaped" else FORMULAS
 
 
-def table(rows: list[dict], totals: list[dict]) -> str:
-    """Per reward and formula: satisfying runs, optimal runs, episodes to the first success."""
-    lines = ["| reward | " + " | ".join(FORMULAS) + " | all: satisfying, optimal, median episodes |",
-             "|---|" + "---|" * (len(FORMULAS) + 1)]
-    for total in totals:
+def totals(runs: list[dict]) -> dict:
+    """Of some runs: the share whose greedy policy succeeds, the share as short as the
+    optimum, and the median episode of the first greedy success."""
+    firsts = [r["first_perfect_episode"] for r in runs if r["first_perfect_episode"] is not None]
+    return {
+        "runs": len(runs),
+        "success": sum(r["success"] == 1.0 for r in runs) / len(runs),
+        "optimal": sum(r["success"] == 1.0 and r["length"] == r["optimum"] for r in runs) / len(runs),
+        "median_first_perfect_episode": float(np.median(firsts)) if firsts else None,
+    }
+
+
+def table(rows: list[dict], configs: list[str], formulas: list[str]) -> str:
+    """Per configuration and formula: satisfying runs, optimal runs, episodes to the first success."""
+    lines = ["| training | " + " | ".join(formulas) + " | all: satisfying, optimal, median episodes |",
+             "|---|" + "---|" * (len(formulas) + 1)]
+    for config in configs:
         cells = []
-        for name in FORMULAS:
-            runs = [r for r in rows if r["reward"] == total["reward"] and r["formula"] == name]
-            good = sum(r["success"] == 1.0 for r in runs)
-            best = sum(r["success"] == 1.0 and r["length"] == r["optimum"] for r in runs)
-            firsts = sorted(r["first_perfect_episode"] for r in runs if r["first_perfect_episode"] is not None)
-            cells.append(f"{good}/{len(runs)} ({best} optimal)" + (f", {firsts[len(firsts) // 2]:,}" if firsts else ""))
+        for name in formulas:
+            runs = [r for r in rows if r["training"] == config and r["task"] == name]
+            total = totals(runs)
+            first = total["median_first_perfect_episode"]
+            cells.append(f"{round(total['success'] * len(runs))}/{len(runs)} "
+                         f"({round(total['optimal'] * len(runs))} optimal)" + (f", {first:,.0f}" if first else ""))
+        total = totals([r for r in rows if r["training"] == config and r["task"] in formulas])
         median = total["median_first_perfect_episode"]
         episodes = "never" if median is None else f"{median:,.0f}"
-        overall = f"{total['success']:.0%}, {total['optimal']:.0%}, {episodes}"
-        lines.append(f"| `{total['reward']}` | " + " | ".join(cells) + f" | {overall} |")
+        lines.append(f"| `{config}` | " + " | ".join(cells) +
+                     f" | {total['success']:.0%}, {total['optimal']:.0%}, {episodes} |")
     return "\n".join(lines) + "\n"
 
 
 def main() -> None:
-    from dialoguestl.rl import REWARDS
-
     seeds = [int(s) for s in sys.argv[1:]] or [0, 1, 2]
-    jobs = [(reward, name, seed) for reward in sorted(REWARDS) for name in FORMULAS for seed in seeds]
+    jobs = [(config, name, seed) for config in CONFIGS for name in formulas_for(config) for seed in seeds]
     with ProcessPoolExecutor(max_workers=2) as pool:
         rows = list(pool.map(run, jobs))
-    totals = summary(rows)
-    for line in totals:
-        print(f"{line['reward']:<7} success {line['success']:.0%}  optimal {line['optimal']:.0%}  "
+    summary = {config: totals([r for r in rows if r["training"] == config]) for config in CONFIGS}
+    for config, line in summary.items():
+        print(f"{config:<30} success {line['success']:.0%}  optimal {line['optimal']:.0%}  "
               f"median first success after {line['median_first_perfect_episode']} episodes")
     RESULTS.write_text(json.dumps({"command": "python benchmarks/rl_rewards.py", "steps": STEPS, "seeds": seeds,
-                                   "formulas": FORMULAS, "summary": totals, "runs": rows}, indent=2) + "\n")
-    TABLE.write_text(table(rows, totals))
+                                   "formulas": FORMULAS, "ablation_formulas": ABLATION_FORMULAS,
+                                   "summary": summary, "runs": rows}, indent=2) + "\n")
+    rewards = [c for c in CONFIGS if c not in ABLATIONS]
+    TABLE.write_text("Rewards:\n\n" + table(rows, rewards, FORMULAS) + "\nThe default without one of its choices:\n\n"
+                     + table(rows, ["shaped", *ABLATIONS], ABLATION_FORMULAS))
     print(f"wrote {RESULTS} and {TABLE}")
 
 
