@@ -30,6 +30,7 @@ class ExploringDQN(DQN):
     and the evaluation are DQN's own."""
 
     def _sample_action(self, learning_starts, action_noise=None, n_envs=1):
+        # np.random is what SB3 seeds and what its own epsilon-greedy step draws from.
         if self.num_timesteps < learning_starts or np.random.rand() < self.exploration_rate:
             masks = self.env.env_method("action_masks")
             action = np.array([self.action_space.np_random.choice(np.flatnonzero(mask)) for mask in masks])
