@@ -35,6 +35,31 @@ def test_condition_without_a_comma(read):
     assert atoms(read("If the gate is open close it")) == ["doorOpen", "doorClosed"]
 
 
+@pytest.mark.parametrize("sentence", ["Should the gate be open, close it", "If you find the gate open, close it",
+                                      "When you see the gate open, close it"])
+def test_conditions_by_inversion_or_by_finding(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["doorOpen", "doorClosed"]
+    assert relations(result) == [("if", "->", 0, 1)]
+
+
+def test_should_without_a_second_clause_is_not_a_condition(read):
+    assert relations(read("Should you open the door")) == []
+
+
+def test_not_until_is_before(read):
+    result = read("Do not pick up the key until the fire is out")
+    assert atoms(result) == ["itemOnRobot(key)", "fireOff"]
+    assert not result.clauses[0].negated
+    assert relations(result) == [("before", "U", 1, 0)]  # fire out U key
+    assert result.order == ((1, 0),)
+
+
+def test_until_keeps_its_meaning_without_a_negation(read):
+    result = read("Keep the lamp on until you pick up the purple cube")
+    assert relations(result)[0][:2] == ("until", "U") and relations(result)[0][2:] == (0, 1)
+
+
 def test_if_else(read):
     result = read("If fire is on, turn off the fire, else pick up the key")
     assert atoms(result) == ["fireOn", "fireOff", "itemOnRobot(key)"]
@@ -52,6 +77,7 @@ def test_if_else(read):
         ("avoid hitting the wall", "robotAtWall", None),
         ("Always don\u2019t hit into walls", "robotAtWall", "G"),
         ("stay away from the water at all times", "robotAtWater", "G"),
+        ("Keep the robot away from any water", "robotAtWater", None),
     ],
 )
 def test_negation_scope(read, sentence, atom, operator):

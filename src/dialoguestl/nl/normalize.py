@@ -79,6 +79,8 @@ def normalize(sentence: str) -> Normalized:
     text = re.sub(r"\b(?:half a minute|half minute)\b", "30 seconds", text)
     text = _DURATION.sub(_duration, text)
     text = _coordinates(text)
+    # "Should the fire be burning, put it out": a condition by inversion, as "if".
+    text = re.sub(r"^(?:and |but )?should (?=(?:the|a|an|there|it|you|your)\b[^,;]*[,;])", "if ", text)
     text = re.sub(r"\s+([,;.!?])", r"\1", text)
     text = re.sub(r"([!?.;,])\1+", r"\1", text)
     text = re.sub(r"\s+", " ", text).strip(" .!?")

@@ -221,6 +221,7 @@ class DomainLanguage:
             mapping[index] = len(kept)
             kept.append(self._clause(len(kept), clause, ground, ranking))
         connectives = self._connectives(raw, mapping)
+        kept, connectives = _not_until(kept, connectives, self.model.kind_operator["before"])
         kept, connectives = _merge_repeats(kept, connectives)
         order, known = _order(kept, connectives)
         adverbs = tuple(
@@ -320,6 +321,19 @@ class DomainLanguage:
                 first, second = mapping[kept[position - 1]], new
             out.append(Connective(text, kind, operator, confidence, certain, first, second))
         return tuple(out)
+
+
+def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], before: str):
+    """"Do not pick up the key until the fire is out" asks for the fire out before the
+    key: "not A until B" reads as "B before A", with A no longer negated."""
+    clauses = list(clauses)
+    out = []
+    for k in connectives:
+        if k.kind == "until" and clauses[k.first].negated:
+            clauses[k.first] = replace(clauses[k.first], negated=False)
+            k = replace(k, kind="before", operator=before, first=k.second, second=k.first)
+        out.append(k)
+    return clauses, tuple(out)
 
 
 def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...]):
