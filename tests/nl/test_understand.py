@@ -55,6 +55,19 @@ def test_not_until_is_before(read):
     assert result.order == ((1, 0),)
 
 
+@pytest.mark.parametrize("sentence", ["The purple cube may only be picked up after the lamp is on",
+                                      "Only after turning on the lamp, pick up the purple cube",
+                                      "Pick up the purple cube only once the lamp is on"])
+def test_only_after_is_before(read, sentence):
+    result = read(sentence)
+    lamp = atoms(result).index("lampOn")
+    assert relations(result) == [("before", "U", lamp, 1 - lamp)]  # lamp U cube
+
+
+def test_after_without_only_stays_after(read):
+    assert relations(read("Pick up the purple cube after turning on the lamp"))[0][:2] == ("after", "&")
+
+
 def test_until_keeps_its_meaning_without_a_negation(read):
     result = read("Keep the lamp on until you pick up the purple cube")
     assert relations(result)[0][:2] == ("until", "U") and relations(result)[0][2:] == (0, 1)

@@ -222,6 +222,7 @@ class DomainLanguage:
             kept.append(self._clause(len(kept), clause, ground, ranking))
         connectives = self._connectives(raw, mapping)
         kept, connectives = _not_until(kept, connectives, self.model.kind_operator["before"])
+        connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
         kept, connectives = _merge_repeats(kept, connectives)
         order, known = _order(kept, connectives)
         adverbs = tuple(
@@ -334,6 +335,17 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
             k = replace(k, kind="before", operator=before, first=k.second, second=k.first)
         out.append(k)
     return clauses, tuple(out)
+
+
+def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], before: str):
+    """"Pick up the cube only once the lamp is on", "the cube may only be picked up after
+    the lamp is on": not before it, so "the lamp on before the cube"."""
+    out = []
+    for k in connectives:
+        if k.kind in ("after", "once") and "only" in k.text.split() + clauses[k.second].text.split():
+            k = replace(k, kind="before", operator=before)
+        out.append(k)
+    return tuple(out)
 
 
 def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...]):
