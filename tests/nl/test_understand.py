@@ -43,6 +43,24 @@ def test_conditions_by_inversion_or_by_finding(read, sentence):
     assert relations(result) == [("if", "->", 0, 1)]
 
 
+def test_a_question_before_an_order_is_a_condition(read):
+    result = read("gate open? close it")
+    assert atoms(result) == ["doorOpen", "doorClosed"]
+    assert relations(result) == [("if", "->", 0, 1)]
+
+
+@pytest.mark.parametrize("sentence", ["Could you open the door? thanks", "Can you open the door?"])
+def test_a_request_put_as_a_question_is_not_a_condition(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["doorOpen"] and relations(result) == []
+
+
+def test_else_as_if_it_is_not(read):
+    result = read("When the fire is on put it out, and if it is not, pick up the key")
+    assert atoms(result) == ["fireOn", "fireOff", "itemOnRobot(key)"]
+    assert relations(result) == [("if", "->", 0, 1), ("else", "->", 0, 2)]
+
+
 def test_should_without_a_second_clause_is_not_a_condition(read):
     assert relations(read("Should you open the door")) == []
 
@@ -91,6 +109,7 @@ def test_if_else(read):
         ("Always don\u2019t hit into walls", "robotAtWall", "G"),
         ("stay away from the water at all times", "robotAtWater", "G"),
         ("Keep the robot away from any water", "robotAtWater", None),
+        ("walls are off limits", "robotAtWall", None),
     ],
 )
 def test_negation_scope(read, sentence, atom, operator):

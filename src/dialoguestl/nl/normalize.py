@@ -79,7 +79,11 @@ def normalize(sentence: str) -> Normalized:
     text = re.sub(r"\b(?:half a minute|half minute)\b", "30 seconds", text)
     text = _DURATION.sub(_duration, text)
     text = _coordinates(text)
-    # "Should the fire be burning, put it out": a condition by inversion, as "if".
+    # "Oven on? Turn it off": a question followed by an order is a condition, unless the
+    # question is itself the request ("could you shut the window? thanks").
+    text = re.sub(r"^(?!(?:can|could|would|will|shall|may|do|did|what|where|when|which|who|how|why|is there)\b)"
+                  r"([^?]*[a-z][^?]*)\?\s*(?=[a-z(])", r"if \1, ", text)
+    # "Should the oven be hot, turn it off": a condition by inversion, as "if".
     text = re.sub(r"^(?:and |but )?should (?=(?:the|a|an|there|it|you|your)\b[^,;]*[,;])", "if ", text)
     text = re.sub(r"\s+([,;.!?])", r"\1", text)
     text = re.sub(r"([!?.;,])\1+", r"\1", text)

@@ -149,9 +149,9 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
         return False
     condition = segment["connective"] is not None and segment["connective"][0] in subordinators
     if condition and (i + 1 == len(doc) or doc[i + 1].is_punct):
-        return False  # "if you find the door open, shut it": the condition's last word, a state
-    if condition and before.pos_ not in ("AUX", "PART", "DET", "PRON"):
-        return True  # "if light on switch light off": a condition is short; the task follows
+        return False  # "if you find the window open, shut it": the condition's last word, a state
+    if condition and (before.pos_ not in ("AUX", "PART", "DET", "PRON") or before.text in ("on", "off")):
+        return True  # "if light on switch light off", "when the oven is on turn it off": the task follows
     if before.pos_ in _NO_SPLIT_BEFORE:
         return False
     if token.dep_ in ("ccomp", "xcomp") and token.head.i < i and token.head.i in content:
