@@ -61,6 +61,18 @@ def test_else_as_if_it_is_not(read):
     assert relations(result) == [("if", "->", 0, 1), ("else", "->", 0, 2)]
 
 
+def test_when_you_get_to_a_place_is_once(read):
+    result = read("When you get to (7,4), take the green cube")
+    assert atoms(result) == ["robotAt(7,4)", "itemOnRobot(greenCube)"]
+    assert relations(result) == [("once", "&", 0, 1)]
+
+
+def test_a_causative_participle_stays_in_its_clause(read):
+    result = read("Have the fire put out before you grab the key")
+    assert atoms(result) == ["fireOff", "itemOnRobot(key)"]
+    assert relations(result) == [("before", "U", 0, 1)]
+
+
 def test_should_without_a_second_clause_is_not_a_condition(read):
     assert relations(read("Should you open the door")) == []
 

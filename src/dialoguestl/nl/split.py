@@ -154,6 +154,8 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
         return True  # "if light on switch light off", "when the oven is on turn it off": the task follows
     if before.pos_ in _NO_SPLIT_BEFORE:
         return False
+    if token.tag_ == "VBN" and doc[content[0]].text in ("have", "get", "make"):
+        return False  # "have the window shut": a causative's participle, not a new order
     if token.dep_ in ("ccomp", "xcomp") and token.head.i < i and token.head.i in content:
         return False  # "make the music stop playing": a verb that completes the one before
     if token.pos_ == "VERB":
