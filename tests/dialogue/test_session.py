@@ -53,6 +53,15 @@ def test_an_ambiguous_cube_is_asked(paper_tasks):
     assert canonical(result.formula) == canonical(task.target)
 
 
+def test_a_bare_noun_is_the_state_the_demonstration_brings_about(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_4")  # the door starts closed; the demo opens it
+    result = _learn(paper_tasks, task, "The door first, then the charger")
+    assert canonical(result.formula) == canonical(task.target)
+    condition = next(t for t in paper_tasks.tasks if t.id == "task_13")  # a condition keeps its own state
+    result = _learn(paper_tasks, condition, "If the door is open, close it")
+    assert canonical(result.formula) == canonical(condition.target)
+
+
 def test_an_unclear_phrase_is_asked_again(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_3")
     result = _learn(paper_tasks, task, "Zorp the blaze")

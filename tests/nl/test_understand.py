@@ -98,6 +98,34 @@ def test_after_without_only_stays_after(read):
     assert relations(read("Pick up the purple cube after turning on the lamp"))[0][:2] == ("after", "&")
 
 
+@pytest.mark.parametrize("sentence", ["Do not pick up the key before putting out the fire",
+                                      "Never take the key before the fire is out"])
+def test_not_before_is_before_the_other_way_round(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["itemOnRobot(key)", "fireOff"]
+    assert not result.clauses[0].negated and result.adverbs == ()
+    assert relations(result) == [("before", "U", 1, 0)]  # fire out U key
+
+
+def test_beforehand_puts_its_clause_first(read):
+    result = read("Grab the key, but put out the fire beforehand")
+    assert atoms(result) == ["itemOnRobot(key)", "fireOff"]
+    assert relations(result) == [("before", "U", 1, 0)]
+
+
+def test_a_named_thing_a_pronoun_picks_up_is_not_a_task(read):
+    result = read("The fire, put it out")
+    assert atoms(result) == ["fireOff"] and result.filler == ("the fire",)
+
+
+@pytest.mark.parametrize("sentence", ["Switch on the lamp, or if you prefer, light the fire",
+                                      "I do not care whether you turn on the lamp or light the fire"])
+def test_a_choice_in_many_words(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["lampOn", "fireOn"] and not any(c.negated for c in result.clauses)
+    assert relations(result) == [("or", "|", 0, 1)]
+
+
 def test_until_keeps_its_meaning_without_a_negation(read):
     result = read("Keep the lamp on until you pick up the purple cube")
     assert relations(result)[0][:2] == ("until", "U") and relations(result)[0][2:] == (0, 1)

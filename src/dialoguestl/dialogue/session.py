@@ -28,6 +28,7 @@ from dialoguestl.stl import (
     INF,
     Always,
     And,
+    Atom,
     Eventually,
     Formula,
     Implies,
@@ -124,6 +125,7 @@ class Session:
         check_demos(domain, positives, negatives, self.overrides)
         self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
         self.positives = [tuple(d) for d in positives]
+        self.positive_traces = [domain.replay(list(d), self.overrides) for d in positives]
 
     def ask(self, question: Question) -> object:
         answer = self.user.ask(question)
@@ -137,7 +139,8 @@ class Session:
         understanding = self.understanding = self.language.understand(self.sentence)
         if not understanding.clauses:
             raise SessionError("the sentence names no task")
-        clauses = [self._settle_atom(clause, understanding) for clause in understanding.clauses]
+        clauses = [self._brought_about(clause, self._settle_atom(clause, understanding))
+                   for clause in understanding.clauses]
         enumerated = 0
         tried = []
         for choice in self._beam(understanding, clauses):
@@ -184,6 +187,27 @@ class Session:
                 ))
                 args[position] = answer
             choice = AtomChoice(choice.name, choice.probability, tuple(args))
+        return choice
+
+    def _brought_about(self, clause: Clause, choice: AtomChoice) -> AtomChoice:
+        """"The door first, then the charger" names the door, not what to do with it: if
+        the chosen state already holds at the start of every positive demonstration and
+        its opposite does not, but every one brings the opposite about, the task is the
+        opposite. A clause that says what to do, or a condition, keeps its atom."""
+        atom = choice.atom
+        if not clause.bare or clause.negated or atom is None or any(
+                k.kind in ("if", "else") and k.first == clause.index for k in self.understanding.connectives):
+            return choice
+        other = self.domain.complement(atom)
+        if not isinstance(other, Atom):
+            return choice
+
+        def holds(a: Atom, state) -> bool:
+            return self.domain.signal(a, state) >= 0
+
+        traces = self.positive_traces
+        if all(holds(atom, t[0]) and not holds(other, t[0]) and any(holds(other, s) for s in t) for t in traces):
+            return AtomChoice(other.name, choice.probability, other.args)
         return choice
 
     def _beam(self, understanding: Understanding, settled: list[AtomChoice]):

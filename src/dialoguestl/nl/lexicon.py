@@ -11,7 +11,7 @@ from spacy.matcher import PhraseMatcher
 from spacy.tokens import Doc
 
 # When two matches overlap, the longer wins; on equal length, the earlier kind here.
-PRIORITY = ("time", "connective", "adverb", "negator", "first", "ignored", "filler")
+PRIORITY = ("time", "connective", "adverb", "negator", "first", "beforehand", "ignored", "filler")
 
 
 @dataclass(frozen=True)
@@ -48,6 +48,7 @@ class Lexicon:
             add("adverb", operator, phrases)
         add("negator", "!", data["negators"])
         add("first", "first", data["sequence_first"])
+        add("beforehand", "beforehand", data["beforehand"])
         add("filler", "filler", data["fillers"])
         add("ignored", "ignored", data["ignored"])
 

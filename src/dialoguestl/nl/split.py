@@ -46,6 +46,9 @@ class RawClause:
     negated: bool = False
     adverbs: list[str] = field(default_factory=list)
     first: bool = False
+    beforehand: bool = False  # "..., but turn on the light beforehand": it comes before the clause it joins
+    mention: bool = False  # "the window, shut it": only names what a later pronoun refers to
+    bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     marker: str | None = None  # subordinator that opens it ("before", "if", ...)
     joiner: str | None = None  # coordinator linking it to the previous clause
     joiner_text: str | None = None
@@ -179,6 +182,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
             continue
         pending = {"pieces": [], "connective": None}
         clause = RawClause(content, _text(doc, content), _span(doc, content))
+        clause.bare = all(doc[i].pos_ in ("DET", "NOUN", "PROPN", "PUNCT") for i in content)
         if connective is not None:
             kind, words = connective
             if kind == "unknown":
@@ -199,6 +203,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                     clause.negated = True
             elif piece.kind == "first":
                 clause.first = True
+            elif piece.kind == "beforehand":
+                clause.beforehand = True
             elif piece.kind == "time":
                 kind, seconds = piece.label.split(":")
                 edge = piece.start == 0 or piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
@@ -215,6 +221,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 last.negated |= piece.label == "G!"
             elif piece.kind == "negator":
                 last.negated = True
+            elif piece.kind == "beforehand":
+                last.beforehand = True
             elif piece.kind == "time":
                 kind, seconds = piece.label.split(":")
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
@@ -288,8 +296,11 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
     for index, clause in enumerate(clauses):
         if not _PRONOUNS.search(clause.text):
             continue
-        earlier = [m for m in mentions[:index] if m]
+        earlier = [(j, m) for j, m in enumerate(mentions[:index]) if m]
         later = [m for m in mentions[index + 1 :] if m]
-        antecedent = earlier[-1] if earlier else (later[0] if later else None)
+        antecedent = earlier[-1][1] if earlier else (later[0] if later else None)
         if antecedent:
             clause.text = _PRONOUNS.sub(antecedent, clause.text, count=1)
+        named = clauses[earlier[-1][0]] if earlier else None
+        if named is not None and named.text == antecedent and named.marker is None and named.joiner is None:
+            named.mention = True  # a bare noun phrase opening the sentence, not a condition

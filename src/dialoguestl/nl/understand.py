@@ -73,6 +73,7 @@ class Clause:
     atoms: tuple[AtomChoice, ...]
     slots: tuple[Slot, ...]
     unclear: bool  # below the confidence threshold: ask for a paraphrase
+    bare: bool = False  # names a thing without a verb ("the window first"): which state, the demonstrations say
 
     @property
     def top(self) -> AtomChoice:
@@ -211,7 +212,8 @@ class DomainLanguage:
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
         kept, filler, mapping = [], [], {}
-        tasks = [r[0].label != NONE or r[0].probability < self.threshold or c.negated for c, r in zip(raw.clauses, rankings)]
+        tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and not c.mention
+                 for c, r in zip(raw.clauses, rankings)]
         if not any(tasks):  # nothing but "filler": more likely words it does not know
             tasks = [True] * len(tasks)
         for index, (clause, ground, ranking) in enumerate(zip(raw.clauses, grounded, rankings)):
@@ -221,13 +223,14 @@ class DomainLanguage:
             mapping[index] = len(kept)
             kept.append(self._clause(len(kept), clause, ground, ranking))
         connectives = self._connectives(raw, mapping)
-        kept, connectives = _not_until(kept, connectives, self.model.kind_operator["before"])
+        kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"])
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
         kept, connectives = _merge_repeats(kept, connectives)
         order, known = _order(kept, connectives)
         adverbs = tuple(
             Adverb(text, operator.rstrip("!"), operator.endswith("!"), mapping.get(clause))
             for text, operator, clause in raw.adverbs
+            if not (operator == "G!" and mapping.get(clause) in freed)  # "never A before B" is "B before A"
         )
         times = tuple(
             TimeBound(t.seconds, t.kind, t.text, mapping.get(t.clause) if t.clause is not None else None, t.edge)
@@ -249,7 +252,7 @@ class DomainLanguage:
         return Clause(
             index, clause.text, clause.span, ground.masked, clause.negated,
             tuple(a.rstrip("!") for a in clause.adverbs), clause.first,
-            tuple(choices), top_slots, unclear,
+            tuple(choices), top_slots, unclear, clause.bare,
         )
 
     def _slots(self, atom_name: str, ground: Grounded) -> tuple[Slot, ...]:
@@ -318,6 +321,9 @@ class DomainLanguage:
             elif kind == "else":  # "do this, or else that" with no condition: a choice
                 kind, operator = "or", self.model.kind_operator["or"]
                 first, second = mapping[kept[position - 1]], new
+            elif clause.beforehand and kind in ("and", "then"):  # "do A, but B beforehand": B before A
+                kind, operator = "before", self.model.kind_operator["before"]
+                first, second = new, mapping[kept[position - 1]]
             else:
                 first, second = mapping[kept[position - 1]], new
             out.append(Connective(text, kind, operator, confidence, certain, first, second))
@@ -325,16 +331,19 @@ class DomainLanguage:
 
 
 def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], before: str):
-    """"Do not pick up the key until the fire is out" asks for the fire out before the
-    key: "not A until B" reads as "B before A", with A no longer negated."""
+    """"Do not pick up the key until the fire is out", "never take the key before the fire
+    is out": both ask for the fire out before the key, so "not A until/before B" reads as
+    "B before A", with A no longer negated. Also returns the clauses so freed."""
     clauses = list(clauses)
-    out = []
+    out, freed = [], set()
     for k in connectives:
-        if k.kind == "until" and clauses[k.first].negated:
-            clauses[k.first] = replace(clauses[k.first], negated=False)
+        if k.kind in ("until", "before") and clauses[k.first].negated:
+            clauses[k.first] = replace(clauses[k.first], negated=False, adverbs=tuple(
+                a for a in clauses[k.first].adverbs if a != "G"))
+            freed.add(k.first)
             k = replace(k, kind="before", operator=before, first=k.second, second=k.first)
         out.append(k)
-    return clauses, tuple(out)
+    return clauses, tuple(out), freed
 
 
 def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], before: str):
