@@ -23,6 +23,9 @@ from dialoguestl.nl import InputError, normalize
         ("in a minute", "in 60 seconds"),
         ("Open the door and then charge yourself!!", "open the door and then charge yourself"),
         ("grab a cube", "grab a cube"),
+        ("Fetch the purple-colored cube", "fetch the purple cube"),
+        ("take the red coloured block", "take the red block"),
+        ("Choose between sitting down and opening the door", "sitting down or opening the door"),
     ],
 )
 def test_normal_forms(sentence, expected):

@@ -126,6 +126,34 @@ def test_a_choice_in_many_words(read, sentence):
     assert relations(result) == [("or", "|", 0, 1)]
 
 
+def test_a_condition_after_and_belongs_to_the_order_after_it(read):
+    result = read("Put out the fire if it is on, and if it is off, grab the key")
+    assert atoms(result) == ["fireOff", "fireOn", "fireOff", "itemOnRobot(key)"]
+    assert relations(result) == [("if", "->", 1, 0), ("if", "->", 2, 3)]
+
+
+def test_conditions_in_two_sentences_stay_two_conditionals(read):
+    result = read("When the fire is on, put it out; when it is off, take the key")
+    assert atoms(result) == ["fireOn", "fireOff", "fireOff", "itemOnRobot(key)"]
+    assert relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]
+
+
+def test_a_check_names_what_the_condition_is_about(read):
+    result = read("Check the fire: if it is on, put it out")
+    assert atoms(result) == ["fireOn", "fireOff"] and relations(result) == [("if", "->", 0, 1)]
+
+
+@pytest.mark.parametrize("sentence", ["Water is dangerous, so never go into it", "The lamp is off, so turn it on"])
+def test_a_reason_given_is_not_a_task(read, sentence):
+    result = read(sentence)
+    assert len(result.clauses) == 1 and result.filler == (sentence.split(",")[0].lower(),)
+
+
+def test_a_negator_in_the_third_person(read):
+    result = read("It is important that the robot avoids colliding with walls at all times")
+    assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated
+
+
 def test_until_keeps_its_meaning_without_a_negation(read):
     result = read("Keep the lamp on until you pick up the purple cube")
     assert relations(result)[0][:2] == ("until", "U") and relations(result)[0][2:] == (0, 1)

@@ -11,7 +11,7 @@ from spacy.matcher import PhraseMatcher
 from spacy.tokens import Doc
 
 # When two matches overlap, the longer wins; on equal length, the earlier kind here.
-PRIORITY = ("time", "connective", "adverb", "negator", "first", "beforehand", "ignored", "filler")
+PRIORITY = ("time", "connective", "adverb", "negator", "first", "beforehand", "reason", "ignored", "filler")
 
 
 @dataclass(frozen=True)
@@ -49,6 +49,7 @@ class Lexicon:
         add("negator", "!", data["negators"])
         add("first", "first", data["sequence_first"])
         add("beforehand", "beforehand", data["beforehand"])
+        add("reason", "reason", data["reasons"])
         add("filler", "filler", data["fillers"])
         add("ignored", "ignored", data["ignored"])
 

@@ -79,10 +79,17 @@ def normalize(sentence: str) -> Normalized:
     text = re.sub(r"\b(?:half a minute|half minute)\b", "30 seconds", text)
     text = _DURATION.sub(_duration, text)
     text = _coordinates(text)
+    text = re.sub(r"\b([a-z]+)[- ]colou?red\b", r"\1", text)  # "the blue-colored block"
+    # "Choose between A and B": a choice.
+    text = re.sub(r"\b(?:choose|pick|decide|select) (?:between|one of) (.+?) and ", r"\1 or ", text, count=1)
     # "Oven on? Turn it off": a question followed by an order is a condition, unless the
     # question is itself the request ("could you shut the window? thanks").
     text = re.sub(r"^(?!(?:can|could|would|will|shall|may|do|did|what|where|when|which|who|how|why|is there)\b)"
                   r"([^?]*[a-z][^?]*)\?\s*(?=[a-z(])", r"if \1, ", text)
+    # "Check the oven: if it is hot, ...": the check is the condition itself.
+    check = r"^(?:check|look at|inspect|have a look at) ([^:;,]+)[:;,]\s*(if|when|whenever|in case)\b"
+    text = re.sub(check + r" (?:it|they)\b", r"\2 \1", text)
+    text = re.sub(check, r"\2", text)
     # "Should the oven be hot, turn it off": a condition by inversion, as "if".
     text = re.sub(r"^(?:and |but )?should (?=(?:the|a|an|there|it|you|your)\b[^,;]*[,;])", "if ", text)
     text = re.sub(r"\s+([,;.!?])", r"\1", text)

@@ -48,6 +48,7 @@ class RawClause:
     first: bool = False
     beforehand: bool = False  # "..., but turn on the light beforehand": it comes before the clause it joins
     mention: bool = False  # "the window, shut it": only names what a later pronoun refers to
+    reason: bool = False  # "the oven is hot, so turn it off": why, not what
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     marker: str | None = None  # subordinator that opens it ("before", "if", ...)
     joiner: str | None = None  # coordinator linking it to the previous clause
@@ -176,6 +177,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     for segment in segments:
         content = _strip_fillers(doc, segment["content"], segment["pieces"])
         connective = segment["connective"] or pending["connective"]
+        # "..., and if it is off, ...": the coordinator before a subordinator is kept as its joiner
+        coordinator = pending["connective"] if segment["connective"] else None
         pieces = pending["pieces"] + segment["pieces"]
         if not content:
             pending = {"pieces": pieces, "connective": connective}
@@ -189,6 +192,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 clause.connective_unknown = words
             elif kind in lexicon.subordinators:
                 clause.marker, clause.marker_text = kind, words
+                if coordinator is not None and coordinator[0] not in lexicon.subordinators | {"unknown"}:
+                    clause.joiner, clause.joiner_text = coordinator
             else:
                 clause.joiner, clause.joiner_text = kind, words
         index = len(clauses)
@@ -205,6 +210,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 clause.first = True
             elif piece.kind == "beforehand":
                 clause.beforehand = True
+            elif piece.kind == "reason" and clauses and piece.end <= content[0]:
+                clauses[-1].reason = True
             elif piece.kind == "time":
                 kind, seconds = piece.label.split(":")
                 edge = piece.start == 0 or piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
@@ -271,7 +278,7 @@ def _has_verb(doc: Doc, tokens: list[int]) -> bool:
 def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str]) -> None:
     """"turn on the lamp and the fire": the second clause borrows "turn on"."""
     for before, clause in zip(clauses, clauses[1:]):
-        if clause.joiner not in ("and", "or", "then") or _has_verb(doc, clause.tokens):
+        if clause.joiner not in ("and", "or", "then") or clause.marker or _has_verb(doc, clause.tokens):
             continue
         head = []
         for i in before.tokens:

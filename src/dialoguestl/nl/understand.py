@@ -212,7 +212,7 @@ class DomainLanguage:
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
         kept, filler, mapping = [], [], {}
-        tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and not c.mention
+        tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and not (c.mention or c.reason)
                  for c, r in zip(raw.clauses, rankings)]
         if not any(tasks):  # nothing but "filler": more likely words it does not know
             tasks = [True] * len(tasks)
@@ -288,10 +288,15 @@ class DomainLanguage:
         out = []
         kept = sorted(mapping)
         last_condition = None
-        attached_forward = False  # the previous clause was a subordinate opening the sentence
+        attached_forward = False  # the previous clause was a subordinate attached to this one
         for position, old in enumerate(kept):
             clause = raw.clauses[old]
             new = mapping[old]
+            following = raw.clauses[kept[position + 1]] if position + 1 < len(kept) else None
+            # A subordinate clause attaches to the next clause when it opens the sentence, or
+            # when an unjoined main clause follows it ("X if A, and if B, Y"; "when A, X; when B, Y").
+            forward = bool(clause.marker) and following is not None and (position == 0 or not (
+                following.marker or following.joiner or following.connective_unknown))
             kind, text, certain = None, None, True
             if clause.marker:
                 kind, text = clause.marker, clause.marker_text
@@ -303,16 +308,15 @@ class DomainLanguage:
                 certain = False
             elif position > 0 and not attached_forward:
                 kind, text, certain = "then", ",", False  # "do this, do that": a list of steps
-            attached_forward = bool(clause.marker) and position == 0
+            attached_forward = forward
             if kind is None:
                 continue
             confidence = 1.0 if certain else (confidence if clause.connective_unknown else 0.5)
             operator = self.model.kind_operator[kind]
             if clause.marker:
-                # A subordinate clause attaches to the next clause when it opens the sentence.
-                if position == 0 and len(kept) == 1:
+                if position == 0 and following is None:
                     continue
-                main = mapping[kept[position + 1]] if position == 0 else mapping[kept[position - 1]]
+                main = mapping[kept[position + 1]] if forward else mapping[kept[position - 1]]
                 first, second = _roles(kind, main, new)
                 if kind == "if":
                     last_condition = first
@@ -360,9 +364,14 @@ def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], befo
 def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...]):
     """"The purple cube, pick it up", "open the door, and once it is open, charge": two
     neighbouring clauses that ground the same atom are one task; the later one goes, and
-    its relations pass to the earlier."""
+    its relations pass to the earlier. Not when an order's condition follows another's
+    consequent: "when A, do B; when B holds, do C" has two conditionals."""
+    consequents = {k.second for k in connectives if k.kind == "if"}
+    conditions = {k.first for k in connectives if k.kind == "if"}
     for a, b in zip(clauses, clauses[1:]):
         if a.top.atom is None or a.top.atom != b.top.atom or a.negated != b.negated:
+            continue
+        if a.index in consequents and b.index in conditions:
             continue
         keep, drop = a.index, b.index
         kept = [c for c in clauses if c.index != drop]
