@@ -45,6 +45,21 @@ def test_times_in_the_sentence_are_not_asked(paper_tasks):
     assert str(result.formula) == "F[0,12](itemOnRobot(purpleCube))" and result.interactions == 0
 
 
+def test_a_time_the_demonstration_contradicts_is_asked_again(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_2")  # the demonstration takes 7 seconds
+    result = _learn(paper_tasks, task, "Pick up the purple cube immediately", ScriptedUser([5, 9]))
+    assert [e.question.text for e in result.exchanges] == [
+        "The sentence says 1 second, but positive demo 1 does not fit that (it needs at least 7). "
+        "Within how many seconds should the task be done?",
+        "You said 5 seconds, but positive demo 1 does not fit that (it needs at least 7). "
+        "Within how many seconds should the task be done?",
+    ]
+    assert str(result.formula) == "F[0,9](itemOnRobot(purpleCube))"
+    with pytest.raises(SessionError, match=r"^after 3 answers positive demo 1 still does not fit the time bound "
+                                           r"\(3 seconds\)"):
+        _learn(paper_tasks, task, "Pick up the purple cube within 2 seconds", ScriptedUser([4, 5, 3]))
+
+
 def test_an_ambiguous_cube_is_asked(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_2")
     result = _learn(paper_tasks, task, "Pick up the cube")

@@ -149,6 +149,20 @@ def test_a_reason_given_is_not_a_task(read, sentence):
     assert len(result.clauses) == 1 and result.filler == (sentence.split(",")[0].lower(),)
 
 
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("Walk over to the purple cube and pick it up", ["itemOnRobot(purpleCube)"]),
+    ("If the door is open, walk over and shut it", ["doorOpen", "doorClosed"]),
+    ("Go to (7,4) and pick up the green cube", ["robotAt(7,4)", "itemOnRobot(greenCube)"]),
+])
+def test_going_to_what_the_next_order_acts_on_is_part_of_it(read, sentence, expected):
+    assert atoms(read(sentence)) == expected
+
+
+def test_a_warning_is_a_prohibition(read):
+    result = read("Watch out for water and avoid walking into it")
+    assert atoms(result) == ["robotAtWater"] and result.clauses[0].negated
+
+
 def test_a_negator_in_the_third_person(read):
     result = read("It is important that the robot avoids colliding with walls at all times")
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated

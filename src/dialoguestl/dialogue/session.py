@@ -17,7 +17,7 @@ from __future__ import annotations
 import itertools
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from dialoguestl.dialogue.questions import Exchange, Question
 from dialoguestl.dialogue.users import User
@@ -44,6 +44,7 @@ from dialoguestl.synth.candidates import Candidate, Problem, Relation, enumerate
 from dialoguestl.synth.select import Example, Examples, permissive, simplify
 
 MAX_LABELS = 3
+MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
 BEAM = 12
 
 
@@ -363,12 +364,34 @@ class Session:
             name = node.interval.hi.name if isinstance(node.interval.hi, Param) else None
             if name is None:
                 continue
-            given = self._time_from_sentence(node, role, times, task)
-            if given is not None:
-                values[name] = given
-                continue
-            values[name] = int(self.ask(self._time_question(node, role, context)))
+            question = self._time_question(node, role, context)
+            value = self._time_from_sentence(node, role, times, task)
+            said, asks = "The sentence says", 0
+            while value is None or (unfit := self._unfit(formula, values, name, value)) is not None:
+                if asks == MAX_TIME_ASKS:
+                    raise SessionError(f"after {asks} answers {unfit} still does not fit the time bound "
+                                       f"({_seconds(value)}): the bound and the demonstrations disagree")
+                if value is not None:
+                    least = next((v for v in range(value + 1, self.examples.horizon + 1)
+                                  if self._unfit(formula, values, name, v) is None), None)
+                    needs = f" (it needs at least {least})" if least is not None else ""
+                    text = f"{said} {_seconds(value)}, but {unfit} does not fit that{needs}. {question.text}"
+                else:
+                    text = question.text
+                value = int(self.ask(replace(question, text=text)))
+                said, asks = "You said", asks + 1
+            values[name] = value
         return simplify(bind(formula, values))
+
+    def _unfit(self, formula: Formula, values: dict[str, int], name: str, value: int) -> str | None:
+        """The first positive demonstration the bound rules out (the bounds not yet filled
+        at their loosest), or None when every one fits it."""
+        trial = permissive(bind(formula, {**values, name: value}), self.examples.horizon)
+        verdicts = self.examples.verdicts(trial)
+        for example, verdict in zip(self.examples.items, verdicts):
+            if example.accept and not verdict:
+                return example.description
+        return None
 
     def _time_from_sentence(self, node, role: str, times: list, task: _Task) -> int | None:
         """A bound the sentence states: the task's, or the one of this operator's clause."""
@@ -433,6 +456,10 @@ class Session:
         index = self.examples.ruling_out(permissive(closest.formula, self.examples.horizon))
         why = self.examples.items[index].description if index is not None else "the examples"
         return f"no formula fits both the sentence and the demonstrations: the closest, {closest.formula}, is ruled out by {why}"
+
+
+def _seconds(value: int) -> str:
+    return "1 second" if value == 1 else f"{value} seconds"
 
 
 def _temporal_nodes(formula: Formula):

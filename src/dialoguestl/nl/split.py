@@ -49,6 +49,7 @@ class RawClause:
     beforehand: bool = False  # "..., but turn on the light beforehand": it comes before the clause it joins
     mention: bool = False  # "the window, shut it": only names what a later pronoun refers to
     reason: bool = False  # "the oven is hot, so turn it off": why, not what
+    approach: bool = False  # "walk to the oven and turn it off": the way to the next clause's thing
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     marker: str | None = None  # subordinator that opens it ("before", "if", ...)
     joiner: str | None = None  # coordinator linking it to the previous clause
@@ -236,6 +237,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _drop_consequent_then(clauses)
     _share_verbs(doc, clauses, action_verbs)
     _resolve_pronouns(doc, clauses)
+    _mark_approaches(clauses)
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs))
 
 
@@ -311,3 +313,25 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
         named = clauses[earlier[-1][0]] if earlier else None
         if named is not None and named.text == antecedent and named.marker is None and named.joiner is None:
             named.mention = True  # a bare noun phrase opening the sentence, not a condition
+
+
+_APPROACH = re.compile(r"^(?:go|walk|head|move|run|drive|travel|proceed|come|navigate|make your way)"
+                       r"(?: (?:back|over|up|right|straight|down))?(?: (?:to|towards?|up to|near|over to))?"
+                       r"(?P<place>(?: [a-z]+)*)$")
+
+
+def _mark_approaches(clauses: list[RawClause]) -> None:
+    """"Walk over to the window and shut it", "head over and open it": going to the thing
+    the next clause acts on is part of that act, not a task of its own. The next clause
+    takes over how the approach was joined to what came before."""
+    for clause, after in zip(clauses, clauses[1:]):
+        match = _APPROACH.match(clause.text)
+        if match is None or clause.negated or clause.marker or after.marker or after.joiner not in (None, "and", "then"):
+            continue
+        place = [w for w in match["place"].split() if w != "there"]
+        if place and place[-1] not in after.text.split():
+            continue
+        clause.approach = True
+        after.joiner, after.joiner_text = clause.joiner, clause.joiner_text
+        after.connective_unknown = clause.connective_unknown
+        after.first |= clause.first
