@@ -163,6 +163,26 @@ def test_a_warning_is_a_prohibition(read):
     assert atoms(result) == ["robotAtWater"] and result.clauses[0].negated
 
 
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("There is a purple cube in the room; please pick it up", "itemOnRobot(purpleCube)"),
+    ("The fire is burning; extinguish it", "fireOff"),
+])
+def test_how_things_are_is_not_a_task(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == [expected] and result.filler == (sentence.split(";")[0].lower(),)
+
+
+def test_a_statement_in_a_condition_stays(read):
+    result = read("If there is a fire burning, put it out; if there is not, grab the key")
+    assert atoms(result) == ["fireOn", "fireOff", "itemOnRobot(key)"]
+    assert relations(result) == [("if", "->", 0, 1), ("else", "->", 0, 2)]
+
+
+def test_a_list_of_alternatives_after_a_colon(read):
+    result = read("One of the following: turn on the lamp, or light the fire")
+    assert atoms(result) == ["lampOn", "fireOn"] and relations(result) == [("or", "|", 0, 1)]
+
+
 def test_a_negator_in_the_third_person(read):
     result = read("It is important that the robot avoids colliding with walls at all times")
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated

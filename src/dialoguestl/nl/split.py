@@ -296,12 +296,14 @@ _PRONOUNS = re.compile(r"\b(it|them|that one|this one)\b")
 
 
 def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
-    """"If the gate is open, close it": 'it' becomes 'the gate' (the nearest other noun)."""
+    """"If the gate is open, close it": 'it' becomes 'the gate' (the nearest other noun; in
+    its clause, the last one outside a prepositional phrase: "there is a box in the hall")."""
     mentions = []
     for index, clause in enumerate(clauses):
         tokens = set(clause.tokens)
         chunks = [chunk for chunk in doc.noun_chunks if chunk.root.i in tokens and chunk.root.pos_ in ("NOUN", "PROPN")]
-        mentions.append(chunks[-1].text if chunks else None)
+        direct = [chunk for chunk in chunks if chunk.root.dep_ != "pobj"] or chunks
+        mentions.append(direct[-1].text if direct else None)
     for index, clause in enumerate(clauses):
         if not _PRONOUNS.search(clause.text):
             continue
@@ -311,8 +313,19 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
         if antecedent:
             clause.text = _PRONOUNS.sub(antecedent, clause.text, count=1)
         named = clauses[earlier[-1][0]] if earlier else None
-        if named is not None and named.text == antecedent and named.marker is None and named.joiner is None:
-            named.mention = True  # a bare noun phrase opening the sentence, not a condition
+        if named is None or named.marker is not None or named.joiner is not None:
+            continue
+        if named.text == antecedent or (earlier[-1][0] == index - 1 and _is_statement(doc, named)):
+            named.mention = True  # "the gate, close it", "the gate is open; close it": not a task
+
+
+def _is_statement(doc: Doc, clause: RawClause) -> bool:
+    """"There is a fire", "the fire is burning": says how things are, in the present, with
+    no modal or "has to" that would make it an order."""
+    tokens = [doc[i] for i in clause.tokens]
+    if tokens[0].pos_ in ("VERB", "AUX") or any(t.tag_ == "MD" or t.lemma_ in ("have", "need") for t in tokens):
+        return False
+    return any(t.lemma_ == "be" and t.tag_ in ("VBZ", "VBP") for t in tokens) and not any(t.tag_ == "VBN" for t in tokens)
 
 
 _APPROACH = re.compile(r"^(?:go|walk|head|move|run|drive|travel|proceed|come|navigate|make your way)"
