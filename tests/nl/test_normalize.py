@@ -26,6 +26,8 @@ from dialoguestl.nl import InputError, normalize
         ("Fetch the purple-colored cube", "fetch the purple cube"),
         ("take the red coloured block", "take the red block"),
         ("Choose between sitting down and opening the door", "sitting down or opening the door"),
+        ("Check within 10 seconds whether the door is open, and if so close it",
+         "within 10 seconds if the door is open, close it"),
     ],
 )
 def test_normal_forms(sentence, expected):

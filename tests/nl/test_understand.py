@@ -183,6 +183,11 @@ def test_a_list_of_alternatives_after_a_colon(read):
     assert atoms(result) == ["lampOn", "fireOn"] and relations(result) == [("or", "|", 0, 1)]
 
 
+def test_a_bound_after_opening_filler_is_the_whole_task(read):
+    (bound,) = read("You have 5 seconds to put out the fire and take the key").times
+    assert (bound.seconds, bound.kind, bound.edge) == (5, "within", True)
+
+
 def test_a_negator_in_the_third_person(read):
     result = read("It is important that the robot avoids colliding with walls at all times")
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated

@@ -90,6 +90,9 @@ def normalize(sentence: str) -> Normalized:
     check = r"^(?:check|look at|inspect|have a look at) ([^:;,]+)[:;,]\s*(if|when|whenever|in case)\b"
     text = re.sub(check + r" (?:it|they)\b", r"\2 \1", text)
     text = re.sub(check, r"\2", text)
+    # "Check whether the oven is hot, and if so turn it off": "if so" points back to the check.
+    text = re.sub(r"^(?:check|see|find out|look)((?: within \d+ seconds)?) (?:whether|if) ([^,;]+?),? (?:and |but )?if so\b,?",
+                  r"\1 if \2,", text).strip()
     # "Should the oven be hot, turn it off": a condition by inversion, as "if".
     text = re.sub(r"^(?:and |but )?should (?=(?:the|a|an|there|it|you|your)\b[^,;]*[,;])", "if ", text)
     text = re.sub(r"\s+([,;.!?])", r"\1", text)

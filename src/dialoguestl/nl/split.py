@@ -175,6 +175,9 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     adverbs: list[tuple[str, str, int | None]] = []
     pending: dict = {"pieces": [], "connective": None}
     last_index = len(doc) - 1
+    # "You have 10 seconds to ...": a bound after nothing but filler opens the sentence
+    opening = next((i for i in range(len(doc)) if not doc[i].is_punct and not any(
+        p.kind == "filler" and p.start <= i < p.end for segment in segments for p in segment["pieces"])), 0)
     for segment in segments:
         content = _strip_fillers(doc, segment["content"], segment["pieces"])
         connective = segment["connective"] or pending["connective"]
@@ -215,7 +218,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 clauses[-1].reason = True
             elif piece.kind == "time":
                 kind, seconds = piece.label.split(":")
-                edge = piece.start == 0 or piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
+                edge = piece.start <= opening or piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
                 times.append(TimeBound(int(seconds), kind, words, index, edge))
         clauses.append(clause)
     # Structure words after the last clause ("..., please", "..., always") belong to it.
