@@ -77,6 +77,12 @@ def test_a_bare_noun_is_the_state_the_demonstration_brings_about(paper_tasks):
     assert canonical(result.formula) == canonical(condition.target)
 
 
+def test_a_negated_condition_is_the_opposite_state(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_13")
+    result = _learn(paper_tasks, task, "If the door is not closed, close it")
+    assert canonical(result.formula) == canonical(task.target)  # doorOpen -> ..., not !doorClosed -> ...
+
+
 def test_an_unclear_phrase_is_asked_again(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_3")
     result = _learn(paper_tasks, task, "Zorp the blaze")

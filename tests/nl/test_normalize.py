@@ -26,6 +26,8 @@ from dialoguestl.nl import InputError, normalize
         ("Fetch the purple-colored cube", "fetch the purple cube"),
         ("take the red coloured block", "take the red block"),
         ("Choose between sitting down and opening the door", "sitting down or opening the door"),
+        ("Do not open the oven without switching it off first", "do not open the oven before switching it off"),
+        ("The oven, if hot, should be switched off", "if the oven is hot, the oven should be switched off"),
         ("Check within 10 seconds whether the door is open, and if so close it",
          "within 10 seconds if the door is open, close it"),
     ],

@@ -188,6 +188,23 @@ def test_a_bound_after_opening_filler_is_the_whole_task(read):
     assert (bound.seconds, bound.kind, bound.edge) == (5, "within", True)
 
 
+@pytest.mark.parametrize("sentence", ["Don't pick up the key without putting out the fire first",
+                                      "Make sure the fire is out by the time you pick up the key",
+                                      "Pick up the key, having first put out the fire"])
+def test_a_prerequisite_in_other_words(read, sentence):
+    result = read(sentence)
+    assert sorted(atoms(result)) == ["fireOff", "itemOnRobot(key)"] and not any(c.negated for c in result.clauses)
+    (relation,) = result.connectives
+    assert relation.kind == "before" and atoms(result)[relation.first] == "fireOff"
+
+
+@pytest.mark.parametrize("sentence", ["Provided the door is open, close it", "Given that the door is open, close it",
+                                      "If it turns out the door is open, close it"])
+def test_a_condition_in_other_words(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["doorOpen", "doorClosed"] and relations(result) == [("if", "->", 0, 1)]
+
+
 def test_a_negator_in_the_third_person(read):
     result = read("It is important that the robot avoids colliding with walls at all times")
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated

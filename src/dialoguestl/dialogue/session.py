@@ -231,8 +231,11 @@ class Session:
         """The literals, relations and operators of one choice of atoms."""
         literals, owners = [], []
         negated = [c.negated for c in understanding.clauses]
+        conditions = {k.first for k in understanding.connectives if k.kind in ("if", "else")}
         for index, (clause, atom_choice) in enumerate(zip(understanding.clauses, choice)):
             atom = atom_choice.atom
+            if negated[index] and index in conditions and isinstance(self.domain.complement(atom), Atom):
+                atom, negated[index] = self.domain.complement(atom), False  # "if the oven is not off": it is on
             literals.append(Not(atom) if negated[index] else atom)
             owners.append(clause.index)
         task = _Task(literals, owners, [], [])

@@ -93,6 +93,11 @@ def normalize(sentence: str) -> Normalized:
     # "Check whether the oven is hot, and if so turn it off": "if so" points back to the check.
     text = re.sub(r"^(?:check|see|find out|look)((?: within \d+ seconds)?) (?:whether|if) ([^,;]+?),? (?:and |but )?if so\b,?",
                   r"\1 if \2,", text).strip()
+    # "Do not open the oven without turning it off first": turning it off comes before.
+    text = re.sub(r"^((?:do not|never|you must not|you should not|you can not)\b[^,;]*?) without (\w+ing\b[^,;]*?)(?: first)?$",
+                  r"\1 before \2", text)
+    # "The oven, if hot, should be turned off": the condition's subject is the thing named.
+    text = re.sub(r"^((?:the|a|an) [a-z]+(?: [a-z]+)?), (if|when|once) ([a-z]+), ", r"\2 \1 is \3, \1 ", text)
     # "Should the oven be hot, turn it off": a condition by inversion, as "if".
     text = re.sub(r"^(?:and |but )?should (?=(?:the|a|an|there|it|you|your)\b[^,;]*[,;])", "if ", text)
     text = re.sub(r"\s+([,;.!?])", r"\1", text)

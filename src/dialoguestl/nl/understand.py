@@ -352,10 +352,11 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
 
 def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], before: str):
     """"Pick up the cube only once the lamp is on", "the cube may only be picked up after
-    the lamp is on": not before it, so "the lamp on before the cube"."""
+    the lamp is on", "pick up the cube, having first turned on the lamp": not before it,
+    so "the lamp on before the cube"."""
     out = []
     for k in connectives:
-        if k.kind in ("after", "once") and "only" in k.text.split() + clauses[k.second].text.split():
+        if k.kind in ("after", "once") and {"only", "having"} & {*k.text.split(), *clauses[k.second].text.split()}:
             k = replace(k, kind="before", operator=before)
         out.append(k)
     return tuple(out)
