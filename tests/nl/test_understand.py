@@ -205,6 +205,14 @@ def test_a_condition_in_other_words(read, sentence):
     assert atoms(result) == ["doorOpen", "doorClosed"] and relations(result) == [("if", "->", 0, 1)]
 
 
+@pytest.mark.parametrize("sentence", ["If you can, put out the fire before picking up the key",
+                                      "I would appreciate it if you put out the fire before picking up the key",
+                                      "Would it be possible for you to put out the fire before grabbing the key?"])
+def test_a_polite_if_is_not_a_condition(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["fireOff", "itemOnRobot(key)"] and relations(result) == [("before", "U", 0, 1)]
+
+
 def test_a_negator_in_the_third_person(read):
     result = read("It is important that the robot avoids colliding with walls at all times")
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated

@@ -90,6 +90,19 @@ def normalize(sentence: str) -> Normalized:
     check = r"^(?:check|look at|inspect|have a look at) ([^:;,]+)[:;,]\s*(if|when|whenever|in case)\b"
     text = re.sub(check + r" (?:it|they)\b", r"\2 \1", text)
     text = re.sub(check, r"\2", text)
+    # "It would be great if you could ...", "I would appreciate it if you ...": a polite
+    # request, not a condition.
+    text = re.sub(r"\b(?:it would be (?:really |very )?(?:great|nice|good|best|ideal|wonderful|helpful|lovely|perfect|awesome)"
+                  r"|i would (?:really )?(?:appreciate it|be grateful|love it|like it|be happy|prefer it)|it would help(?: me)?)"
+                  r"(?: a lot)? if you(?: could| would| can| were to)?\b", "", text)
+    text = re.sub(r"\bi (?:was wondering|wonder|am wondering) (?:if|whether) you (?:could|would|can)\b", "", text)
+    text = re.sub(r"^if you (?:could|would|can) (.+?),? (?:that|it) would be (?:really |very )?(?:great|nice|good|ideal"
+                  r"|wonderful|helpful|lovely|perfect|awesome|appreciated)$", r"\1", text)
+    # "If possible, ...", "..., if you do not mind": permission, not a condition.
+    text = re.sub(r"(?:^|(?<=[,;] ))(?:if (?:at all )?possible|if you can|if you could|if you do not mind|if you would"
+                  r"|if you please|if that is (?:ok|okay|alright|all right|fine)|if it is not too much trouble)(?:,\s*|$)",
+                  "", text)
+    text = re.sub(r"\b(if|when|whenever) you happen to\b", r"\1 you", text)
     # "Check whether the oven is hot, and if so turn it off": "if so" points back to the check.
     text = re.sub(r"^(?:check|see|find out|look)((?: within \d+ seconds)?) (?:whether|if) ([^,;]+?),? (?:and |but )?if so\b,?",
                   r"\1 if \2,", text).strip()
@@ -102,7 +115,7 @@ def normalize(sentence: str) -> Normalized:
     text = re.sub(r"^(?:and |but )?should (?=(?:the|a|an|there|it|you|your)\b[^,;]*[,;])", "if ", text)
     text = re.sub(r"\s+([,;.!?])", r"\1", text)
     text = re.sub(r"([!?.;,])\1+", r"\1", text)
-    text = re.sub(r"\s+", " ", text).strip(" .!?")
+    text = re.sub(r"\s+", " ", text).strip(" .!?,;")
     if not re.search(r"[a-z]", text):
         raise InputError("the task has no words in it")
     return Normalized(sentence, text)
