@@ -47,11 +47,16 @@ _COORDINATE_WORDS = "(?:" + "|".join(sorted(lexicon()["coordinate_words"], key=l
 _COORDINATES = [
     re.compile(r"()[(\[]\s*(?:x\s*=\s*)?(\d+)\s*[,;]?\s*(?:y\s*=\s*)?(\d+)\s*[)\]]"),  # (7, 4)  [7,4]  (x=7, y=4)
     re.compile(r"()\bx\s*=\s*(\d+)\s*,?\s*(?:and\s+)?y\s*=\s*(\d+)\b"),  # x=7, y=4
+    # x 7 y 4, x-coordinate 7 and y-coordinate 4, column 7, row 4
+    re.compile(r"()\bx(?:[- ]coordinate)?\s+(?:of\s+)?(\d+)\s*,?\s*(?:and\s+)?(?:an?\s+)?y(?:[- ]coordinate)?\s+(?:of\s+)?(\d+)\b"),
+    re.compile(r"()\bcolumn\s+(\d+)\s*,?\s*(?:and\s+)?row\s+(\d+)\b"),
     re.compile(rf"(\b{_COORDINATE_WORDS}\s+)(\d+)\s*(?:,\s*|\s+and\s+|\s+)(\d+)\b"),  # location 7 4
     re.compile(r"()(?<![(\d])\b(\d+)\s*,\s*(\d+)\b(?![)\d]|\s*seconds)"),  # 7,4
     # a bare "7 4" after a motion verb
     re.compile(r"(\b(?:go|move|walk|head|travel|navigate|drive|run|get|come|proceed|reach)(?: to| towards| over to)? )(\d) (\d)\b"),
 ]
+
+_ROW_COLUMN = re.compile(r"\brow\s+(\d+)\s*,?\s*(?:and\s+)?column\s+(\d+)\b")
 
 
 @dataclass(frozen=True)
@@ -173,6 +178,7 @@ def _duration(match: re.Match) -> str:
 
 
 def _coordinates(text: str) -> str:
+    text = _ROW_COLUMN.sub(lambda m: f"({int(m.group(2))},{int(m.group(1))})", text)  # row 4, column 7: (7,4)
     for pattern in _COORDINATES:
         text = pattern.sub(lambda m: f"{m.group(1)}({int(m.group(2))},{int(m.group(3))})", text)
     return text
