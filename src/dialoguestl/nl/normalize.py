@@ -108,6 +108,10 @@ def normalize(sentence: str) -> Normalized:
                   r"|if you please|if that is (?:ok|okay|alright|all right|fine)|if it is not too much trouble)(?:,\s*|$)",
                   "", text)
     text = re.sub(r"\b(if|when|whenever) you happen to\b", r"\1 you", text)
+    text = re.sub(r"\b(?:why do not you|why not|how about you|how about)\b", "", text)  # a suggestion
+    # "..., otherwise it should pick up the box": "it" is the one who acts, not a thing
+    # (unlike "it should be shut").
+    text = re.sub(r"\bit (should|must|will|can|could|would|needs to|has to|ought to) (?!be\b|get\b|stay\b|remain\b)", r"\1 ", text)
     # "Check whether the oven is hot, and if so turn it off": "if so" points back to the check.
     text = re.sub(r"^(?:check|see|find out|look)((?: within \d+ seconds)?) (?:whether|if) ([^,;]+?),? (?:and |but )?if so\b,?",
                   r"\1 if \2,", text).strip()
