@@ -188,8 +188,9 @@ def test_learn_errors_are_one_line(capsys, tmp_path):
 
 def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_dir):
     tasks = json.loads((paper_dir / "tasks.json").read_text())
-    small = {"world": "paper", "tasks": [tasks["tasks"][2], tasks["tasks"][6]]}
+    small = {"world": "paper", "tasks": [tasks["tasks"][2], tasks["tasks"][6], tasks["tasks"][7]]}
     small["tasks"][0]["sentences"] = ["Grab the purple block", "Zzzz the qqqq"]
+    small["tasks"][2]["sentences"] = []  # demonstrations only: not in the table
     bench = tmp_path / "bench.json"
     bench.write_text(json.dumps(small))
     out_json, out_md = tmp_path / "report.json", tmp_path / "report.md"
@@ -203,8 +204,13 @@ def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_dir):
     assert report["overall"]["sentences"] == 3 and report["overall"]["success_rate"] == 1.0
     assert {"sentences", "success_rate", "mean_enumerated", "mean_interactions", "median_seconds", "mean_seconds"} <= set(
         report["tasks"][0])
-    assert report["load_seconds"] >= 0
+    assert report["load_seconds"] >= 0 and [t["task"] for t in report["tasks"]] == ["task_2", "task_6"]
     assert out_md.read_text().startswith("| task | type |")
+    for task in small["tasks"]:
+        task["sentences"] = []
+    bench.write_text(json.dumps(small))
+    assert main(["bench", str(bench)]) == 2
+    assert capsys.readouterr().err == "dialoguestl: the benchmark has no sentences to run\n"
 
 
 def test_plan_prints_the_shortest_sequence_or_a_proof(capsys):

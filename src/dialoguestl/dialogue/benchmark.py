@@ -10,12 +10,15 @@ import time
 
 from dialoguestl.dialogue.session import Session
 from dialoguestl.dialogue.users import OracleUser
-from dialoguestl.domain import Benchmark
+from dialoguestl.domain import Benchmark, BenchmarkError
 from dialoguestl.nl import language_for
 from dialoguestl.stl import canonical
 
 
 def run_benchmark(benchmark: Benchmark) -> dict:
+    """Tasks without sentences (a file of demonstrations only) are left out of the table."""
+    if not any(task.sentences for task in benchmark.tasks):
+        raise BenchmarkError("the benchmark has no sentences to run")
     start = time.perf_counter()
     language = language_for(benchmark.domain)
     load_seconds = time.perf_counter() - start
@@ -42,7 +45,8 @@ def run_benchmark(benchmark: Benchmark) -> dict:
             rows.append(row)
     tasks = []
     for task in benchmark.tasks:
-        tasks.append({"task": task.id, "type": task.type, **_summary([r for r in rows if r["task"] == task.id])})
+        if task.sentences:
+            tasks.append({"task": task.id, "type": task.type, **_summary([r for r in rows if r["task"] == task.id])})
     return {"load_seconds": load_seconds, "overall": _summary(rows), "tasks": tasks, "sentences": rows}
 
 
