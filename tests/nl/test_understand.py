@@ -213,6 +213,12 @@ def test_a_polite_if_is_not_a_condition(read, sentence):
     assert atoms(result) == ["fireOff", "itemOnRobot(key)"] and relations(result) == [("before", "U", 0, 1)]
 
 
+def test_an_else_phrase_may_repeat_the_condition(read):
+    result = read("Put the fire out if it's burning; if it's not burning, get the key")
+    assert atoms(result) == ["fireOff", "fireOn", "itemOnRobot(key)"] and result.filler == ("burning",)
+    assert relations(result) == [("if", "->", 1, 0), ("else", "->", 1, 2)]
+
+
 def test_a_negator_in_the_third_person(read):
     result = read("It is important that the robot avoids colliding with walls at all times")
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated

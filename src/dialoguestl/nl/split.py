@@ -47,9 +47,11 @@ class RawClause:
     adverbs: list[str] = field(default_factory=list)
     first: bool = False
     beforehand: bool = False  # "..., but turn on the light beforehand": it comes before the clause it joins
-    mention: bool = False  # "the window, shut it": only names what a later pronoun refers to
-    reason: bool = False  # "the oven is hot, so turn it off": why, not what
-    approach: bool = False  # "walk to the oven and turn it off": the way to the next clause's thing
+    # Why the clause is not a task, if it is not: "mention" ("the window, shut it": it names
+    # what a later pronoun refers to), "reason" ("the oven is hot, so turn it off"),
+    # "approach" ("walk to the oven and turn it off"), "else" ("if it is not hot, ...": the
+    # rest of the "else" phrase).
+    aside: str | None = None
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     marker: str | None = None  # subordinator that opens it ("before", "if", ...)
     joiner: str | None = None  # coordinator linking it to the previous clause
@@ -215,7 +217,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
             elif piece.kind == "beforehand":
                 clause.beforehand = True
             elif piece.kind == "reason" and clauses and piece.end <= content[0]:
-                clauses[-1].reason = True
+                clauses[-1].aside = "reason"
             elif piece.kind == "time":
                 kind, seconds = piece.label.split(":")
                 edge = piece.start <= opening or piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
@@ -241,6 +243,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _share_verbs(doc, clauses, action_verbs)
     _resolve_pronouns(doc, clauses)
     _mark_approaches(clauses)
+    _end_else_phrases(doc, clauses)
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs))
 
 
@@ -319,7 +322,7 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
         if named is None or named.marker is not None or named.joiner is not None:
             continue
         if named.text == antecedent or (earlier[-1][0] == index - 1 and _is_statement(doc, named)):
-            named.mention = True  # "the gate, close it", "the gate is open; close it": not a task
+            named.aside = "mention"  # "the gate, close it", "the gate is open; close it"
 
 
 def _is_statement(doc: Doc, clause: RawClause) -> bool:
@@ -347,7 +350,18 @@ def _mark_approaches(clauses: list[RawClause]) -> None:
         place = [w for w in match["place"].split() if w != "there"]
         if place and place[-1] not in after.text.split():
             continue
-        clause.approach = True
+        clause.aside = "approach"
         after.joiner, after.joiner_text = clause.joiner, clause.joiner_text
         after.connective_unknown = clause.connective_unknown
         after.first |= clause.first
+
+
+def _end_else_phrases(doc: Doc, clauses: list[RawClause]) -> None:
+    """"..., if it is not hot, open it": "hot" only ends the "else" phrase "if it is not";
+    the clause after it is what to do otherwise."""
+    for clause, after in zip(clauses, clauses[1:]):
+        if clause.joiner != "else" or after.joiner or after.marker:
+            continue
+        if all(doc[i].pos_ in ("ADJ", "VERB", "ADV", "ADP", "PART", "PUNCT") for i in clause.tokens):
+            clause.aside = "else"
+            after.joiner, after.joiner_text = clause.joiner, f"{clause.joiner_text} {clause.text}"

@@ -212,7 +212,7 @@ class DomainLanguage:
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
         kept, filler, mapping = [], [], {}
-        tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and not (c.mention or c.reason or c.approach)
+        tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and c.aside is None
                  for c, r in zip(raw.clauses, rankings)]
         if not any(tasks):  # nothing but "filler": more likely words it does not know
             tasks = [True] * len(tasks)
