@@ -313,15 +313,16 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
     for index, clause in enumerate(clauses):
         if not _PRONOUNS.search(clause.text):
             continue
-        earlier = [(j, m) for j, m in enumerate(mentions[:index]) if m]
+        nearest = next((j for j in range(index - 1, -1, -1) if mentions[j]), None)
         later = [m for m in mentions[index + 1 :] if m]
-        antecedent = earlier[-1][1] if earlier else (later[0] if later else None)
+        antecedent = mentions[nearest] if nearest is not None else (later[0] if later else None)
         if antecedent:
             clause.text = _PRONOUNS.sub(antecedent, clause.text, count=1)
-        named = clauses[earlier[-1][0]] if earlier else None
-        if named is None or named.marker is not None or named.joiner is not None:
+        if nearest is None:
             continue
-        if named.text == antecedent or (earlier[-1][0] == index - 1 and _is_statement(doc, named)):
+        named = clauses[nearest]
+        if named.marker is None and named.joiner is None and (
+                named.text == antecedent or (nearest == index - 1 and _is_statement(doc, named))):
             named.aside = "mention"  # "the gate, close it", "the gate is open; close it"
 
 
