@@ -58,6 +58,47 @@ _COORDINATES = [
 
 _ROW_COLUMN = re.compile(r"\brow\s+(\d+)\s*,?\s*(?:and\s+)?column\s+(\d+)\b")
 
+_CHECK = r"^(?:check|look at|inspect|have a look at) ([^:;,]+)[:;,]\s*(if|when|whenever|in case)\b"
+_PLEASED = r"(?:great|nice|good|best|ideal|wonderful|helpful|lovely|perfect|awesome)"
+# Ways of saying a thing that later stages read in one form, in the order they apply.
+_PHRASINGS = [(re.compile(pattern), replacement) for pattern, replacement in (
+    (r"\b([a-z]+)[- ]colou?red\b", r"\1"),  # "the blue-colored block"
+    # "Choose between A and B": a choice.
+    (r"\b(?:choose|pick|decide|select) (?:between|one of) (.+?) and ", r"\1 or "),
+    # "Oven on? Turn it off": a question followed by an order is a condition, unless the
+    # question is itself the request ("could you shut the window? thanks").
+    (r"^(?!(?:can|could|would|will|shall|may|do|did|what|where|when|which|who|how|why|is there)\b)"
+     r"([^?]*[a-z][^?]*)\?\s*(?=[a-z(])", r"if \1, "),
+    # "Check the oven: if it is hot, ...": the check is the condition itself.
+    (_CHECK + r" (?:it|they)\b", r"\2 \1"),
+    (_CHECK, r"\2"),
+    # "It would be great if you could ...", "I would appreciate it if you ...", "I was
+    # wondering if you could ...", "if you could ..., that would be great": a polite
+    # request, not a condition.
+    (rf"\b(?:it would be (?:really |very )?{_PLEASED}|i would (?:really )?(?:appreciate it|be grateful|love it"
+     r"|like it|be happy|prefer it)|it would help(?: me)?)(?: a lot)? if you(?: could| would| can| were to)?\b", ""),
+    (r"\bi (?:was wondering|wonder|am wondering) (?:if|whether) you (?:could|would|can)\b", ""),
+    (rf"^if you (?:could|would|can) (.+?),? (?:that|it) would be (?:really |very )?(?:{_PLEASED}|appreciated)$", r"\1"),
+    # "If possible, ...", "..., if you do not mind": permission, not a condition.
+    (r"(?:^|(?<=[,;] ))(?:if (?:at all )?possible|if you can|if you could|if you do not mind|if you would"
+     r"|if you please|if that is (?:ok|okay|alright|all right|fine)|if it is not too much trouble)(?:,\s*|$)", ""),
+    (r"\b(if|when|whenever) you happen to\b", r"\1 you"),
+    (r"\b(?:why do not you|why not|how about you|how about)\b", ""),  # a suggestion
+    # "..., otherwise it should pick up the box": "it" is the one who acts, not a thing
+    # (unlike "it should be shut").
+    (r"\bit (should|must|will|can|could|would|needs to|has to|ought to) (?!be\b|get\b|stay\b|remain\b)", r"\1 "),
+    # "Check whether the oven is hot, and if so turn it off": "if so" points back to the check.
+    (r"^(?:check|see|find out|look)((?: within \d+ seconds)?) (?:whether|if) ([^,;]+?),? (?:and |but )?if so\b,?",
+     r"\1 if \2,"),
+    # "Do not open the oven without turning it off first": turning it off comes before.
+    (r"^((?:do not|never|you must not|you should not|you can not)\b[^,;]*?) without (\w+ing\b[^,;]*?)(?: first)?$",
+     r"\1 before \2"),
+    # "The oven, if hot, should be turned off": the condition's subject is the thing named.
+    (r"^((?:the|a|an) [a-z]+(?: [a-z]+)?), (if|when|once) ([a-z]+), ", r"\2 \1 is \3, \1 "),
+    # "Should the oven be hot, turn it off": a condition by inversion, as "if".
+    (r"^(?:and |but )?should (?=(?:the|a|an|there|it|you|your)\b[^,;]*[,;])", "if "),
+)]
+
 
 @dataclass(frozen=True)
 class Normalized:
@@ -84,44 +125,8 @@ def normalize(sentence: str) -> Normalized:
     text = re.sub(r"\b(?:half a minute|half minute)\b", "30 seconds", text)
     text = _DURATION.sub(_duration, text)
     text = _coordinates(text)
-    text = re.sub(r"\b([a-z]+)[- ]colou?red\b", r"\1", text)  # "the blue-colored block"
-    # "Choose between A and B": a choice.
-    text = re.sub(r"\b(?:choose|pick|decide|select) (?:between|one of) (.+?) and ", r"\1 or ", text, count=1)
-    # "Oven on? Turn it off": a question followed by an order is a condition, unless the
-    # question is itself the request ("could you shut the window? thanks").
-    text = re.sub(r"^(?!(?:can|could|would|will|shall|may|do|did|what|where|when|which|who|how|why|is there)\b)"
-                  r"([^?]*[a-z][^?]*)\?\s*(?=[a-z(])", r"if \1, ", text)
-    # "Check the oven: if it is hot, ...": the check is the condition itself.
-    check = r"^(?:check|look at|inspect|have a look at) ([^:;,]+)[:;,]\s*(if|when|whenever|in case)\b"
-    text = re.sub(check + r" (?:it|they)\b", r"\2 \1", text)
-    text = re.sub(check, r"\2", text)
-    # "It would be great if you could ...", "I would appreciate it if you ...": a polite
-    # request, not a condition.
-    text = re.sub(r"\b(?:it would be (?:really |very )?(?:great|nice|good|best|ideal|wonderful|helpful|lovely|perfect|awesome)"
-                  r"|i would (?:really )?(?:appreciate it|be grateful|love it|like it|be happy|prefer it)|it would help(?: me)?)"
-                  r"(?: a lot)? if you(?: could| would| can| were to)?\b", "", text)
-    text = re.sub(r"\bi (?:was wondering|wonder|am wondering) (?:if|whether) you (?:could|would|can)\b", "", text)
-    text = re.sub(r"^if you (?:could|would|can) (.+?),? (?:that|it) would be (?:really |very )?(?:great|nice|good|ideal"
-                  r"|wonderful|helpful|lovely|perfect|awesome|appreciated)$", r"\1", text)
-    # "If possible, ...", "..., if you do not mind": permission, not a condition.
-    text = re.sub(r"(?:^|(?<=[,;] ))(?:if (?:at all )?possible|if you can|if you could|if you do not mind|if you would"
-                  r"|if you please|if that is (?:ok|okay|alright|all right|fine)|if it is not too much trouble)(?:,\s*|$)",
-                  "", text)
-    text = re.sub(r"\b(if|when|whenever) you happen to\b", r"\1 you", text)
-    text = re.sub(r"\b(?:why do not you|why not|how about you|how about)\b", "", text)  # a suggestion
-    # "..., otherwise it should pick up the box": "it" is the one who acts, not a thing
-    # (unlike "it should be shut").
-    text = re.sub(r"\bit (should|must|will|can|could|would|needs to|has to|ought to) (?!be\b|get\b|stay\b|remain\b)", r"\1 ", text)
-    # "Check whether the oven is hot, and if so turn it off": "if so" points back to the check.
-    text = re.sub(r"^(?:check|see|find out|look)((?: within \d+ seconds)?) (?:whether|if) ([^,;]+?),? (?:and |but )?if so\b,?",
-                  r"\1 if \2,", text).strip()
-    # "Do not open the oven without turning it off first": turning it off comes before.
-    text = re.sub(r"^((?:do not|never|you must not|you should not|you can not)\b[^,;]*?) without (\w+ing\b[^,;]*?)(?: first)?$",
-                  r"\1 before \2", text)
-    # "The oven, if hot, should be turned off": the condition's subject is the thing named.
-    text = re.sub(r"^((?:the|a|an) [a-z]+(?: [a-z]+)?), (if|when|once) ([a-z]+), ", r"\2 \1 is \3, \1 ", text)
-    # "Should the oven be hot, turn it off": a condition by inversion, as "if".
-    text = re.sub(r"^(?:and |but )?should (?=(?:the|a|an|there|it|you|your)\b[^,;]*[,;])", "if ", text)
+    for pattern, replacement in _PHRASINGS:
+        text = pattern.sub(replacement, text).strip()
     text = re.sub(r"\s+([,;.!?])", r"\1", text)
     text = re.sub(r"([!?.;,])\1+", r"\1", text)
     text = re.sub(r"\s+", " ", text).strip(" .!?,;")
