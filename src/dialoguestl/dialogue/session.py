@@ -126,7 +126,6 @@ class Session:
         check_demos(domain, positives, negatives, self.overrides)
         self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
         self.positives = [tuple(d) for d in positives]
-        self.positive_traces = [domain.replay(list(d), self.overrides) for d in positives]
 
     def ask(self, question: Question) -> object:
         answer = self.user.ask(question)
@@ -196,8 +195,7 @@ class Session:
         its opposite does not, but every one brings the opposite about, the task is the
         opposite. A clause that says what to do, or a condition, keeps its atom."""
         atom = choice.atom
-        if not clause.bare or clause.negated or atom is None or any(
-                k.kind in ("if", "else") and k.first == clause.index for k in self.understanding.connectives):
+        if not clause.bare or clause.negated or atom is None or clause.index in _conditions(self.understanding):
             return choice
         other = self.domain.complement(atom)
         if not isinstance(other, Atom):
@@ -206,7 +204,8 @@ class Session:
         def holds(a: Atom, state) -> bool:
             return self.domain.signal(a, state) >= 0
 
-        traces = self.positive_traces
+        # the positive demonstrations, as the examples replayed them (no label is asked yet)
+        traces = [t for example, t in zip(self.examples.items, self.examples.traces) if example.accept]
         if all(holds(atom, t[0]) and not holds(other, t[0]) and any(holds(other, s) for s in t) for t in traces):
             return AtomChoice(other.name, choice.probability, other.args)
         return choice
@@ -231,11 +230,12 @@ class Session:
         """The literals, relations and operators of one choice of atoms."""
         literals, owners = [], []
         negated = [c.negated for c in understanding.clauses]
-        conditions = {k.first for k in understanding.connectives if k.kind in ("if", "else")}
+        conditions = _conditions(understanding)
         for index, (clause, atom_choice) in enumerate(zip(understanding.clauses, choice)):
             atom = atom_choice.atom
-            if negated[index] and index in conditions and isinstance(self.domain.complement(atom), Atom):
-                atom, negated[index] = self.domain.complement(atom), False  # "if the oven is not off": it is on
+            opposite = self.domain.complement(atom) if negated[index] and index in conditions else None
+            if isinstance(opposite, Atom):
+                atom, negated[index] = opposite, False  # "if the oven is not off": it is on
             literals.append(Not(atom) if negated[index] else atom)
             owners.append(clause.index)
         task = _Task(literals, owners, [], [])
@@ -375,8 +375,10 @@ class Session:
                     raise SessionError(f"after {asks} answers {unfit} still does not fit the time bound "
                                        f"({_seconds(value)}): the bound and the demonstrations disagree")
                 if value is not None:
-                    least = next((v for v in range(value + 1, self.examples.horizon + 1)
-                                  if self._unfit(formula, values, name, v) is None), None)
+                    # a longer "always" only asks more, so only F and U can name a least bound that fits
+                    least = None if isinstance(node, Always) else next(
+                        (v for v in range(value + 1, self.examples.horizon + 1)
+                         if self._unfit(formula, values, name, v) is None), None)
                     needs = f" (it needs at least {least})" if least is not None else ""
                     text = f"{said} {_seconds(value)}, but {unfit} does not fit that{needs}. {question.text}"
                 else:
@@ -459,6 +461,11 @@ class Session:
         index = self.examples.ruling_out(permissive(closest.formula, self.examples.horizon))
         why = self.examples.items[index].description if index is not None else "the examples"
         return f"no formula fits both the sentence and the demonstrations: the closest, {closest.formula}, is ruled out by {why}"
+
+
+def _conditions(understanding: Understanding) -> set[int]:
+    """The clauses that are conditions ("if A, ...", and A again for its "else")."""
+    return {k.first for k in understanding.connectives if k.kind in ("if", "else")}
 
 
 def _seconds(value: int) -> str:

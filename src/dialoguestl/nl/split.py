@@ -178,8 +178,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     pending: dict = {"pieces": [], "connective": None}
     last_index = len(doc) - 1
     # "You have 10 seconds to ...": a bound after nothing but filler opens the sentence
-    opening = next((i for i in range(len(doc)) if not doc[i].is_punct and not any(
-        p.kind == "filler" and p.start <= i < p.end for segment in segments for p in segment["pieces"])), 0)
+    fillers = {i for segment in segments for p in segment["pieces"] if p.kind == "filler" for i in range(p.start, p.end)}
+    opening = next((i for i in range(len(doc)) if not doc[i].is_punct and i not in fillers), 0)
     for segment in segments:
         content = _strip_fillers(doc, segment["content"], segment["pieces"])
         connective = segment["connective"] or pending["connective"]
