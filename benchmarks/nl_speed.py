@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 RESULTS = Path(__file__).parent / "results" / "nl_speed.json"
-PAPER_TASKS = Path(__file__).resolve().parent.parent.parent / "shared" / "paper" / "tasks.json"
+PAPER_TASKS = Path(__file__).resolve().parent / "paper" / "tasks.json"
 EXTRA = [
     "Before picking up the purple cube, turn on the lamp",
     "If the gate is open, close it",

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-TASKS = Path(__file__).resolve().parent.parent.parent / "shared" / "paper" / "tasks.json"
+TASKS = Path(__file__).resolve().parent / "paper" / "tasks.json"
 RUNNING = "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
 
 

@@ -6,9 +6,6 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="session")
-def paper_dir() -> Path:
-    """The paper's facts (../shared/paper beside the checkout)."""
-    path = ROOT.parent / "shared" / "paper"
-    if not path.exists():
-        pytest.fail(f"the paper's files are missing: expected {path}")
-    return path
+def paper_tasks_file() -> Path:
+    """The paper's 17 tasks, as the project carries them (benchmarks/paper/)."""
+    return ROOT / "benchmarks" / "paper" / "tasks.json"

@@ -51,8 +51,8 @@ def test_module_entry_point_runs():
     assert "english     Throughout the first 5 seconds robotAtWall does not hold." in result.stdout
 
 
-def test_check_paper_tasks(capsys, paper_dir):
-    assert main(["check", str(paper_dir / "tasks.json")]) == 0
+def test_check_paper_tasks(capsys, paper_tasks_file):
+    assert main(["check", str(paper_tasks_file)]) == 0
     out = capsys.readouterr().out
     assert "17 tasks: 17 OK, 0 FAIL" in out
     assert "task_6   sequence     OK      F[0,12](lampOn U[0,8] itemOnRobot(purpleCube))" in out
@@ -186,8 +186,8 @@ def test_learn_errors_are_one_line(capsys, tmp_path):
     assert "formula ends early" in capsys.readouterr().err
 
 
-def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_dir):
-    tasks = json.loads((paper_dir / "tasks.json").read_text())
+def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_tasks_file):
+    tasks = json.loads(paper_tasks_file.read_text())
     small = {"world": "paper", "tasks": [tasks["tasks"][2], tasks["tasks"][6], tasks["tasks"][7]]}
     small["tasks"][0]["sentences"] = ["Grab the purple block", "Zzzz the qqqq"]
     small["tasks"][2]["sentences"] = []  # demonstrations only: not in the table

@@ -7,8 +7,8 @@ from dialoguestl.synth import Candidate
 
 
 @pytest.fixture(scope="module")
-def paper_tasks(paper_dir):
-    return load_benchmark(paper_dir / "tasks.json")
+def paper_tasks(paper_tasks_file):
+    return load_benchmark(paper_tasks_file)
 
 
 def _learn(benchmark, task, sentence, user=None):

@@ -1,4 +1,5 @@
 import json
+from importlib import resources
 
 import pytest
 
@@ -6,8 +7,8 @@ from dialoguestl.domain import BenchmarkError, check_task, load_benchmark, read_
 from dialoguestl.stl import parse
 
 
-def test_all_paper_tasks_check(paper_dir):
-    benchmark = load_benchmark(paper_dir / "tasks.json")
+def test_all_paper_tasks_check(paper_tasks_file):
+    benchmark = load_benchmark(paper_tasks_file)
     assert len(benchmark.tasks) == 17
     checks = [check_task(benchmark.domain, task) for task in benchmark.tasks]
     assert [c.problems for c in checks if not c.ok] == []
@@ -69,9 +70,9 @@ def test_malformed_benchmarks_name_task_and_field(data, message):
     assert message in str(caught.value)
 
 
-def test_world_file_relative_to_the_benchmark(tmp_path, paper_dir):
+def test_world_file_relative_to_the_benchmark(tmp_path):
     (tmp_path / "worlds").mkdir()
-    (tmp_path / "worlds" / "mine.json").write_text((paper_dir / "world.json").read_text())
+    (tmp_path / "worlds" / "mine.json").write_text(resources.files("dialoguestl.domain.paper").joinpath("world.json").read_text())
     data = _task()
     data["world"] = "worlds/mine.json"
     (tmp_path / "bench.json").write_text(json.dumps(data))

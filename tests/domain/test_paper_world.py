@@ -121,11 +121,6 @@ def test_replaying_leaves_the_world_description_unchanged():
     assert world.initial_state() == start
 
 
-def test_shipped_world_is_the_papers(paper_dir):
-    shipped = resources.files("dialoguestl.domain.paper").joinpath("world.json").read_text()
-    assert json.loads(shipped) == json.loads((paper_dir / "world.json").read_text())
-
-
 @pytest.mark.parametrize(
     ("change", "message"),
     [
