@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -21,13 +22,53 @@ from dialoguestl.domain import (
     load_demo,
     load_domain,
 )
-from dialoguestl.domain.files import read_json
+from dialoguestl.domain.files import read_json, short as _short
 from dialoguestl.domain.paper import WorldError
 from dialoguestl.nl.normalize import InputError
 
 
 class UsageError(Exception):
     """Bad input named for the user: a file, a field, a value."""
+
+
+def _output(path: str, option: str, suffixes: tuple[str, ...]) -> Path:
+    """An output file, checked before any work is done: its name ends in one of
+    ``suffixes``, its folder exists and may be written, its name is not too long."""
+    out = Path(path)
+    shown = _short(path)
+    if out.suffix.lower() not in suffixes:
+        raise UsageError(f"{option} {shown!r}: give a file name ending in {' or '.join(suffixes)}")
+    folder = out.parent
+    if not folder.is_dir():
+        raise UsageError(f"{option} {shown!r}: the folder {_short(folder)!r} does not exist")
+    if len(out.name.encode()) > os.pathconf(folder, "PC_NAME_MAX"):
+        raise UsageError(f"{option} {shown!r}: the file name is too long")
+    if out.is_dir():
+        raise UsageError(f"{option} {shown!r} is a folder")
+    if not os.access(folder, os.W_OK):
+        raise UsageError(f"{option} {shown!r}: the folder {_short(folder)!r} may not be written")
+    return out
+
+
+def _count(low: int, high: int):
+    """An argparse type: a whole number in [low, high], named in the error."""
+
+    def read(text: str) -> int:
+        if not text.strip().isascii() or not text.strip().lstrip("-").isdigit() or len(text.strip()) > 12:
+            raise argparse.ArgumentTypeError(f"expected a whole number, not {text[:20]!r}")
+        value = int(text)
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"must be between {low:,} and {high:,}, not {value:,}")
+        return value
+
+    return read
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with its errors in one line (the usage is one ``--help`` away)."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: {message} (see {self.prog} --help)\n")
 
 
 def _formula_command(args: argparse.Namespace) -> int:
@@ -51,6 +92,8 @@ def _formula_command(args: argparse.Namespace) -> int:
             raise UsageError(f"signals file {args.signals!r} needs an object field 'signals' (atom -> samples)")
         signals = data["signals"]
         phrases = data.get("phrases", {})
+        if not isinstance(phrases, dict) or not all(isinstance(v, str) for v in phrases.values()):
+            raise UsageError(f"signals file {args.signals!r}: field 'phrases' must be an object of atom -> English text")
     report["english"] = stl.to_english(formula, phrases)
     rho = None
     if signals is not None:
@@ -100,13 +143,14 @@ def _check_command(args: argparse.Namespace) -> int:
 def _render_command(args: argparse.Namespace) -> int:
     if not args.output and not args.ascii:
         raise UsageError("render: give -o OUT.png, or --ascii for the terminal")
+    output = _output(args.output, "render -o", (".png",)) if args.output else None
     domain = load_domain(args.world or "paper", Path.cwd())
     demo = load_demo(args.demo) if args.demo else []
     trace = domain.replay(demo, _overrides(args.state))
     if args.ascii:
         print(domain.ascii_art(trace))
-    if args.output:
-        domain.picture(trace).save(args.output)
+    if output:
+        domain.picture(trace).save(output)
         if not args.ascii:
             print(f"wrote {args.output}")
     return 0
@@ -184,6 +228,8 @@ def _learn_command(args: argparse.Namespace) -> int:
         print("ruled out")
         for candidate, why in result.ruled_out:
             print(f"  {candidate}  by {why}")
+    for note in result.notes:
+        print(f"note          {note}")
     print(f"interactions  {result.interactions}, candidates enumerated {result.enumerated}, {result.seconds * 1e3:.0f} ms")
     return 0
 
@@ -191,12 +237,14 @@ def _learn_command(args: argparse.Namespace) -> int:
 def _bench_command(args: argparse.Namespace) -> int:
     from dialoguestl.dialogue.benchmark import markdown_table, run_benchmark, text_table
 
+    json_out = _output(args.json, "bench --json", (".json",)) if args.json else None
+    markdown_out = _output(args.markdown, "bench --markdown", (".md",)) if args.markdown else None
     report = run_benchmark(load_benchmark(args.benchmark))
     print(text_table(report))
-    if args.json:
-        Path(args.json).write_text(json.dumps(report, indent=2) + "\n")
-    if args.markdown:
-        Path(args.markdown).write_text(markdown_table(report))
+    if json_out:
+        json_out.write_text(json.dumps(report, indent=2) + "\n")
+    if markdown_out:
+        markdown_out.write_text(markdown_table(report))
     return 0
 
 
@@ -204,6 +252,10 @@ def _policy_command(args: argparse.Namespace) -> int:
     from dialoguestl.rl import evaluate, make_env, plan, train_dqn
     from dialoguestl.rl.figures import learning_curve
 
+    output = _output(args.output, "policy -o", (".zip",))
+    stem = output.with_suffix("")
+    curve_png = _output(f"{stem}_curve.png", "policy -o (its learning curve)", (".png",))
+    path_png = _output(f"{stem}_path.png", "policy -o (its picture)", (".png",))
     formula = stl.parse(args.formula)
     domain = load_domain(args.world or "paper", Path.cwd())
     overrides = _overrides(args.state)
@@ -214,10 +266,7 @@ def _policy_command(args: argparse.Namespace) -> int:
     env = make_env(domain, formula, overrides, args.reward)
     greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
     optimum = plan(domain, formula, overrides)
-    output = Path(args.output)
     training.model.save(output)
-    stem = output.with_suffix("")
-    curve_png, path_png = Path(f"{stem}_curve.png"), Path(f"{stem}_path.png")
     learning_curve(training.curve.points, curve_png, f"DQN on {formula}")
     domain.picture(greedy.trace).save(path_png)
     report = {
@@ -280,7 +329,7 @@ def _serve_command(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="dialoguestl", description=__doc__)
+    parser = _Parser(prog="dialoguestl", description=__doc__)
     parser.add_argument("--version", action="version", version=f"dialoguestl {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
     formula = commands.add_parser("formula", help="parse a formula; print it, its canonical form, English, robustness")
@@ -318,8 +367,8 @@ def build_parser() -> argparse.ArgumentParser:
     policy.add_argument("formula")
     policy.add_argument("--world", help="built-in domain name or world file (default: paper)")
     policy.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override")
-    policy.add_argument("--steps", type=int, default=30_000, help="training steps (default 30000)")
-    policy.add_argument("--seed", type=int, default=0)
+    policy.add_argument("--steps", type=_count(1, 10_000_000), default=30_000, help="training steps (default 30000)")
+    policy.add_argument("--seed", type=_count(0, 2**32 - 1), default=0)
     policy.add_argument("--reward", default="shaped", choices=["shaped", "flag", "sparse", "dense"])
     policy.add_argument("-o", "--output", required=True, help="model file (.zip); pictures are written beside it")
     policy.add_argument("--json", action="store_true", help="print the figures as JSON")
@@ -346,7 +395,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     serve = commands.add_parser("serve", help="the web page: type, demonstrate, answer, watch the robot learn")
     serve.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
-    serve.add_argument("--port", type=int, default=8000)
+    serve.add_argument("--port", type=_count(1, 65535), default=8000)
     serve.add_argument("--db", help="SQLite file for the sessions (default ~/.local/share/dialoguestl/sessions.sqlite3)")
     serve.add_argument("--world", help="built-in domain name or world file (default: paper)")
     serve.set_defaults(run=_serve_command)
@@ -354,7 +403,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as done:  # --help, --version, or a usage error already printed in one line
+        return int(done.code or 0)
     try:
         return args.run(args)
     except stl.ParseError as error:

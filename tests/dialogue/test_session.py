@@ -55,8 +55,9 @@ def test_a_time_the_demonstration_contradicts_is_asked_again(paper_tasks):
         "Within how many seconds should the task be done?",
     ]
     assert str(result.formula) == "F[0,9](itemOnRobot(purpleCube))"
-    with pytest.raises(SessionError, match=r"^after 3 answers positive demo 1 still does not fit the time bound "
-                                           r"\(3 seconds\)"):
+    with pytest.raises(SessionError, match=r"^after 3 answers \(4, 5 and 3 seconds\) to 'Within how many seconds "
+                                           r"should the task be done\?', positive demo 1 still does not fit the "
+                                           r"time bound \(it needs at least 7\)"):
         _learn(paper_tasks, task, "Pick up the purple cube within 2 seconds", ScriptedUser([4, 5, 3]))
 
 
@@ -122,3 +123,21 @@ def test_bad_demonstrations_and_impossible_tasks():
     # The demonstration never holds the key: no formula over "pick up the key" fits it.
     with pytest.raises(SessionError, match="is ruled out by positive demo 1"):
         Session(world, "Pick up the key", [["up", "up"]], ScriptedUser(["5"])).run()
+
+
+def test_a_demonstration_may_go_on_a_few_steps_after_the_task_is_done(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_2")
+    demo = list(task.positives[0])
+    world = paper_tasks.domain
+    one_more = Session(world, "Pick up the purple cube", [demo + ["left"]],
+                       OracleUser(task.target, world, task.overrides), overrides=task.overrides).run()
+    assert one_more.formula == task.target
+    assert one_more.notes == ["positive demo 1 goes on 1 step(s) after the task is done (left); those steps were "
+                              "not counted against the task"]
+    exact = Session(world, "Pick up the purple cube", [demo], OracleUser(task.target, world, task.overrides),
+                    overrides=task.overrides).run()
+    assert exact.notes == []
+    with pytest.raises(SessionError, match=r"ruled out by the first 7 action\(s\) of positive demo 1: it already "
+                                           r"does the task there, so the demonstration should end at that step"):
+        Session(world, "Pick up the purple cube", [demo + ["left", "right"] * 3],
+                OracleUser(task.target, world, task.overrides), overrides=task.overrides).run()

@@ -44,6 +44,14 @@ def test_parse_answer():
     assert parse_answer(Question("time", "?"), "12 seconds") == 12
     with pytest.raises(AnswerError, match="whole number"):
         parse_answer(Question("time", "?"), "soon")
+    for not_ascii in ("²", "١٢", "１２"):  # digits to str.isdigit, not to int()
+        with pytest.raises(AnswerError, match="whole number"):
+            parse_answer(Question("time", "?"), not_ascii)
+    with pytest.raises(AnswerError, match="at most 100,000 seconds"):
+        parse_answer(Question("time", "?"), "9" * 11)
+    with pytest.raises(AnswerError, match="whole number"):
+        parse_answer(Question("time", "?"), "9" * 500)
+    assert parse_answer(Question("time", "?"), "7 s") == 7
     which = Question("argument", "?", choices=("purpleCube", "greenCube"), choice_names=("purple cube", "green cube"))
     assert parse_answer(which, "green") == "greenCube"
     with pytest.raises(AnswerError, match="purple cube, green cube"):
@@ -67,3 +75,12 @@ def test_scripted_answers_in_order(tmp_path):
     assert user.ask(Question("order", "?")) is True
     with pytest.raises(AnswerError, match="no answer left"):
         user.ask(Question("time", "?"))
+
+
+def test_a_scripted_answer_that_does_not_fit_is_named_not_skipped(tmp_path):
+    path = tmp_path / "answers.json"
+    path.write_text('["12", "soon", "8"]')
+    user = ScriptedUser.from_file(path)
+    assert user.ask(Question("time", "Within how many seconds?")) == 12
+    with pytest.raises(AnswerError, match=r"answer 2 \('soon'\) to: Within how many seconds\? — please give a whole"):
+        user.ask(Question("time", "Within how many seconds?"))

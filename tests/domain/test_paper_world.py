@@ -128,6 +128,10 @@ def test_replaying_leaves_the_world_description_unchanged():
         (lambda d: d["objects_on_floor"].append({"type": "tree", "x": 1, "y": 1}), "objects_on_floor[27] has unknown type 'tree'"),
         (lambda d: d["objects_on_floor"][0].update(x=20), "objects_on_floor[0] at (20, 0) is outside the 9x7 grid"),
         (lambda d: d["objects_on_floor"][0].update(x="a"), "objects_on_floor[0].x must be int"),
+        (lambda d: d.update(objects_on_robot=[1]), "objects_on_robot[0] must be an object, not 1"),
+        (lambda d: d["objects_on_floor"].insert(0, "wall"), "objects_on_floor[0] must be an object, not 'wall'"),
+        (lambda d: d.update(width=0), "width must be between 1 and 100, not 0"),
+        (lambda d: d["robot"].update(y=7), "robot at (3, 7) is outside the 9x7 grid"),
     ],
 )
 def test_malformed_world_descriptions(change, message):

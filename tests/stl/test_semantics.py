@@ -74,6 +74,10 @@ def test_paper_running_example():
         ({"a": [[1.0, 2.0]]}, [3], "between 1 and 2"),
         ({"a": [1.0, 2.0]}, [2], "lengths go with a batch"),
         ({"a": []}, None, "T >= 1"),
+        ({"a": ["x", 1.0]}, None, "signal 'a' at step 0: 'x' is not a number"),
+        ({"a": [[1.0, 2.0], [3.0, None]]}, None, "signal 'a' at trace 1, step 1: None is not a number"),
+        ({"a": [True, 0.5]}, None, "signal 'a' at step 1: Booleans and numbers are mixed"),
+        ({"a": [[1.0], [2.0, 3.0]]}, None, "the traces of a batch must all have the same number of steps"),
     ],
 )
 def test_bad_signals_are_named(signals, lengths, message):
@@ -84,3 +88,11 @@ def test_bad_signals_are_named(signals, lengths, message):
 def test_unbound_parameter_is_an_error():
     with pytest.raises(SignalError, match="unbound parameter"):
         robustness(parse("F[0,tau] a"), {"a": [1.0]})
+
+
+def test_a_boolean_signal_means_what_it_says():
+    # a plain 0 holds (>= 0); False must not
+    assert not satisfies(parse("a"), {"a": [False, True]})
+    assert satisfies(parse("F[0,1] a"), {"a": [False, True]})
+    assert list(robustness(parse("a"), {"a": [True, False]})) == [1.0, -1.0]
+    assert list(satisfies(parse("a"), {"a": np.array([[False], [True]])}, lengths=[1, 1])) == [False, True]

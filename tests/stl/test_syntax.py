@@ -83,6 +83,8 @@ def test_parameters_in_bounds_and_arguments():
         ("a" * (MAX_LENGTH + 1), "longer than", MAX_LENGTH),
         ("!" * 300 + "a", "nests deeper than", 0),
         ("!" * 9000 + "a", "nests deeper than", 0),
+        ("robotAt(" + "1" * 5000 + ",1)", "a number has at most 12 digits, not 5000", 8),
+        ("F[0," + "9" * 13 + "] a", "a number has at most 12 digits, not 13", 4),
     ],
 )
 def test_errors_name_the_position(text, message, position):
@@ -96,6 +98,14 @@ def test_caret_points_at_the_fault():
     with pytest.raises(ParseError) as caught:
         parse("F[0,10](a & )")
     assert caught.value.caret() == "F[0,10](a & )\n            ^"
+
+
+def test_caret_of_a_long_line_is_a_window_around_the_fault():
+    with pytest.raises(ParseError) as caught:
+        parse("a & " * 100 + ")" + " & a" * 100)
+    line, caret = caught.value.caret().split("\n")
+    assert len(line) <= 80 and line.startswith("...")
+    assert line[caret.index("^")] == ")" and line.endswith("...")
 
 
 def test_parse_rejects_non_text():

@@ -14,8 +14,17 @@ def start(client, sentence="Pick up the purple cube", demos=None, settings=None)
     return client.post("/api/sessions", json=body)
 
 
-def answer(client, number, text):
-    return client.post(f"/api/sessions/{number}/answers", json={"answer": text})
+def answer(client, number, text, question=None):
+    """Answer the open question (the one the session shows now, unless ``question`` says)."""
+    if question is None:
+        shown = client.get(f"/api/sessions/{number}").json().get("question")
+        question = shown["number"] if shown else 1
+    return client.post(f"/api/sessions/{number}/answers", json={"answer": text, "question": question})
+
+
+def take_back(client, number):
+    view = client.get(f"/api/sessions/{number}").json()
+    return client.delete(f"/api/sessions/{number}/answers/{max(len(view['exchanges']), 1)}")
 
 
 def test_the_page_and_its_files_are_served(client):
@@ -102,11 +111,11 @@ def test_the_dialogue_asks_keeps_a_bad_answer_out_and_finds_the_formula(client):
 def test_an_answer_can_be_taken_back(client):
     view = start(client).json()
     answer(client, view["id"], "12")
-    back = client.delete(f"/api/sessions/{view['id']}/answers/last").json()
+    back = take_back(client, view["id"]).json()
     assert back["status"] == "asking" and back["exchanges"] == [] and back["result"] is None
     assert answer(client, view["id"], "20").json()["result"]["formula"] == "F[0,20](itemOnRobot(purpleCube))"
     empty = start(client).json()
-    assert client.delete(f"/api/sessions/{empty['id']}/answers/last").status_code == 409
+    assert take_back(client, empty["id"]).status_code == 409
 
 
 def test_a_restarted_server_continues_where_the_person_left_off(db, world, language):
@@ -194,8 +203,8 @@ def test_a_behaviour_to_label_is_sent_for_animation():
     from dialoguestl.dialogue import Question
     from dialoguestl.web.app import _question
 
-    view = _question(Question("label", "Is this acceptable?", demo=("left", "fireOff")))
-    assert view == {"kind": "label", "text": "Is this acceptable?", "widget": "yesno", "choices": [],
+    view = _question(Question("label", "Is this acceptable?", demo=("left", "fireOff")), 3)
+    assert view == {"number": 3, "kind": "label", "text": "Is this acceptable?", "widget": "yesno", "choices": [],
                     "demo": ["left", "fireOff"]}
 
 
@@ -223,6 +232,6 @@ def test_taking_back_one_of_several_answers_is_stored(client, db, world, languag
                    demos=[{"actions": ["up"] * 5 + ["left"] * 3 + ["lampOn"] + ["right"] * 4 + ["pick:purpleCube"]}]
                    ).json()["id"]
     answer(client, number, "15")
-    assert client.delete(f"/api/sessions/{number}/answers/last").json()["status"] == "asking"
+    assert take_back(client, number).json()["status"] == "asking"
     with TestClient(create_app(db, world, language)) as again:
         assert again.get(f"/api/sessions/{number}").json()["exchanges"] == []

@@ -44,6 +44,7 @@ from dialoguestl.synth.candidates import Candidate, Problem, Relation, enumerate
 from dialoguestl.synth.select import Example, Examples, permissive, simplify
 
 MAX_LABELS = 3
+MAX_STEPS_PAST_DONE = 3  # a demonstration may go on this many steps after the task is done
 MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
 BEAM = 12
 
@@ -61,6 +62,7 @@ class Result:
     ruled_out: list[tuple[str, str]]  # (candidate, the example that rules it out)
     seconds: float = 0.0
     understanding: Understanding | None = None
+    notes: list[str] = field(default_factory=list)  # what the person should know about how it was read
 
     @property
     def interactions(self) -> int:
@@ -74,6 +76,7 @@ class Result:
             "interactions": self.interactions,
             "questions": [e.to_json() for e in self.exchanges],
             "ruled_out": [{"candidate": c, "by": why} for c, why in self.ruled_out],
+            "notes": self.notes,
             "seconds": self.seconds,
         }
 
@@ -149,7 +152,9 @@ class Session:
             enumerated += len(candidates)
             order = self._order(understanding, task, candidates)
             ordered = [c for c in candidates if respects(c.formula, order)] or candidates
-            survivors = self._survivors(ordered)
+            survivors, notes = self._survivors(ordered), []
+            if not survivors:
+                survivors, notes = self._survivors_past_done(ordered)
             tried.append((task, ordered))
             if survivors:
                 chosen = self._disambiguate(survivors)
@@ -157,7 +162,7 @@ class Session:
                 ruled_out = self._ruled_out(candidates, chosen, order)
                 english = to_english(formula, self.domain.phrases(formula))
                 return Result(formula, english, enumerated, self.exchanges, ruled_out,
-                              time.perf_counter() - start, understanding)
+                              time.perf_counter() - start, understanding, notes)
         raise SessionError(self._why_not(tried))
 
     def _settle_atom(self, clause: Clause, understanding: Understanding) -> AtomChoice:
@@ -305,6 +310,28 @@ class Session:
         horizon = self.examples.horizon
         return [c for c in candidates if self.examples.ruling_out(permissive(c.formula, horizon)) is None]
 
+    def _survivors_past_done(self, candidates: list[Candidate]) -> tuple[list[Candidate], list[str]]:
+        """If nothing fits strictly: the candidates that fit when each positive
+        demonstration may go on a few steps after the task is done (the fewest such steps
+        first), and a note for each demonstration that does."""
+        horizon = self.examples.horizon
+        fits = []
+        for candidate in candidates:
+            past = self.examples.steps_past_done(permissive(candidate.formula, horizon), MAX_STEPS_PAST_DONE)
+            if past is not None:
+                fits.append((sum(past.values()), candidate, past))
+        if not fits:
+            return [], []
+        fewest = min(total for total, _, _ in fits)
+        best = [(candidate, past) for total, candidate, past in fits if total == fewest]
+        notes = []
+        for index, steps in sorted(best[0][1].items()):
+            example = self.examples.items[index]
+            tail = " ".join(example.demo[-steps:])
+            notes.append(f"{example.description} goes on {steps} step(s) after the task is done ({tail}); "
+                         f"those steps were not counted against the task")
+        return [candidate for candidate, _ in best], notes
+
     def _disambiguate(self, survivors: list[Candidate]) -> Candidate:
         """The best survivor; where the best tie and disagree, ask to label a behaviour."""
         best = [c for c in survivors if c.prior == survivors[0].prior]
@@ -369,22 +396,24 @@ class Session:
                 continue
             question = self._time_question(node, role, context)
             value = self._time_from_sentence(node, role, times, task)
-            said, asks = "The sentence says", 0
+            said, answers = "The sentence says", []
             while value is None or (unfit := self._unfit(formula, values, name, value)) is not None:
-                if asks == MAX_TIME_ASKS:
-                    raise SessionError(f"after {asks} answers {unfit} still does not fit the time bound "
-                                       f"({_seconds(value)}): the bound and the demonstrations disagree")
+                needs = ""
                 if value is not None:
                     # a longer "always" only asks more, so only F and U can name a least bound that fits
                     least = None if isinstance(node, Always) else next(
                         (v for v in range(value + 1, self.examples.horizon + 1)
                          if self._unfit(formula, values, name, v) is None), None)
                     needs = f" (it needs at least {least})" if least is not None else ""
-                    text = f"{said} {_seconds(value)}, but {unfit} does not fit that{needs}. {question.text}"
-                else:
-                    text = question.text
+                if len(answers) == MAX_TIME_ASKS:
+                    raise SessionError(f"after {len(answers)} answers ({_listed(answers)}) to '{question.text}', "
+                                       f"{unfit} still does not fit the time bound{needs}: the bound and the "
+                                       f"demonstrations disagree")
+                text = question.text if value is None else (
+                    f"{said} {_seconds(value)}, but {unfit} does not fit that{needs}. {question.text}")
                 value = int(self.ask(replace(question, text=text)))
-                said, asks = "You said", asks + 1
+                said = "You said"
+                answers.append(value)
             values[name] = value
         return simplify(bind(formula, values))
 
@@ -459,8 +488,12 @@ class Session:
             return "no candidate formula fits the words of the sentence"
         closest = candidates[0]
         index = self.examples.ruling_out(permissive(closest.formula, self.examples.horizon))
-        why = self.examples.items[index].description if index is not None else "the examples"
-        return f"no formula fits both the sentence and the demonstrations: the closest, {closest.formula}, is ruled out by {why}"
+        example = self.examples.items[index] if index is not None else None
+        why = example.description if example is not None else "the examples"
+        hint = (f": it already does the task there, so the demonstration should end at that step (it may go on at "
+                f"most {MAX_STEPS_PAST_DONE} more)" if example is not None and example.prefix else "")
+        return (f"no formula fits both the sentence and the demonstrations: the closest, {closest.formula}, "
+                f"is ruled out by {why}{hint}")
 
 
 def _conditions(understanding: Understanding) -> set[int]:
@@ -470,6 +503,13 @@ def _conditions(understanding: Understanding) -> set[int]:
 
 def _seconds(value: int) -> str:
     return "1 second" if value == 1 else f"{value} seconds"
+
+
+def _listed(values: list[int]) -> str:
+    """'4, 5 and 3 seconds'."""
+    words = [str(v) for v in values]
+    return (", ".join(words[:-1]) + " and " + words[-1] if len(words) > 1 else words[0]) + (
+        " second" if values == [1] else " seconds")
 
 
 def _temporal_nodes(formula: Formula):

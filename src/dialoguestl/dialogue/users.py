@@ -19,6 +19,7 @@ formula:
 from __future__ import annotations
 
 import json
+import re
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -28,6 +29,10 @@ from dialoguestl.domain import Domain
 from dialoguestl.stl import Always, Eventually, Formula, Until, atoms, canonical, satisfies
 from dialoguestl.stl.ast import children
 from dialoguestl.synth.candidates import precedes
+
+
+MAX_SECONDS = 100_000  # a time answer above this is a typo, not a task
+_SECONDS = re.compile(r"([0-9]{1,12})\s*(?:s|secs?|seconds?)?\.?", re.ASCII)
 
 
 class AnswerError(ValueError):
@@ -51,10 +56,13 @@ def parse_answer(question: Question, text: str) -> object:
             return False
         raise AnswerError("please answer yes or no")
     if question.kind == "time":
-        digits = text.lower().removesuffix("seconds").removesuffix("s").strip()
-        if not digits.isdigit():
+        seconds = _SECONDS.fullmatch(text.lower())
+        if seconds is None:
             raise AnswerError("please give a whole number of seconds, e.g. 10")
-        return int(digits)
+        value = int(seconds.group(1))
+        if value > MAX_SECONDS:
+            raise AnswerError(f"please give at most {MAX_SECONDS:,} seconds")
+        return value
     if question.kind == "argument":
         lowered = text.lower()
         for symbol, name in zip(question.choices, question.choice_names):
@@ -88,10 +96,13 @@ class TerminalUser(User):
 
 
 class ScriptedUser(User):
-    """Answers from a JSON file: a list of answers, used in order."""
+    """Answers from a JSON file: a list of answers, used in order. An answer that does
+    not fit its question is an error naming the answer and the question, never skipped."""
 
-    def __init__(self, answers: list) -> None:
+    def __init__(self, answers: list, source: str = "the answers") -> None:
         self.answers = list(answers)
+        self.source = source
+        self.used = 0
 
     @classmethod
     def from_file(cls, path: str | Path) -> ScriptedUser:
@@ -100,13 +111,18 @@ class ScriptedUser(User):
         answers = read_json(path, "answers", AnswerError)
         if not isinstance(answers, list):
             raise AnswerError(f"answers file {str(path)!r} must hold a JSON list of answers")
-        return cls(answers)
+        return cls(answers, f"answers file {str(path)!r}")
 
     def ask(self, question: Question) -> object:
-        if not self.answers:
-            raise AnswerError(f"the answers file has no answer left for: {question.text}")
-        answer = self.answers.pop(0)
-        return parse_answer(question, answer if isinstance(answer, str) else json.dumps(answer).lower())
+        if self.used == len(self.answers):
+            raise AnswerError(f"{self.source} has no answer left for: {question.text} "
+                              f"(all {len(self.answers)} were used)")
+        answer = self.answers[self.used]
+        self.used += 1
+        try:
+            return parse_answer(question, answer if isinstance(answer, str) else json.dumps(answer).lower())
+        except AnswerError as error:
+            raise AnswerError(f"{self.source}, answer {self.used} ({answer!r}) to: {question.text} — {error}") from None
 
 
 class Unanswered(Exception):

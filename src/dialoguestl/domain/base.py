@@ -172,6 +172,11 @@ class Domain(ABC):
         """The start-state settings ``initial_state`` takes, each with its words."""
         return {}
 
+    def settings_of(self, state: State) -> dict[str, str]:
+        """Each setting's word for ``state`` (what the start state is, shown beside what
+        it may be set to)."""
+        return {}
+
     @property
     def keys(self) -> Mapping[str, Sequence[str]]:
         """Keyboard bindings for recording demonstrations: a key, as browsers name it, and

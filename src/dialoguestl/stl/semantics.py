@@ -78,7 +78,7 @@ def _prepare(formula: Formula, signals: Mapping[str, object], lengths):
     for name in needed:
         if name not in signals:
             raise SignalError(f"no signal for atom {name!r}")
-        array = np.asarray(signals[name], dtype=np.float64)
+        array = _samples(name, signals[name])
         if array.ndim not in (1, 2) or array.shape[-1] == 0:
             raise SignalError(f"signal {name!r} must have shape (T,) or (N, T) with T >= 1, not {array.shape}")
         if shape is not None and array.shape != shape:
@@ -107,6 +107,42 @@ def _prepare(formula: Formula, signals: Mapping[str, object], lengths):
             raise SignalError(f"signal {name!r} is NaN at {where}")
         batch[name] = array
     return batch, valid, single
+
+
+def _samples(name: str, values: object) -> np.ndarray:
+    """A signal as floats. A Boolean signal means what it says: ``True`` holds (+1) and
+    ``False`` does not (-1), where a plain 0 would count as holding. A sample that is not
+    a number, or Booleans mixed with numbers, is named by its place."""
+    if isinstance(values, (list, tuple)):
+        kinds = set()
+        for place, sample in _places(values):
+            if isinstance(sample, (bool, np.bool_)):
+                kinds.add("Boolean")
+            elif isinstance(sample, (int, float, np.integer, np.floating)):
+                kinds.add("number")
+            else:
+                raise SignalError(f"signal {name!r} at {place}: {sample!r} is not a number")
+            if len(kinds) == 2:
+                raise SignalError(f"signal {name!r} at {place}: Booleans and numbers are mixed")
+    try:
+        array = np.asarray(values)
+    except ValueError:
+        raise SignalError(f"signal {name!r}: the traces of a batch must all have the same number of steps") from None
+    if array.dtype == np.bool_:
+        return np.where(array, 1.0, -1.0)
+    if array.dtype.kind not in "iuf":
+        raise SignalError(f"signal {name!r} must hold numbers or Booleans, not {array.dtype}")
+    return array.astype(np.float64)
+
+
+def _places(values: list | tuple, trace: int | None = None):
+    """(where, sample) for the samples of a signal, or of a batch of them."""
+    for index, sample in enumerate(values):
+        if isinstance(sample, (list, tuple)) and trace is None:
+            for place, inner in _places(sample, index):
+                yield place, inner
+        else:
+            yield (f"step {index}" if trace is None else f"trace {trace}, step {index}"), sample
 
 
 def _shape_without_atoms(signals: Mapping[str, object], lengths) -> tuple[int, ...]:

@@ -72,6 +72,9 @@ INT: /[0-9]+/
 %ignore WS
 """
 
+MAX_DIGITS = 12
+CARET_WIDTH = 72
+
 _READABLE = {
     "NAME": "a name",
     "INT": "a whole number",
@@ -97,7 +100,13 @@ class ParseError(ValueError):
         line_start = self.text.rfind("\n", 0, self.position) + 1
         line_end = self.text.find("\n", self.position)
         line = self.text[line_start : None if line_end < 0 else line_end]
-        return f"{line}\n{' ' * (self.position - line_start)}^"
+        column = self.position - line_start
+        if len(line) > CARET_WIDTH:  # a window around the position, marked where cut
+            left = max(0, min(column - CARET_WIDTH // 2, len(line) - CARET_WIDTH))
+            shown = line[left : left + CARET_WIDTH]
+            prefix = "..." if left else ""
+            line, column = prefix + shown + ("..." if left + CARET_WIDTH < len(line) else ""), column - left + len(prefix)
+        return f"{line}\n{' ' * column}^"
 
 
 class _Build(Transformer):
@@ -123,7 +132,7 @@ class _Build(Transformer):
     def arg(self, items):
         (token,) = items
         if token.type == "INT":
-            return int(token)
+            return _number(token)
         return Param(str(token)) if str(token) in self.parameters else str(token)
 
     def interval(self, items):
@@ -165,9 +174,17 @@ class _BuildError(Exception):
         self.position = position
 
 
+def _number(token: Token) -> int:
+    """A whole number of at most MAX_DIGITS digits (time steps and grid cells, not
+    arbitrary precision)."""
+    if len(token) > MAX_DIGITS:
+        raise _BuildError(f"a number has at most {MAX_DIGITS} digits, not {len(token)}", token.start_pos)
+    return int(token)
+
+
 def _bound(token: Token) -> int | float | Param:
     if token.type == "INT":
-        return int(token)
+        return _number(token)
     if token.type == "INFINITY":
         return INF
     return Param(str(token))

@@ -27,6 +27,7 @@ class Example:
     accept: bool
     description: str  # "positive demo 1", "prefix of positive demo 1 (3 actions)", ...
     prefix: bool = False  # a "no excessive effort" negative: not used against invariants
+    of: int | None = None  # a prefix's positive demonstration (its index among the examples)
 
 
 @dataclass
@@ -44,9 +45,11 @@ class Examples:
                    negatives: Sequence[Sequence[str]] = ()) -> Examples:
         examples = cls(domain, dict(overrides))
         for number, demo in enumerate(positives, start=1):
+            whole = len(examples.items)
             examples.add(Example(tuple(demo), True, f"positive demo {number}"))
             for prefix in strict_prefixes(demo):
-                examples.add(Example(tuple(prefix), False, f"the first {len(prefix)} action(s) of positive demo {number}", True))
+                examples.add(Example(tuple(prefix), False, f"the first {len(prefix)} action(s) of positive demo {number}",
+                                     True, whole))
         for number, demo in enumerate(negatives, start=1):
             examples.add(Example(tuple(demo), False, f"negative demo {number}"))
         return examples
@@ -82,6 +85,37 @@ class Examples:
             if bool(verdict) != example.accept:
                 return index
         return None
+
+
+    def steps_past_done(self, formula: Formula, most: int) -> dict[int, int] | None:
+        """A demonstration may go on a few steps after the task is done ("pick up the cube",
+        then one more move): then its last prefixes satisfy the formula too, which the
+        strict reading counts against it. The steps each positive demonstration goes on
+        past the point from which the formula holds on every longer prefix (the examples'
+        index -> steps, those with any), if that is at most ``most`` for each and the
+        formula gets every other example right; else None."""
+        verdicts = self.verdicts(formula)
+        accepted_from: dict[int, int] = {}  # positive -> the shortest prefix length of its accepted tail
+        for index, (example, verdict) in enumerate(zip(self.items, verdicts)):
+            if not example.prefix:
+                if bool(verdict) != example.accept:
+                    return None
+                if example.accept:
+                    accepted_from.setdefault(index, len(example.demo))
+        for example, verdict in sorted(((e, v) for e, v in zip(self.items, verdicts) if e.prefix),
+                                       key=lambda pair: -len(pair[0].demo)):  # longest prefix first
+            if bool(verdict) and accepted_from.get(example.of) == len(example.demo) + 1:
+                accepted_from[example.of] = len(example.demo)
+        past = {}
+        for index, start in accepted_from.items():
+            shorter = [e for e, v in zip(self.items, verdicts) if e.prefix and e.of == index and len(e.demo) < start
+                       and bool(v)]
+            steps = len(self.items[index].demo) - start
+            if shorter or steps > most:
+                return None
+            if steps:
+                past[index] = steps
+        return past
 
 
 def permissive(formula: Formula, horizon: int) -> Formula:

@@ -17,9 +17,14 @@ from typing import Annotated
 
 import numpy as np
 from fastapi import FastAPI, Request
+from fastapi import Path as FastAPIPath
 from fastapi.exceptions import RequestValidationError
+from fastapi.routing import APIRoute
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
+from starlette.datastructures import Headers
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
 
 from dialoguestl import stl
@@ -43,6 +48,8 @@ from dialoguestl.web.training import Busy, Trainer
 MAX_SENTENCE = 500
 MAX_STEPS = 500
 MAX_DEMOS = 20
+MAX_BODY = 1_000_000  # bytes: 20 demonstrations of 500 steps fit many times over
+MAX_ID = 2**63 - 1  # SQLite's largest row id
 WIDGETS = {"order": "yesno", "label": "yesno", "time": "number", "argument": "choice", "paraphrase": "text"}
 
 log = logging.getLogger("dialoguestl.web")
@@ -58,6 +65,14 @@ class Problem(Exception):
     def __init__(self, message: str, status: int = 422) -> None:
         super().__init__(message)
         self.status = status
+
+
+class Stale(Problem):
+    """An answer to a question that is no longer the open one; carries the open one."""
+
+    def __init__(self, message: str, question: dict | None) -> None:
+        super().__init__(message, 409)
+        self.question = question
 
 
 class Strict(BaseModel):
@@ -77,6 +92,7 @@ class NewSession(Strict):
 
 class Answer(Strict):
     answer: Annotated[str, StringConstraints(max_length=MAX_SENTENCE)]
+    question: int = Field(ge=1, le=10_000)  # the number of the question it answers, as the view gave it
 
 
 class Step(Strict):
@@ -102,6 +118,35 @@ class PolicyRequest(Strict):
     seed: int = Field(0, ge=0, le=2**31 - 1)
 
 
+class BodyLimit:
+    """Refuses a request body past ``limit`` bytes before it is parsed: at the first read
+    when its Content-Length says so, else as soon as the chunks read add up to more. The
+    refusal is an HTTPException, so it is answered in the API's words."""
+
+    def __init__(self, app: ASGIApp, limit: int) -> None:
+        self.app = app
+        self.limit = limit
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        declared = Headers(scope=scope).get("content-length", "")
+        too_large = declared.isdigit() and int(declared) > self.limit
+        received = 0
+
+        async def limited() -> Message:
+            nonlocal received
+            if too_large:
+                raise StarletteHTTPException(413)
+            message = await receive()
+            received += len(message.get("body", b""))
+            if received > self.limit:
+                raise StarletteHTTPException(413)
+            return message
+
+        await self.app(scope, limited, send)
+
+
 def default_db() -> Path:
     return Path.home() / ".local" / "share" / "dialoguestl" / "sessions.sqlite3"
 
@@ -118,13 +163,20 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
         yield
 
     app = FastAPI(title="DialogueSTL", lifespan=lifespan)
+    app.add_middleware(BodyLimit, limit=MAX_BODY)
     app.state.store, app.state.trainer, app.state.domain = store, trainer, domain
     static = resources.files("dialoguestl.web").joinpath("static")
     app.mount("/static", StaticFiles(directory=str(static)), name="static")
 
     @app.exception_handler(Problem)
     async def problem(_: Request, error: Problem):
-        return JSONResponse({"error": str(error)}, status_code=error.status)
+        extra = {"question": error.question} if isinstance(error, Stale) else {}
+        return JSONResponse({"error": str(error), **extra}, status_code=error.status)
+
+    @app.exception_handler(StarletteHTTPException)
+    async def http_error(request: Request, error: StarletteHTTPException):
+        return JSONResponse({"error": _http_message(request, error)}, status_code=error.status_code,
+                            headers=getattr(error, "headers", None))
 
     @app.exception_handler(RequestValidationError)
     async def invalid(_: Request, error: RequestValidationError):
@@ -145,6 +197,7 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
     @app.get("/api/world")
     def world() -> dict:
         return {"name": domain.name, "settings": {k: list(v) for k, v in domain.settings.items()},
+                "start": domain.settings_of(domain.initial_state()),
                 "actions": list(domain.actions), "keys": {k: list(v) for k, v in domain.keys.items()},
                 "limits": {"sentence": MAX_SENTENCE, "steps": MAX_STEPS, "demos": MAX_DEMOS}}
 
@@ -199,21 +252,32 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
         question = _outcome(stored)
         if not isinstance(question, Question):
             raise Problem("this session has no open question", 409)
+        open_number = len(stored.answers) + 1
+        if body.question != open_number:
+            raise Stale(f"question {body.question} is not the open one: the dialogue now asks question "
+                        f"{open_number}, {question.text!r}", _question(question, open_number))
         try:
             value = parse_answer(question, body.answer)
         except AnswerError as error:
             raise Problem(f"{question.text} — {error}") from None
-        stored.answers.append({"kind": question.kind, "question": question.text, "answer": value})
-        store.save(stored)  # the answer is kept before anything else can go wrong
+        # kept before anything else can go wrong, and only if nobody answered this question meanwhile
+        if not store.add_answer(stored, {"kind": question.kind, "question": question.text, "answer": value}):
+            current = _session(number)
+            now = _outcome(current)
+            raise Stale(f"question {open_number} was answered meanwhile (in another tab?)",
+                        _question(now, len(current.answers) + 1) if isinstance(now, Question) else None)
         return _view(stored, _outcome(stored))
 
-    @app.delete("/api/sessions/{number}/answers/last")
-    def take_back(number: int) -> dict:
+    @app.delete("/api/sessions/{number}/answers/{answer_number}")
+    def take_back(number: int, answer_number: Annotated[int, FastAPIPath(ge=1, le=10_000)]) -> dict:
         stored = _session(number)
         if not stored.answers:
             raise Problem("this session has no answer to take back", 409)
-        stored.answers.pop()
-        store.save(stored)
+        if answer_number != len(stored.answers):
+            raise Problem(f"answer {answer_number} is not the last one: the session has {len(stored.answers)} "
+                          f"answer(s) now (in another tab?)", 409)
+        if not store.take_back(stored):
+            raise Problem("the answers changed meanwhile (in another tab?); reload the session", 409)
         return _view(stored, _outcome(stored))
 
     @app.get("/api/sessions/{number}/export")
@@ -251,7 +315,7 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
     # --- the dialogue, replayed ---------------------------------------------------------
 
     def _session(number: int) -> StoredSession:
-        stored = store.get(number)
+        stored = store.get(number) if 1 <= number <= MAX_ID else None
         if stored is None:
             raise Problem(f"there is no session {number}", 404)
         if stored.domain != domain.name:
@@ -283,12 +347,12 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
         else:
             stored.status, stored.result, stored.error = "done", _result(domain, stored, outcome), None
         if (stored.status, stored.result, stored.error) != before:
-            store.save(stored)
+            store.save_outcome(stored)
         return {
             "id": stored.id, "created": stored.created, "sentence": stored.sentence, "settings": stored.settings,
             "demos": stored.demos, "status": stored.status, "error": stored.error,
             "exchanges": [{**a, "answer": _shown(a["answer"])} for a in stored.answers],
-            "question": _question(outcome) if isinstance(outcome, Question) else None,
+            "question": _question(outcome, len(stored.answers) + 1) if isinstance(outcome, Question) else None,
             "result": stored.result, "policy": _policy(stored.id),
         }
 
@@ -311,9 +375,9 @@ def _replay(domain: Domain, actions: list[str], settings: dict, what: str) -> li
         raise Problem(f"{what}: {error}") from None
 
 
-def _question(question: Question) -> dict:
+def _question(question: Question, number: int) -> dict:
     return {
-        "kind": question.kind, "text": question.text, "widget": WIDGETS[question.kind],
+        "number": number, "kind": question.kind, "text": question.text, "widget": WIDGETS[question.kind],
         "choices": [{"value": str(v), "label": name} for v, name in zip(question.choices, question.choice_names)],
         "demo": list(question.demo) if question.kind == "label" else None,
     }
@@ -344,6 +408,7 @@ def _result(domain: Domain, stored: StoredSession, result) -> dict:
         "formula": str(formula), "english": result.english, "enumerated": result.enumerated,
         "interactions": result.interactions, "seconds": round(result.seconds, 4),
         "ruled_out": [{"candidate": c, "by": why} for c, why in result.ruled_out],
+        "notes": result.notes,
         "atoms": [{"atom": str(a), "english": phrases[str(a)].holds if str(a) in phrases else str(a)}
                   for a in stl.atoms(formula)],
         "demos": demos,
@@ -352,6 +417,27 @@ def _result(domain: Domain, stored: StoredSession, result) -> dict:
 
 def _finite(value: float) -> float | None:
     return value if np.isfinite(value) else None
+
+
+def _http_message(request: Request, error: StarletteHTTPException) -> str:
+    """Starlette's own refusals in the API's words."""
+    where = f"{request.method} {request.url.path}"
+    if error.status_code == 404:
+        return f"there is nothing at {where}"
+    if error.status_code == 405:
+        allowed = ", ".join(sorted({method for route in request.app.routes if isinstance(route, APIRoute)
+                                    and route.path_regex.match(request.url.path) for method in route.methods}))
+        return f"{request.method} is not allowed on {request.url.path}" + (f" (allowed: {allowed})" if allowed else "")
+    if error.status_code == 413:
+        return f"the request body is larger than {MAX_BODY:,} bytes"
+    if error.status_code == 400:
+        cause = error.__cause__
+        if isinstance(cause, UnicodeDecodeError):
+            return f"the request body is not UTF-8 text (byte {cause.start})"
+        if isinstance(cause, RecursionError):
+            return "the request body nests too deeply to read"
+        return "the request body cannot be read as JSON"
+    return f"{where}: {error.detail}"
 
 
 def _validation_message(error: RequestValidationError) -> str:

@@ -1,6 +1,8 @@
 """Sessions in SQLite: the sentence, the demonstrations, every answer, the result, and
 the policy learned for it. Each answer is written before the reply goes out, so a
-restart of the server loses nothing that was answered."""
+restart of the server loses nothing that was answered; answers are written by compare
+and set on the answers before them, so concurrent answers to one question keep exactly
+one and refuse the rest, and nothing acknowledged is overwritten."""
 
 from __future__ import annotations
 
@@ -119,12 +121,34 @@ class Store:
         return [{"id": r["id"], "created": r["created"], "sentence": r["sentence"], "status": r["status"],
                  "formula": json.loads(r["result"])["formula"] if r["result"] else None} for r in rows]
 
-    def save(self, session: StoredSession) -> None:
+    def add_answer(self, session: StoredSession, answer: dict) -> bool:
+        """Append ``answer`` to the session if its answers are still those of ``session``
+        (compare and set, so of concurrent answers to one question exactly one is kept);
+        False if another answer came first. The outcome is cleared: it is replayed anew."""
+        return self._change_answers(session, [*session.answers, answer])
+
+    def take_back(self, session: StoredSession) -> bool:
+        """Drop the last answer, if the answers are still those of ``session``."""
+        return self._change_answers(session, session.answers[:-1])
+
+    def _change_answers(self, session: StoredSession, answers: list[dict]) -> bool:
+        with self.lock, self._connect() as db:
+            cursor = db.execute(
+                "UPDATE sessions SET answers = ?, status = 'asking', result = NULL, error = NULL "
+                "WHERE id = ? AND answers = ?", (json.dumps(answers), session.id, json.dumps(session.answers)),
+            )
+        if cursor.rowcount == 1:
+            session.answers = answers
+        return cursor.rowcount == 1
+
+    def save_outcome(self, session: StoredSession) -> None:
+        """Store the status, result and error that ``session``'s answers lead to, unless
+        the answers changed meanwhile (then the outcome belongs to other answers)."""
         with self.lock, self._connect() as db:
             db.execute(
-                "UPDATE sessions SET answers = ?, status = ?, result = ?, error = ? WHERE id = ?",
-                (json.dumps(session.answers), session.status,
-                 json.dumps(session.result) if session.result is not None else None, session.error, session.id),
+                "UPDATE sessions SET status = ?, result = ?, error = ? WHERE id = ? AND answers = ?",
+                (session.status, json.dumps(session.result) if session.result is not None else None, session.error,
+                 session.id, json.dumps(session.answers)),
             )
 
     # --- policies ---------------------------------------------------------------------

@@ -41,6 +41,7 @@ OVERRIDES = {
     "chair": ("chair_occupied", {"occupied": True, "empty": False}),
     "charger": ("charger_plugged", {"plugged": True, "unplugged": False}),
 }
+MAX_SIDE = 100  # cells along a side
 ITEM_NAMES = {("purple", "cube"): "purpleCube", ("green", "cube"): "greenCube", ("null", "key"): "key"}
 
 
@@ -212,6 +213,10 @@ class GridWorld(Domain):
     def settings(self) -> Mapping[str, Sequence[str]]:
         return {name: tuple(words) for name, (_, words) in OVERRIDES.items()}
 
+    def settings_of(self, state: GridState) -> dict[str, str]:
+        return {name: next(word for word, value in words.items() if value == getattr(state, field))
+                for name, (field, words) in OVERRIDES.items()}
+
     @property
     def keys(self) -> Mapping[str, Sequence[str]]:
         items = [symbol for symbol, _ in self._initial.items]
@@ -318,13 +323,20 @@ def _read_world(description: Mapping) -> tuple[Layout, GridState]:
     width = need(description, "width", "the top level", int)
     height = need(description, "height", "the top level", int)
     robot = need(description, "robot", "the top level")
+    for key, size in (("width", width), ("height", height)):
+        if not 1 <= size <= MAX_SIDE:
+            raise WorldError(f"world description: {key} must be between 1 and {MAX_SIDE}, not {size}")
     start = (need(robot, "x", "robot", int), need(robot, "y", "robot", int))
+    if not (0 <= start[0] < width and 0 <= start[1] < height):
+        raise WorldError(f"world description: robot at {start} is outside the {width}x{height} grid")
     objects: dict[str, Cell] = {}
     walls, water, items = set(), set(), []
     state = {"lamp_on": False, "fire_on": False, "door_open": False, "charger_plugged": False, "chair_occupied": False}
     floor = need(description, "objects_on_floor", "the top level", list)
     for index, entry in enumerate(floor):
         where = f"objects_on_floor[{index}]"
+        if not isinstance(entry, Mapping):
+            raise WorldError(f"world description: {where} must be an object, not {entry!r}")
         kind = need(entry, "type", where, str)
         cell = (need(entry, "x", where, int), need(entry, "y", where, int))
         if not (0 <= cell[0] < width and 0 <= cell[1] < height):
@@ -349,6 +361,8 @@ def _read_world(description: Mapping) -> tuple[Layout, GridState]:
         else:
             raise WorldError(f"world description: {where} has unknown type {kind!r}")
     for index, entry in enumerate(need(description, "objects_on_robot", "the top level", list)):
+        if not isinstance(entry, Mapping):
+            raise WorldError(f"world description: objects_on_robot[{index}] must be an object, not {entry!r}")
         name = ITEM_NAMES.get((str(entry.get("color")), str(entry.get("shape"))))
         if name is None:
             raise WorldError(f"world description: objects_on_robot[{index}] is an unknown item")
