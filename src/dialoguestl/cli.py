@@ -11,20 +11,23 @@ from pathlib import Path
 import numpy as np
 
 from dialoguestl import __version__, stl
-from dialoguestl.dialogue.session import SessionError
-from dialoguestl.dialogue.users import AnswerError
-from dialoguestl.domain import (
-    BenchmarkError,
-    DemoError,
-    DomainError,
-    check_task,
-    load_benchmark,
-    load_demo,
-    load_domain,
-)
-from dialoguestl.domain.files import read_json, short as _short
-from dialoguestl.domain.paper import WorldError
-from dialoguestl.nl.normalize import InputError
+from dialoguestl.domain import check_task, load_benchmark, load_demo, load_domain
+from dialoguestl.domain.files import read_json
+from dialoguestl.domain.files import short as _short
+
+# The layers' input errors, said in one line. Looked up among the modules loaded so far:
+# the language models and the learners are imported only by the commands that use them
+# (so that ``dialoguestl --help`` or ``formula`` start at once), and an error of a layer
+# that was never imported cannot have happened.
+USER_ERRORS = {
+    "dialoguestl.stl.semantics": "SignalError",
+    "dialoguestl.domain.base": ("DomainError", "DemoError"),
+    "dialoguestl.domain.benchmark": "BenchmarkError",
+    "dialoguestl.domain.paper.world": "WorldError",
+    "dialoguestl.nl.normalize": "InputError",
+    "dialoguestl.dialogue.session": "SessionError",
+    "dialoguestl.dialogue.users": "AnswerError",
+}
 
 
 class UsageError(Exception):
@@ -295,24 +298,31 @@ def _policy_command(args: argparse.Namespace) -> int:
 
 
 def _plan_command(args: argparse.Namespace) -> int:
-    from dialoguestl.rl import plan
+    from dialoguestl.rl.planner import plan
 
     formula = stl.parse(args.formula)
     domain = load_domain(args.world or "paper", Path.cwd())
     overrides = _overrides(args.state)
     domain.signals([domain.initial_state(overrides)], formula)
-    result = plan(domain, formula, overrides)
+    report = None if args.json or not sys.stderr.isatty() else _searching
+    result = plan(domain, formula, overrides, seconds=args.seconds, progress_report=report)
+    if report:
+        print("\r\033[K", end="", file=sys.stderr)
     if args.json:
         print(json.dumps({"formula": str(formula), "actions": result.actions, "explored": result.explored,
-                          "horizon": result.horizon, "complete": result.complete}, indent=2))
+                          "horizon": result.horizon, "complete": result.complete, "stopped": result.stopped}, indent=2))
         return 0 if result.actions is not None else 1
     if result.actions is None:
-        proof = "no plan exists" if result.complete else "no plan found (search stopped at its node limit)"
-        print(f"{proof} within the horizon of {result.horizon} steps ({result.explored} states explored)")
+        proof = "no plan exists" if result.complete else f"no plan found (the search stopped at its {result.stopped})"
+        print(f"{proof} within the horizon of {result.horizon} steps ({result.explored:,} states explored)")
         return 1
     print(f"{len(result.actions)} actions: {' '.join(result.actions) or '(none: the start already satisfies it)'}")
-    print(f"({result.explored} states explored, horizon {result.horizon})")
+    print(f"({result.explored:,} states explored, horizon {result.horizon})")
     return 0
+
+
+def _searching(explored: int, bound: int) -> None:
+    print(f"\rsearching: {explored:,} states, plans of at least {bound} actions", end="", file=sys.stderr, flush=True)
 
 
 def _serve_command(args: argparse.Namespace) -> int:
@@ -378,6 +388,8 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("formula")
     plan.add_argument("--world", help="built-in domain name or world file (default: paper)")
     plan.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override")
+    plan.add_argument("--seconds", type=_count(1, 86_400), default=600,
+                      help="give up after this many seconds (default 600)")
     plan.add_argument("--json", action="store_true")
     plan.set_defaults(run=_plan_command)
 
@@ -412,10 +424,19 @@ def main(argv: list[str] | None = None) -> int:
     except stl.ParseError as error:
         caret = "\n".join("  " + line for line in error.caret().splitlines())
         print(f"dialoguestl: formula: {error}\n{caret}", file=sys.stderr)
-    except (stl.SignalError, UsageError, BenchmarkError, DemoError, DomainError, WorldError, InputError,
-            SessionError, AnswerError) as error:
+    except Exception as error:
+        if not isinstance(error, (UsageError, *_user_errors())):
+            raise
         print(f"dialoguestl: {error}", file=sys.stderr)
     return 2
+
+
+def _user_errors() -> tuple[type[Exception], ...]:
+    found = []
+    for module, names in USER_ERRORS.items():
+        if module in sys.modules:
+            found += [getattr(sys.modules[module], name) for name in ([names] if isinstance(names, str) else names)]
+    return tuple(found)
 
 
 if __name__ == "__main__":

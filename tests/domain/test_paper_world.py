@@ -183,3 +183,27 @@ def test_keys_take_the_action_that_does_something(world):
     with pytest.raises(DemoError, match="no action is bound to the key 'q'"):
         world.resolve_key(world.initial_state(), "q")
     assert set(world.settings["lamp"]) == {"on", "off"}
+
+
+def test_no_action_brings_an_atom_more_than_one_step_closer_to_holding(world):
+    """What makes ``steps_to_hold`` a lower bound for the planner."""
+    import numpy as np
+
+    every_atom = [parse(text) for text in (
+        "robotAt(7,4)", "robotAt(0,0)", "itemAt(greenCube,0,0)", "itemAt(key,4,3)", "itemOnRobot(purpleCube)",
+        "itemOnRobot(key)", "robotAtWall", "robotAtWater", "lampOn", "lampOff", "fireOn", "fireOff", "doorOpen",
+        "doorClosed", "chargerPlugged", "chargerUnplugged", "robotSittingOnChair", "robotStandingUp")]
+    rng = np.random.default_rng(0)
+    for walk in range(40):
+        state = world.randomize(world.initial_state(), rng)
+        for _ in range(60):
+            moves = []
+            for action in world.actions:
+                try:
+                    moves.append(world.step(state, action))
+                except DemoError:
+                    pass
+            for after in moves:
+                for atom in every_atom:
+                    assert world.steps_to_hold(atom, after) >= world.steps_to_hold(atom, state) - 1, (atom, state, after)
+            state = moves[rng.integers(len(moves))]

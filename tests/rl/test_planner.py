@@ -1,6 +1,9 @@
-from dialoguestl.domain import load_domain
-from dialoguestl.rl import plan
-from dialoguestl.stl import parse, satisfies
+import pytest
+
+from dialoguestl.domain import DemoError, load_domain
+from dialoguestl.rl import horizon, plan
+from dialoguestl.stl import atoms, parse, satisfies
+from dialoguestl.stl.progression import progress, verdict_at_end
 
 
 def test_optimum_on_small_formulas():
@@ -17,3 +20,83 @@ def test_no_plan_is_a_proof():
     world = load_domain("paper")
     result = plan(world, parse("F[0,3](itemOnRobot(purpleCube))"))  # the cube is 6 steps away
     assert result.actions is None and result.complete
+
+
+class Blind:
+    """The same world without a bound on steps to hold: the planner searches breadth-first."""
+
+    def __init__(self, world):
+        self.world = world
+
+    def __getattr__(self, name):
+        return getattr(self.world, name)
+
+    def steps_to_hold(self, atom, state):
+        return 0
+
+
+def naive_shortest(world, formula, settings):
+    """The oracle: breadth-first search over whole (world state, residual) pairs, no
+    heuristic, no merging, no dominance; the length of a shortest plan, or None."""
+    wanted = atoms(formula)
+
+    def monitor(residual, state):
+        return progress(residual, {str(a): world.signal(a, state) >= 0 for a in wanted})
+
+    start = world.initial_state(settings)
+    layer = {(start, monitor(formula, start))}
+    seen = set(layer)
+    for depth in range(int(horizon(formula)) + 1):
+        if any(verdict_at_end(residual) for _, residual in layer):
+            return depth
+        following = set()
+        for state, residual in layer:
+            for action in world.actions:
+                try:
+                    after = world.step(state, action)
+                except DemoError:
+                    continue
+                node = (after, monitor(residual, after))
+                if node not in seen:
+                    seen.add(node)
+                    following.add(node)
+        layer = following
+    return None
+
+
+@pytest.mark.parametrize(("text", "settings"), [
+    ("F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))", {"lamp": "off"}),
+    ("F[0,12](F[0,8](itemOnRobot(purpleCube)) & lampOn)", {"lamp": "off"}),
+    ("F[0,8](doorOpen U[0,5] itemOnRobot(greenCube))", {}),
+    ("F[0,10]((fireOn -> F[0,5](fireOff)) & (fireOff -> F[0,5](itemOnRobot(key))))", {}),
+    ("G[0,12](!robotAtWater) & F[0,12](robotSittingOnChair)", {}),
+    ("F[0,9](itemAt(key,2,5))", {}),
+    ("F[0,4](itemOnRobot(purpleCube))", {}),  # impossible: a proof either way
+    ("F[0,6](lampOn U[0,6] robotAt(1,2)) & G[0,6](!fireOff)", {"lamp": "on"}),
+    ("!F[0,3](robotAt(3,4)) & F[0,6](robotAt(4,4))", {}),
+    ("F[0,8](G[0,3](robotSittingOnChair))", {}),
+])
+def test_the_search_finds_what_naive_breadth_first_search_finds(text, settings):
+    world = load_domain("paper")
+    formula = parse(text)
+    informed, blind = plan(world, formula, settings), plan(Blind(world), formula, settings)
+    assert informed.complete and blind.complete
+    shortest = naive_shortest(world, formula, settings)
+    assert (informed.actions is None) == (blind.actions is None) == (shortest is None)
+    if informed.actions is not None:
+        assert len(informed.actions) == len(blind.actions) == shortest
+        trace = world.replay(list(informed.actions), settings)
+        assert satisfies(formula, world.signals(trace, formula))
+    assert informed.explored <= blind.explored
+
+
+def test_the_search_stops_at_its_limits():
+    world = load_domain("paper")
+    hard = parse("F[0,30](itemOnRobot(greenCube) & F[0,10](robotAt(0,0)))")
+    stopped = plan(world, hard, max_nodes=200)
+    assert stopped.actions is None and not stopped.complete and stopped.stopped == "node limit"
+    longer = parse("F[0,40](itemOnRobot(greenCube) & F[0,40](robotSittingOnChair & F[0,40](fireOff & "
+                   "F[0,40](chargerPlugged))))")
+    reports = []
+    timed = plan(Blind(world), longer, seconds=0.001, progress_report=lambda n, bound: reports.append((n, bound)))
+    assert timed.stopped == "time limit" and reports and reports[-1][0] > 0

@@ -43,3 +43,13 @@ def test_bounded_residuals_are_finitely_many():
             seen.add(nxt)
             frontier.append(nxt)
     assert len(seen) < 60
+
+
+def test_pending_copies_that_another_covers_are_dropped():
+    f = parse("F[0,30](a & F[0,10] b)")
+    residual = f
+    for _ in range(20):  # a holds for 20 steps: each step leaves a copy of F b, each covered by the newest
+        residual = progress(residual, {"a": True, "b": False})
+    assert str(residual) == "F[0,10](F[0,10](b) & a) | F[0,9](b)"
+    g = progress(parse("G[0,5] a & G[2,3] a"), {"a": True})
+    assert str(g) == "G[0,4](a)"

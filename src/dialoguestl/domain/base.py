@@ -117,6 +117,17 @@ class Domain(ABC):
     def signal(self, atom: Atom, state: State) -> float:
         return float(self.spec(atom).signal(state, *atom.args))
 
+    def relevant_part(self, state: State, atoms: Sequence[Atom]) -> Hashable:
+        """The part of ``state`` that the future values of ``atoms`` depend on: two states
+        with equal parts lead, under the same actions, to the same values of the atoms.
+        The planner merges such states. The default, the whole state, is always safe."""
+        return state
+
+    def steps_to_hold(self, atom: Atom, state: State) -> int:
+        """A lower bound on the actions after which ``atom`` can hold, from ``state`` (0 if
+        it holds). The planner's heuristic; 0, the default, is always safe."""
+        return 0
+
     def signals(self, states: Sequence[State], formula_or_atoms: Formula | Sequence[Atom]) -> dict[str, np.ndarray]:
         """Each atom's signal over one trace, keyed by the atom's printed text."""
         wanted = atoms(formula_or_atoms) if isinstance(formula_or_atoms, Formula) else formula_or_atoms

@@ -1,9 +1,20 @@
-"""From formula to behaviour: a Gymnasium environment, DQN training, the exact planner."""
+"""From formula to behaviour: a Gymnasium environment, DQN training, the exact planner.
 
-from dialoguestl.rl.env import STLEnv, horizon
-from dialoguestl.rl.planner import Plan, plan
-from dialoguestl.rl.rewards import REWARDS
-from dialoguestl.rl.train import DEFAULT_REWARD, Evaluation, evaluate, make_env, train_dqn, train_tabular
+The names are loaded on first use, so that planning does not import PyTorch."""
 
-__all__ = ["DEFAULT_REWARD", "Evaluation", "Plan", "REWARDS", "STLEnv", "evaluate", "horizon", "make_env", "plan",
-           "train_dqn", "train_tabular"]
+from importlib import import_module
+
+_WHERE = {
+    "STLEnv": "env", "horizon": "env", "Plan": "planner", "plan": "planner", "REWARDS": "rewards",
+    "DEFAULT_REWARD": "train", "Evaluation": "train", "evaluate": "train", "make_env": "train",
+    "train_dqn": "train", "train_tabular": "train",
+}
+
+
+def __getattr__(name: str):
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(import_module(f"{__name__}.{_WHERE[name]}"), name)
+
+
+__all__ = sorted(_WHERE)

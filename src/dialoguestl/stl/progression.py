@@ -124,17 +124,42 @@ def _or(parts: list[Formula]) -> Formula:
 
 
 def _combine(kind: type[And] | type[Or], parts: list[Formula], unit: Formula, zero: Formula) -> Formula:
-    """An n-ary ``&`` or ``|``, flattened, without duplicates or its unit; ``zero`` absorbs."""
+    """An n-ary ``&`` or ``|``, flattened, without duplicates, its unit or a part another
+    part implies (in ``|``) or is implied by (in ``&``); ``zero`` absorbs."""
     flat: list[Formula] = []
     for part in parts:
         if part == zero:
             return zero
         if part != unit:
             flat.extend(part.args if isinstance(part, kind) else (part,))
-    flat = list(dict.fromkeys(flat))
+    flat = _without_subsumed(kind, list(dict.fromkeys(flat)))
     if not flat:
         return unit
     return flat[0] if len(flat) == 1 else kind(tuple(flat))
+
+
+def _without_subsumed(kind: type[And] | type[Or], parts: list[Formula]) -> list[Formula]:
+    """Of ``F[I]x`` and ``F[J]x`` with ``I`` inside ``J``, the first implies the second (and
+    ``G[J]x`` implies ``G[I]x``), also at a trace's end: ``&`` keeps the stronger, ``|`` the
+    weaker. Progression makes such pairs every step ("a, then b within 10 s" leaves one
+    pending copy of ``F b`` per step ``a`` held), and without this they pile up."""
+    if len(parts) < 2:
+        return parts
+
+    def implies(a: Formula, b: Formula) -> bool:
+        if type(a) is not type(b) or not isinstance(a, (Eventually, Always)) or a.arg != b.arg:
+            return False
+        inner, outer = (a.interval, b.interval) if isinstance(a, Eventually) else (b.interval, a.interval)
+        return outer.lo <= inner.lo and inner.hi <= outer.hi
+
+    keep = []
+    for i, part in enumerate(parts):
+        # drop `part` if another one makes it redundant (of two equal ones the first stays: they are deduplicated)
+        redundant = any(implies(part, other) if kind is Or else implies(other, part)
+                        for j, other in enumerate(parts) if j != i and other != part)
+        if not redundant:
+            keep.append(part)
+    return keep
 
 
 @lru_cache(maxsize=100_000)

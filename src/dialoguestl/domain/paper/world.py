@@ -9,6 +9,7 @@ is picked up only on its cell and dropped on the robot's cell.
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import cached_property
@@ -33,6 +34,8 @@ OBJECT_ACTIONS = {
     "plugCharger": ("charger", "charger_plugged", True),
     "unplugCharger": ("charger", "charger_plugged", False),
 }
+# the atoms that show each object's state field, by their names' beginning
+OBJECT_FIELDS = {"lamp": "lamp_on", "fire": "fire_on", "door": "door_open", "charger": "charger_plugged"}
 # initial-state override -> (state field, {word: value})
 OVERRIDES = {
     "fire": ("fire_on", {"on": True, "off": False}),
@@ -212,6 +215,23 @@ class GridWorld(Domain):
     @property
     def settings(self) -> Mapping[str, Sequence[str]]:
         return {name: tuple(words) for name, (_, words) in OVERRIDES.items()}
+
+    def relevant_part(self, state: GridState, atoms) -> tuple:
+        """The robot's cell and whether it sits or may sit (they decide where it can go), the cells of
+        the items the atoms name and the states of the objects they name. Nothing else
+        bears on those: an object's state changes only by its own actions and shows only
+        in its own atoms, and an item moves only when it is picked up or dropped."""
+        names = {atom.name for atom in atoms}
+        items = {atom.args[0] for atom in atoms if atom.name in ("itemOnRobot", "itemAt")}
+        fields = {field for prefix, field in OBJECT_FIELDS.items() if any(n.startswith(prefix) for n in names)}
+        return (state.robot, state.sitting, state.chair_occupied, tuple((i, c) for i, c in state.items if i in items),
+                tuple(getattr(state, f) for f in sorted(fields)))
+
+    def steps_to_hold(self, atom, state: GridState) -> int:
+        """Every signal is minus a distance in steps, and no action brings an atom more
+        than one step closer to holding (``tests/domain`` checks it on random walks), so
+        the shortfall below 0 is a lower bound on the actions still needed."""
+        return max(0, math.ceil(-self.signal(atom, state)))
 
     def settings_of(self, state: GridState) -> dict[str, str]:
         return {name: next(word for word, value in words.items() if value == getattr(state, field))

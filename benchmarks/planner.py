@@ -1,0 +1,90 @@
+"""The exact planner: time, states and memory, on the formulas of the paper's tasks and on
+harder ones, and how it scales with the horizon and the number of goals in a sequence.
+
+Run with ``make bench`` (or ``python benchmarks/planner.py``). Writes
+``benchmarks/results/planner.json`` and ``planner.md``. Goal: the hardest case below,
+which took 283 s and 498 MB with breadth-first search, in under 5 s and 200 MB, measured
+as the ``dialoguestl plan`` command (imports included) in a fresh process.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import resource
+import subprocess
+import sys
+import time
+import tracemalloc
+from pathlib import Path
+
+from dialoguestl.domain import load_benchmark, load_domain
+from dialoguestl.rl.planner import plan
+from dialoguestl.stl import parse
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results"
+HARDEST = "F[0,30](itemOnRobot(greenCube) & F[0,10](robotAt(0,0)))"
+GOALS = ["itemOnRobot(greenCube)", "robotSittingOnChair", "fireOff", "chargerPlugged"]
+
+
+def sequence(goals: list[str], bound: int) -> str:
+    """'F[0,b](g1 & F[0,b](g2 & ...))'."""
+    text = goals[-1]
+    for goal in reversed(goals[:-1]):
+        text = f"{goal} & F[0,{bound}]({text})"
+    return f"F[0,{bound}]({text})"
+
+
+def measure(world, text: str, settings: dict) -> dict:
+    formula = parse(text)
+    start = time.perf_counter()
+    result = plan(world, formula, settings)
+    seconds = time.perf_counter() - start
+    tracemalloc.start()
+    plan(world, formula, settings)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    return {"formula": text, "settings": settings, "seconds": round(seconds, 3), "explored": result.explored,
+            "length": None if result.actions is None else len(result.actions), "complete": result.complete,
+            "search_mb": round(peak / 1e6, 1)}
+
+
+def command(text: str) -> dict:
+    """``dialoguestl plan`` in a fresh process: wall time and its peak resident memory."""
+    start = time.perf_counter()
+    done = subprocess.run([str(Path(sys.executable).parent / "dialoguestl"), "plan", text], capture_output=True,
+                          text=True, check=False)
+    seconds = time.perf_counter() - start
+    rss_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return {"formula": text, "seconds": round(seconds, 2), "max_rss_mb": round(rss_kb / 1e3, 1),
+            "output": done.stdout.strip().splitlines()[0] if done.stdout else done.stderr.strip()}
+
+
+def main() -> None:
+    world = load_domain("paper")
+    cli = command(HARDEST)  # first, so that the children's peak memory is its own
+    tasks = load_benchmark(HERE / "paper" / "tasks.json")
+    rows = [dict(measure(world, str(task.target), dict(task.overrides)), task=task.id) for task in tasks.tasks]
+    rows.append(dict(measure(world, HARDEST, {}), task="hardest"))
+    horizon = [dict(measure(world, f"F[0,{b}](itemOnRobot(greenCube) & F[0,{b}](robotAt(0,0)))", {}), bound=b)
+               for b in (10, 20, 30, 40, 60)]
+    goals = [dict(measure(world, sequence(GOALS[:k], 40), {}), goals=k) for k in range(1, len(GOALS) + 1)]
+    report = {
+        "benchmark": "planner", "command": "python benchmarks/planner.py", "machine": f"{platform.machine()}, 2 cores",
+        "hardest_command": cli, "paper_tasks_and_hardest": rows, "by_bound": horizon, "by_goals": goals,
+    }
+    RESULTS.mkdir(exist_ok=True)
+    (RESULTS / "planner.json").write_text(json.dumps(report, indent=2) + "\n")
+    lines = ["| formula | plan length | states explored | seconds | search memory (MB) |", "|---|---|---|---|---|"]
+    for row in rows + horizon + goals:
+        lines.append(f"| `{row['formula']}` | {row['length']} | {row['explored']:,} | {row['seconds']} | "
+                     f"{row['search_mb']} |")
+    lines.append(f"\n`dialoguestl plan \"{HARDEST}\"`: {cli['seconds']} s, {cli['max_rss_mb']} MB resident "
+                 f"(fresh process, imports included)")
+    (RESULTS / "planner.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
