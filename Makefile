@@ -14,8 +14,9 @@ APT := DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get
 setup: $(INSTALLED)
 
 $(INSTALLED): pyproject.toml constraints.txt
+	@echo "Setting up $(VENV): DialogueSTL and its pinned dependencies (the first time takes a few minutes)"
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[test]'
+	$(PY) -m pip install --disable-pip-version-check --progress-bar on -c constraints.txt -e '.[test]'
 	touch $@
 
 $(CHROMIUM):

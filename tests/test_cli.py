@@ -237,3 +237,17 @@ def test_serve_refuses_an_unknown_world_in_one_line(capsys):
     assert main(["serve", "--world", "nowhere.json"]) == 2
     assert capsys.readouterr().err == ("dialoguestl: world 'nowhere.json' is neither a built-in domain (paper) "
                                        "nor a file\n")
+
+
+def test_commands_that_need_no_language_or_learning_do_not_load_them():
+    """`dialoguestl --help`, `formula`, `check`, `render` and `plan` start at once: they
+    import neither the language models nor PyTorch."""
+    heavy = ("torch", "spacy", "sentence_transformers", "sklearn", "stable_baselines3", "transformers")
+    script = ("import sys\nfrom dialoguestl.cli import main\nfor argv in {argvs!r}:\n    main(argv)\n"
+              "print(sorted(m for m in {heavy!r} if m in sys.modules))")
+    argvs = [["--help"], ["formula", RUNNING], ["check", "benchmarks/paper/tasks.json"], ["render", "--ascii"],
+             ["plan", "F[0,5](fireOff)"]]
+    done = subprocess.run([sys.executable, "-c", script.format(argvs=argvs, heavy=heavy)], capture_output=True,
+                          text=True, cwd=Path(__file__).parent.parent)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip().splitlines()[-1] == "[]"

@@ -333,8 +333,17 @@ def _serve_command(args: argparse.Namespace) -> int:
 
     db = Path(args.db) if args.db else default_db()
     app = create_app(db, load_domain(args.world or "paper", Path.cwd()))
-    print(f"DialogueSTL on http://{args.host}:{args.port}/ (sessions in {db})", file=sys.stderr)
-    uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
+    print(f"DialogueSTL: loading the language models (sessions in {db}) ...", file=sys.stderr, flush=True)
+
+    class Announcing(uvicorn.Server):
+        """Says where the page is once the models are loaded and the port answers."""
+
+        async def startup(self, sockets=None) -> None:
+            await super().startup(sockets)
+            if self.started:
+                print(f"DialogueSTL on http://{args.host}:{args.port}/", file=sys.stderr, flush=True)
+
+    Announcing(uvicorn.Config(app, host=args.host, port=args.port, log_level="warning")).run()
     return 0
 
 

@@ -8,8 +8,11 @@ from __future__ import annotations
 import os
 import shutil
 import socket
+import subprocess
+import sys
 import tempfile
 import threading
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -28,36 +31,58 @@ if not Path(CHROMIUM).exists():
     pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium package (.ci/run does)", pytrace=False)
 
 
+class Server:
+    """The app on a port of this machine, in a thread; it can be stopped and started
+    again on the same port and file, as a server restart."""
+
+    def __init__(self, db: Path, world, language) -> None:
+        self.db, self.world, self.language = db, world, language
+        with socket.socket() as probe:
+            probe.bind(("127.0.0.1", 0))
+            self.port = probe.getsockname()[1]
+        self.url = f"http://127.0.0.1:{self.port}/"
+
+    def start(self) -> Server:
+        app = create_app(self.db, self.world, self.language)
+        self.server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=self.port, log_level="warning"))
+        self.thread = threading.Thread(target=self.server.run, daemon=True)
+        self.thread.start()
+        while not self.server.started:
+            if not self.thread.is_alive():
+                pytest.fail("the web server did not start")
+            self.thread.join(0.05)
+        return self
+
+    def stop(self) -> None:
+        self.server.should_exit = True
+        self.thread.join(10)
+
+
 @pytest.fixture(scope="module")
 def server(tmp_path_factory, world, language):
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    app = create_app(tmp_path_factory.mktemp("web") / "sessions.sqlite3", world, language)
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    while not server.started:
-        if not thread.is_alive():
-            pytest.fail("the web server did not start")
-        thread.join(0.05)
-    yield f"http://127.0.0.1:{port}/"
-    server.should_exit = True
-    thread.join(10)
+    running = Server(tmp_path_factory.mktemp("web") / "sessions.sqlite3", world, language).start()
+    yield running.url
+    running.stop()
 
 
-@pytest.fixture
-def page(server):
+@contextmanager
+def browser(url: str):
     profile = tempfile.mkdtemp(prefix="dialoguestl-chromium-")
     with sync_api.sync_playwright() as playwright:
         context = playwright.chromium.launch_persistent_context(
             profile, executable_path=CHROMIUM, headless=True, args=FLAGS, viewport={"width": 1600, "height": 1100})
         page = context.new_page()
-        page.goto(server)
+        page.goto(url)
         page.wait_for_selector("body[data-ready=true]")
         yield page
         context.close()
     shutil.rmtree(profile, ignore_errors=True)
+
+
+@pytest.fixture
+def page(server):
+    with browser(server) as page:
+        yield page
 
 
 def shot(page, name: str) -> None:
@@ -163,3 +188,113 @@ def test_two_tabs_teach_two_tasks_at_once(page, server):
         tab.keyboard.press("Enter")
     sync_api.expect(page.locator("#formula")).to_have_text("F[0,12](itemOnRobot(purpleCube))")
     sync_api.expect(other.locator("#formula")).to_have_text("F[0,5](fireOff)")
+
+
+def test_reloading_mid_dialogue_brings_back_the_task_its_start_and_demonstrations(page):
+    assert page.locator("#setting-lamp option:checked").inner_text() == "off (as it starts)"
+    page.select_option("#setting-lamp", "on")
+    page.fill("#sentence", "Turn off the lamp, then pick up the purple cube")
+    demonstrate(page, ["ArrowUp"] * 5 + ["ArrowLeft"] * 3 + ["l"] + ["ArrowRight"] * 4 + ["p"])
+    page.click("#save-positive")
+    page.click("#start")
+    sync_api.expect(page.locator(".message.question")).to_have_count(1)
+    page.reload()
+    page.wait_for_selector("body[data-ready=true]")
+    sync_api.expect(page.locator(".message.question")).to_have_count(1)
+    assert page.input_value("#sentence") == "Turn off the lamp, then pick up the purple cube"
+    assert page.input_value("#setting-lamp") == "on"
+    sync_api.expect(page.locator("#demos li")).to_have_count(1)
+    sync_api.expect(page.locator("#demos li")).to_contain_text("14 steps")
+    sync_api.expect(page.locator("#sessions li").first).to_contain_text("#")  # its number and time tell it apart
+
+
+def test_a_demonstration_error_shows_beside_the_world(page):
+    page.click("#stage")
+    page.keyboard.press("p")  # nothing to pick up here
+    error = page.locator("#demo-error")
+    sync_api.expect(error).to_have_text("step 1: 'pick:key' at (3, 5): the key is at (0, 5)")
+    box, world = error.bounding_box(), page.locator("#world").bounding_box()
+    assert 0 <= box["y"] - (world["y"] + world["height"]) < 80 and box["y"] + box["height"] <= 1100
+
+
+def test_one_step_past_the_task_is_read_and_said(page):
+    page.fill("#sentence", "Pick up the purple cube")
+    demonstrate(page, ["ArrowUp"] * 5 + ["ArrowRight", "p", "ArrowLeft"])
+    page.click("#start")
+    page.fill("#answer-input", "12")
+    page.keyboard.press("Enter")
+    sync_api.expect(page.locator("#formula")).to_have_text("F[0,12](itemOnRobot(purpleCube))")
+    sync_api.expect(page.locator(".message.robot", has_text="Note:")).to_contain_text(
+        "positive demo 1 goes on 1 step(s) after the task is done (left)")
+
+
+def test_the_robustness_plot_has_a_time_axis_and_no_overlapping_labels(page):
+    page.fill("#sentence", "Turn off the fire")
+    demonstrate(page, ["ArrowLeft", "ArrowLeft", "f"])
+    page.click("#start")
+    page.fill("#answer-input", "5")
+    page.keyboard.press("Enter")
+    sync_api.expect(page.locator("#plots figure")).to_have_count(1)
+    texts = page.evaluate("""() => [...document.querySelectorAll('#plots svg text')].map((t) => {
+        const b = t.getBBox(); return {text: t.textContent, x: b.x, y: b.y, w: b.width, h: b.height}; })""")
+    assert "time (s)" in [t["text"] for t in texts] and {"0", "1", "2", "3"} <= {t["text"] for t in texts}
+    for i, a in enumerate(texts):
+        for b in texts[i + 1:]:
+            apart = a["x"] + a["w"] <= b["x"] or b["x"] + b["w"] <= a["x"] or a["y"] + a["h"] <= b["y"] or \
+                b["y"] + b["h"] <= a["y"]
+            assert apart, (a, b)
+    sync_api.expect(page.locator("#result")).to_contain_text("time bounds not chosen yet")
+
+
+class Process:
+    """``dialoguestl serve`` as its own process, killed as a machine stops it (no clean-up)."""
+
+    def __init__(self, db: Path) -> None:
+        self.db = db
+        with socket.socket() as probe:
+            probe.bind(("127.0.0.1", 0))
+            self.port = probe.getsockname()[1]
+        self.url = f"http://127.0.0.1:{self.port}/"
+        self.process = None
+
+    def start(self) -> Process:
+        self.process = subprocess.Popen([sys.executable, "-m", "dialoguestl", "serve", "--port", str(self.port),
+                                         "--db", str(self.db)], stderr=subprocess.PIPE, text=True)
+        for line in self.process.stderr:
+            if "DialogueSTL on http" in line:
+                return self
+        pytest.fail("the server did not start")
+
+    def kill(self) -> None:
+        if self.process is not None and self.process.poll() is None:
+            self.process.kill()
+            self.process.wait(10)
+
+
+def test_a_server_restart_is_said_and_training_can_be_retried(tmp_path):
+    server = Process(tmp_path / "sessions.sqlite3").start()
+    try:
+        with browser(server.url) as page:
+            page.select_option("#setting-lamp", "off")
+            page.fill("#sentence", "Turn on the lamp, then pick up the purple cube")
+            demonstrate(page, ["ArrowUp"] * 5 + ["ArrowLeft"] * 3 + ["l"] + ["ArrowRight"] * 4 + ["p"])
+            page.click("#start")
+            answer_until_done(page, {"Within how many seconds should the task be done?": "15", "number": "10",
+                                     "button": "Yes"})
+            page.click("#learn")
+            sync_api.expect(page.locator("#cancel")).to_be_visible()
+            server.kill()  # mid-training
+            sync_api.expect(page.locator("#offline")).to_be_visible(timeout=10_000)
+            shot(page, "offline")
+            server.start()
+            sync_api.expect(page.locator("#offline")).to_be_hidden(timeout=10_000)
+            status = page.locator("#policy-status")
+            sync_api.expect(status).to_contain_text("Training was interrupted", timeout=10_000)
+            sync_api.expect(page.locator("#policy-progress")).to_be_hidden()
+            sync_api.expect(page.locator("#learn")).to_have_text("Learn again")
+            page.click("#learn")
+            sync_api.expect(page.locator("#cancel")).to_be_visible()
+            page.click("#cancel")
+            sync_api.expect(page.locator("#learn")).to_have_text("Learn again")
+    finally:
+        server.kill()

@@ -29,7 +29,7 @@ from dialoguestl.stl import Formula, atoms
 from dialoguestl.stl.ast import Always, And, Atom, Bottom, Eventually, Implies, Not, Or, Top, Until
 from dialoguestl.stl.progression import progress, verdict_at_end
 
-MAX_NODES = 500_000  # states kept in memory (a few hundred bytes each in the paper's world)
+MAX_NODES = 500_000  # states kept in memory, each a few hundred bytes
 PROGRESS_EVERY = 5_000  # expansions between progress reports
 
 

@@ -361,7 +361,7 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
         if policy is None:
             return None
         return {"status": policy.status, "steps": policy.steps, "done_steps": policy.done_steps,
-                "result": policy.result, "error": policy.error}
+                "phase": policy.phase, "result": policy.result, "error": policy.error}
 
     return app
 

@@ -35,9 +35,13 @@ CREATE TABLE IF NOT EXISTS policies (
     done_steps INTEGER NOT NULL,
     result TEXT,                     -- JSON: success, length, actions, optimum
     error TEXT,
-    updated TEXT NOT NULL
+    updated TEXT NOT NULL,
+    phase TEXT                       -- what a running job is doing now ("planning: 1,000 states")
 );
 """
+POLICY_FIELDS = {"status", "done_steps", "result", "error", "phase"}  # what update_policy may change
+# Columns added since the first schema, with their definitions: a file made before gets them.
+ADDED = {"policies": {"phase": "TEXT"}}
 
 
 def _now() -> str:
@@ -66,6 +70,7 @@ class StoredPolicy:
     done_steps: int
     result: dict | None = None
     error: str | None = None
+    phase: str | None = None
 
 
 class Store:
@@ -77,8 +82,14 @@ class Store:
         self.lock = threading.Lock()
         with self._connect() as db:
             db.executescript(SCHEMA)
+            for table, columns in ADDED.items():
+                present = {row["name"] for row in db.execute(f"PRAGMA table_info({table})")}
+                for name, kind in columns.items():
+                    if name not in present:
+                        db.execute(f"ALTER TABLE {table} ADD COLUMN {name} {kind}")
             # Training runs in the server's process: one that was running is gone.
-            db.execute("UPDATE policies SET status = 'interrupted', updated = ? WHERE status = 'running'", (_now(),))
+            db.execute("UPDATE policies SET status = 'interrupted', phase = NULL, updated = ? WHERE status = 'running'",
+                       (_now(),))
 
     @contextmanager
     def _connect(self) -> Iterator[sqlite3.Connection]:
@@ -156,11 +167,14 @@ class Store:
     def start_policy(self, session_id: int, steps: int) -> None:
         with self.lock, self._connect() as db:
             db.execute(
-                "INSERT OR REPLACE INTO policies (session_id, status, steps, done_steps, result, error, updated) "
-                "VALUES (?, 'running', ?, 0, NULL, NULL, ?)", (session_id, steps, _now()),
+                "INSERT OR REPLACE INTO policies (session_id, status, steps, done_steps, result, error, updated, phase) "
+                "VALUES (?, 'running', ?, 0, NULL, NULL, ?, NULL)", (session_id, steps, _now()),
             )
 
     def update_policy(self, session_id: int, **fields) -> None:
+        unknown = set(fields) - POLICY_FIELDS
+        if unknown:
+            raise ValueError(f"policies have no field {', '.join(sorted(unknown))}")
         if "result" in fields:
             fields["result"] = json.dumps(fields["result"]) if fields["result"] is not None else None
         names = ", ".join(f"{name} = ?" for name in fields)
@@ -174,4 +188,4 @@ class Store:
         if row is None:
             return None
         return StoredPolicy(row["session_id"], row["status"], row["steps"], row["done_steps"],
-                            json.loads(row["result"]) if row["result"] else None, row["error"])
+                            json.loads(row["result"]) if row["result"] else None, row["error"], row["phase"])

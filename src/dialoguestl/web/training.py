@@ -10,11 +10,13 @@ import time
 from stable_baselines3.common.callbacks import BaseCallback
 
 from dialoguestl.domain import Domain
-from dialoguestl.rl import evaluate, make_env, plan, train_dqn
+from dialoguestl.rl.planner import plan
+from dialoguestl.rl.train import evaluate, make_env, train_dqn
 from dialoguestl.stl import Formula
 from dialoguestl.web.store import Store
 
 MAX_RUNNING = 2  # one per core
+PLAN_SECONDS = 60  # the planner's time; past it, training goes on without the optimum
 REPORT_EVERY = 0.5  # seconds between progress writes
 
 log = logging.getLogger("dialoguestl.web")
@@ -79,27 +81,36 @@ class Trainer:
     def _run(self, session_id: int, formula: Formula, settings: dict, steps: int, seed: int,
              cancelled: threading.Event) -> None:
         try:
-            optimum = plan(self.domain, formula, settings)
-            if optimum.actions is None:
-                self.store.update_policy(session_id, status="failed",
+            def searching(explored: int, bound: int) -> None:
+                self.store.update_policy(session_id, phase=f"finding the shortest behaviour: {explored:,} states "
+                                                            f"searched, at least {bound} steps")
+
+            self.store.update_policy(session_id, phase="finding the shortest behaviour")
+            optimum = plan(self.domain, formula, settings, seconds=PLAN_SECONDS, progress_report=searching)
+            if optimum.actions is None and optimum.complete:
+                self.store.update_policy(session_id, status="failed", phase=None,
                                          error="no behaviour satisfies the formula within its horizon (the planner "
                                                "searched them all)")
                 return
             env = make_env(self.domain, formula, settings)
-            # An invariant's episodes last its whole horizon, however short its optimum.
-            target = env.unwrapped.horizon if optimum.actions == () else len(optimum.actions)
+            # An invariant's episodes last its whole horizon, however short its optimum; without a
+            # plan (the planner gave up) training stops at the first satisfying greedy policy.
+            target = None if optimum.actions is None else (
+                env.unwrapped.horizon if optimum.actions == () else len(optimum.actions))
+            self.store.update_policy(session_id, phase="training")
             training = train_dqn(self.domain, formula, settings, steps=steps, seed=seed, stop_length=target,
-                                 callback=_Progress(self.store, session_id, cancelled))
+                                 stop_at_success=target is None, callback=_Progress(self.store, session_id, cancelled))
             greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
             result = {
                 "success": bool(greedy.success_rate == 1.0), "robustness": greedy.mean_robustness,
                 "length": len(greedy.actions), "actions": greedy.actions,
-                "optimum": list(optimum.actions), "episodes": training.curve.done_episodes,
+                "optimum": None if optimum.actions is None else list(optimum.actions),
+                "episodes": training.curve.done_episodes,
                 "first_success_episode": training.curve.first_perfect, "seconds": round(training.seconds, 1),
                 "curve": [list(point) for point in training.curve.points],
             }
             self.store.update_policy(session_id, status="cancelled" if cancelled.is_set() else "done",
-                                     done_steps=training.steps, result=result)
+                                     done_steps=training.steps, result=result, phase=None)
         except Exception as error:  # the thread must leave a verdict; the log keeps the traceback
             log.exception("policy training for session %s failed", session_id)
-            self.store.update_policy(session_id, status="failed", error=f"training failed: {error}")
+            self.store.update_policy(session_id, status="failed", error=f"training failed: {error}", phase=None)

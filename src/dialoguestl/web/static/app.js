@@ -10,9 +10,14 @@ const page = {
   pictures: new Map(),
   queue: Promise.resolve(),
   polling: 0,
+  down: 0,            // the reconnect timer while the server does not answer
 };
 const $ = (id) => document.getElementById(id);
 const COLOURS = ["#3a5bd9", "#d9822b", "#1e7a3c", "#b3261e", "#7b3fb5", "#0f8a8a"];
+
+class ApiError extends Error {
+  constructor(message, status, data) { super(message); this.status = status; this.data = data; }
+}
 
 async function api(method, path, body) {
   const options = { method, headers: {} };
@@ -20,16 +25,53 @@ async function api(method, path, body) {
     options.headers["Content-Type"] = "application/json";
     options.body = JSON.stringify(body);
   }
-  const response = await fetch(path, options);
+  let response;
+  try {
+    response = await fetch(path, options);
+  } catch (error) {  // no answer at all: the server is down or restarting
+    serverDown();
+    throw new ApiError("the server does not answer; the page will reconnect when it is back", 0, {});
+  }
+  serverUp();
   const data = await response.json().catch(() => ({ error: `the server answered ${response.status}` }));
-  if (!response.ok) throw new Error(data.error || `the server answered ${response.status}`);
+  if (!response.ok) throw new ApiError(data.error || `the server answered ${response.status}`, response.status, data);
   return data;
 }
 
-function settings() {
+// --- the connection -------------------------------------------------------------------
+
+function serverDown() {
+  if (page.down) return;
+  page.down = setInterval(async () => {  // until the server answers again
+    try {
+      const response = await fetch("/api/world");
+      if (response.ok) {
+        serverUp();
+        loadSessions();
+        if (page.session) openView(await api("GET", `/api/sessions/${page.session.id}`), true);
+      }
+    } catch (error) { /* still down */ }
+  }, 2000);
+  $("offline").hidden = false;
+}
+
+function serverUp() {
+  if (!page.down) return;
+  clearInterval(page.down);
+  page.down = 0;
+  $("offline").hidden = true;
+}
+
+function showError(where, message) {  // in view, beside what it is about
+  const element = $(where);
+  element.textContent = message;
+  if (message) element.scrollIntoView({ block: "nearest", behavior: "smooth" });
+}
+
+function settings() {  // the settings that differ from the world's start
   const chosen = {};
   for (const select of document.querySelectorAll("#settings select")) {
-    if (select.value) chosen[select.name] = select.value;
+    if (select.value !== page.world.start[select.name]) chosen[select.name] = select.value;
   }
   return chosen;
 }
@@ -50,7 +92,7 @@ async function picture(actions, start = settings()) {
 // --- recording ------------------------------------------------------------------------
 
 function serial(task) {  // key presses apply one after another, in order
-  page.queue = page.queue.then(task).catch((error) => { $("teach-error").textContent = error.message; });
+  page.queue = page.queue.then(task).catch((error) => showError("demo-error", error.message));
   return page.queue;
 }
 
@@ -58,7 +100,7 @@ function step(move) {
   return serial(async () => {
     const answer = await api("POST", "/api/world/step", { settings: settings(), actions: page.actions, ...move });
     page.actions = answer.actions;
-    $("teach-error").textContent = "";
+    showError("demo-error", "");
     await showRecording(answer.state);
   });
 }
@@ -94,7 +136,9 @@ function buildControls() {
     const select = document.createElement("select");
     select.name = name;
     select.id = `setting-${name}`;
-    select.innerHTML = `<option value="">as drawn</option>` + words.map((w) => `<option>${w}</option>`).join("");
+    const start = page.world.start[name];  // shown, and chosen until the person changes it
+    select.innerHTML = words.map((w) => `<option value="${w}">${w}${w === start ? " (as it starts)" : ""}</option>`).join("");
+    select.value = start || words[0];
     select.addEventListener("change", () => { page.actions = []; showRecording(); });
     label.append(`${name} `, select);
     box.append(label);
@@ -119,7 +163,7 @@ function undo() {
 
 function saveDemo(positive) {
   if (!page.actions.length) {
-    $("teach-error").textContent = "record a demonstration first: focus the world and use the keys";
+    showError("demo-error", "record a demonstration first: focus the world and use the keys");
     return;
   }
   const saved = { actions: page.actions, positive };
@@ -175,18 +219,18 @@ async function animate(image, actions, start = settings(), loop = false) {
 // --- the dialogue ---------------------------------------------------------------------
 
 async function start() {
-  $("teach-error").textContent = "";
+  showError("teach-error", "");
   const sentence = $("sentence").value.trim();
-  if (!sentence) { $("teach-error").textContent = "type the task first"; return; }
+  if (!sentence) { showError("teach-error", "type the task first"); return; }
   const demos = page.demos.length ? page.demos : (page.actions.length ? [{ actions: page.actions, positive: true }] : []);
-  if (!demos.length) { $("teach-error").textContent = "show the robot the task first: record a demonstration"; return; }
+  if (!demos.length) { showError("demo-error", "show the robot the task first: record a demonstration"); return; }
   try {
     const view = await api("POST", "/api/sessions", { sentence, demos, settings: settings() });
     if (!page.demos.length) { page.demos = demos; page.actions = []; showDemos(); showRecording(); }
     openView(view);
     loadSessions();
-  } catch (error) {
-    $("teach-error").textContent = error.message;
+  } catch (error) {  // a demonstration's step goes beside the world, the rest beside the button
+    showError(/demo \d+: step \d+/.test(error.message) ? "demo-error" : "teach-error", error.message);
   }
 }
 
@@ -198,9 +242,10 @@ function message(who, text) {
   return bubble;
 }
 
-function openView(view) {
+function openView(view, restoreInput = true) {
   page.session = view;
   history.replaceState(null, "", `#session=${view.id}`);
+  if (restoreInput) restore(view);
   $("chat").replaceChildren();
   $("answer").replaceChildren();
   $("answer-error").textContent = "";
@@ -222,7 +267,13 @@ function openView(view) {
     const back = document.createElement("button");
     back.type = "button";
     back.textContent = "Take back my last answer";
-    back.addEventListener("click", async () => openView(await api("DELETE", `/api/sessions/${view.id}/answers/last`)));
+    back.addEventListener("click", async () => {
+      try {
+        openView(await api("DELETE", `/api/sessions/${view.id}/answers/${view.exchanges.length}`), false);
+      } catch (error) {
+        $("answer-error").textContent = error.message;
+      }
+    });
     $("answer").append(back);
   }
   showResult(view);
@@ -231,12 +282,19 @@ function openView(view) {
   }
 }
 
-function editAgain(view) {
+function restore(view) {  // the task, its start state and its demonstrations, as the session has them
   $("sentence").value = view.sentence;
+  for (const select of document.querySelectorAll("#settings select")) {
+    select.value = view.settings[select.name] || page.world.start[select.name];
+  }
   page.demos = view.demos.map((d) => ({ ...d }));
   page.actions = [];
   showDemos();
   showRecording();
+}
+
+function editAgain(view) {
+  restore(view);
   $("sentence").focus();
 }
 
@@ -284,10 +342,15 @@ function ask(question, start) {
 }
 
 async function reply(text) {
+  const asked = page.session.question;
   try {
-    openView(await api("POST", `/api/sessions/${page.session.id}/answers`, { answer: String(text) }));
+    openView(await api("POST", `/api/sessions/${page.session.id}/answers`,
+                       { answer: String(text), question: asked.number }), false);
     loadSessions();
   } catch (error) {
+    if (error.status === 409 && error.data.question) {  // answered elsewhere meanwhile: show what is open now
+      openView(await api("GET", `/api/sessions/${page.session.id}`), false);
+    }
     $("answer-error").textContent = error.message;  // the question and what was typed stay
   }
 }
@@ -300,6 +363,7 @@ function showResult(view) {
   clearInterval(page.polling);
   if (!result) return;
   message("robot", `Here is the task as a formula: ${result.english}`);
+  for (const note of result.notes || []) message("robot", `Note: ${note}.`);
   $("formula").textContent = result.formula;
   $("english").textContent = result.english;
   const ruled = $("ruled-out").querySelector("ul");
@@ -316,29 +380,47 @@ function showResult(view) {
   showPolicy(view.policy);
 }
 
+function niceStep(span, ticks) {  // 1, 2 or 5 times a power of ten, about span / ticks
+  const raw = Math.max(span / ticks, 1e-9);
+  const power = 10 ** Math.floor(Math.log10(raw));
+  return [1, 2, 5, 10].map((m) => m * power).find((m) => m >= raw);
+}
+
 function plot(demo, index, atoms) {
   const figure = document.createElement("figure");
-  const width = 360, height = 120, pad = 6;
+  const width = 420, height = 160, left = 36, right = 10, top = 10, bottom = 30;
   const series = Object.entries(demo.series);
   const values = series.flatMap(([, v]) => v.filter((x) => x !== null));
   const low = Math.min(0, ...values), high = Math.max(0, ...values);
   const steps = Math.max(1, ...series.map(([, v]) => v.length - 1));
-  const x = (t) => pad + (t / steps) * (width - 2 * pad);
-  const y = (v) => height - pad - ((v - low) / (high - low || 1)) * (height - 2 * pad);
+  const x = (t) => left + (t / steps) * (width - left - right);
+  const y = (v) => height - bottom - ((v - low) / (high - low || 1)) * (height - top - bottom);
   const lines = series.map(([atom, v], i) => {
     const points = v.map((value, t) => (value === null ? null : `${x(t).toFixed(1)},${y(value).toFixed(1)}`)).filter(Boolean);
     return `<polyline fill="none" stroke="${COLOURS[i % COLOURS.length]}" stroke-width="2" points="${points.join(" ")}"><title>${atom}</title></polyline>`;
   });
-  const zero = `<line x1="${pad}" x2="${width - pad}" y1="${y(0)}" y2="${y(0)}" stroke="#999" stroke-dasharray="3 3"/>`;
-  const labels = [[high, y(high) + 9], [0, y(0) - 2], [low, y(low) - 2]]
-    .filter(([v], i, all) => i === 0 || v !== all[i - 1][0])
-    .map(([v, at]) => `<text x="${pad + 2}" y="${at.toFixed(1)}" font-size="9" fill="#5b6475">${v}</text>`);
-  const axis = `<text x="${width - pad}" y="${height - pad - 2}" font-size="9" fill="#5b6475" text-anchor="end">t = ${steps} s</text>`;
-  figure.innerHTML = `<figcaption></figcaption><svg viewBox="0 0 ${width} ${height}" role="img">${zero}${lines.join("")}${labels.join("")}${axis}</svg><div class="legend"></div>`;
+  const zero = `<line x1="${left}" x2="${width - right}" y1="${y(0)}" y2="${y(0)}" stroke="#999" stroke-dasharray="3 3"/>`;
+  // y labels in the left margin; a label too close to one already placed (0 first) is left out
+  const placed = [];
+  const yLabels = [0, high, low].filter((v, i, all) => all.indexOf(v) === i).flatMap((v) => {
+    if (placed.some((at) => Math.abs(at - y(v)) < 12)) return [];
+    placed.push(y(v));
+    return [`<text x="${left - 4}" y="${(y(v) + 3).toFixed(1)}" font-size="10" fill="#5b6475" text-anchor="end">${v}</text>`];
+  });
+  const every = niceStep(steps, 8);
+  const xTicks = [];
+  for (let t = 0; t <= steps; t += every) {
+    xTicks.push(`<line x1="${x(t)}" x2="${x(t)}" y1="${height - bottom}" y2="${height - bottom + 4}" stroke="#999"/>` +
+      `<text x="${x(t)}" y="${height - bottom + 14}" font-size="10" fill="#5b6475" text-anchor="middle">${t}</text>`);
+  }
+  const axes = `<line x1="${left}" x2="${width - right}" y1="${height - bottom}" y2="${height - bottom}" stroke="#bbb"/>` +
+    `<line x1="${left}" x2="${left}" y1="${top}" y2="${height - bottom}" stroke="#bbb"/>` +
+    `<text x="${width - right}" y="${height - 2}" font-size="10" fill="#5b6475" text-anchor="end">time (s)</text>`;
+  figure.innerHTML = `<figcaption></figcaption><svg viewBox="0 0 ${width} ${height}" role="img">${axes}${zero}${lines.join("")}${yLabels.join("")}${xTicks.join("")}</svg><div class="legend"></div>`;
   const kind = demo.positive ? "positive" : "negative";
   const verdict = demo.satisfied ? "satisfies the formula" : "does not satisfy it";
-  figure.querySelector("figcaption").textContent =
-    `Demonstration ${index + 1} (${kind}) ${verdict}; robustness ${demo.robustness === null ? "∞" : demo.robustness}`;
+  const margin = demo.robustness === null ? "∞" : demo.robustness;
+  figure.querySelector("figcaption").textContent = `Demonstration ${index + 1} (${kind}) ${verdict}, by a margin of ${margin}`;
   const legend = figure.querySelector(".legend");
   series.forEach(([atom], i) => {
     const name = document.createElement("span");
@@ -374,28 +456,38 @@ function showPolicy(policy) {
   const running = policy && policy.status === "running";
   delete status.dataset.success;
   $("learn").disabled = running;
+  $("learn").textContent = policy && !running && !(policy.result && policy.status === "done") && policy.status !== "failed"
+    ? "Learn again" : "Learn a policy";
   $("cancel").hidden = !running;
-  progress.hidden = !policy;
   $("policy-picture").hidden = !(policy && policy.result);
   clearInterval(page.polling);
   if (!(policy && policy.result)) stopAnimation($("policy-picture"));
+  progress.hidden = !running;
   if (!policy) { status.textContent = ""; return; }
   progress.max = policy.steps;
-  progress.value = running ? policy.done_steps : policy.steps;  // stopping early at the optimum is done too
+  progress.value = policy.done_steps;
   if (running) {
-    status.textContent = `Training with deep Q-learning: ${policy.done_steps.toLocaleString()} of ${policy.steps.toLocaleString()} steps`;
+    const doing = policy.phase && policy.phase !== "training" ? ` (${policy.phase})` : "";
+    status.textContent = `Training with deep Q-learning: ${policy.done_steps.toLocaleString()} of ` +
+      `${policy.steps.toLocaleString()} steps${doing}`;
     const id = page.session.id;
     page.polling = setInterval(async () => {
       if (!page.session || page.session.id !== id) return clearInterval(page.polling);
-      showPolicy(await api("GET", `/api/sessions/${id}/policy`));
+      try { showPolicy(await api("GET", `/api/sessions/${id}/policy`)); } catch (error) { /* reconnecting */ }
     }, 500);
     return;
   }
+  if (policy.status === "interrupted") {
+    status.textContent = `Training was interrupted after ${policy.done_steps.toLocaleString()} of ` +
+      `${policy.steps.toLocaleString()} steps: the server stopped. Press "Learn again" to start over.`;
+    return;
+  }
   if (policy.error) { status.textContent = `No policy: ${policy.error}`; return; }
-  if (!policy.result) { status.textContent = `Training ${policy.status}.`; return; }
+  if (!policy.result) { status.textContent = `Training ${policy.status}. Press "Learn again" to start over.`; return; }
   const r = policy.result;
   const verdict = r.success ? "satisfies the formula" : "does not satisfy the formula";
-  const shortest = r.optimum.length ? ` (the shortest possible: ${r.optimum.length})` : "";
+  const shortest = r.optimum === null ? " (the planner gave up on the shortest)"
+    : r.optimum.length ? ` (the shortest possible: ${r.optimum.length})` : "";
   status.textContent = `Training ${policy.status} after ${r.episodes.toLocaleString()} episodes. ` +
     `The learned behaviour ${verdict} in ${r.length} steps${shortest}.`;
   status.dataset.success = String(r.success);
@@ -410,10 +502,13 @@ async function loadSessions() {
     const item = document.createElement("li");
     item.dataset.id = s.id;
     item.textContent = s.sentence;
+    const when = document.createElement("span");
+    when.className = "when";
+    when.textContent = `#${s.id} · ${new Date(s.created).toLocaleString([], { dateStyle: "short", timeStyle: "short" })}`;
     const detail = document.createElement("span");
     detail.className = "formula";
     detail.textContent = s.formula || s.status;
-    item.append(detail);
+    item.append(when, detail);
     item.classList.toggle("current", page.session && page.session.id === s.id);
     item.addEventListener("click", async () => openView(await api("GET", `/api/sessions/${s.id}`)));
     return item;
@@ -426,6 +521,7 @@ function newSession() {
   page.actions = [];
   history.replaceState(null, "", location.pathname);
   $("sentence").value = "";
+  for (const select of document.querySelectorAll("#settings select")) select.value = page.world.start[select.name];
   $("chat").innerHTML = '<p class="hint">The questions appear here once you start.</p>';
   $("answer").replaceChildren();
   $("result").hidden = true;
@@ -455,4 +551,4 @@ async function main() {
   document.body.dataset.ready = "true";
 }
 
-main().catch((error) => { $("teach-error").textContent = error.message; });
+main().catch((error) => showError("teach-error", error.message));
