@@ -34,6 +34,27 @@ from dialoguestl.nl import language_for
 language = language_for(load_domain("paper"))
 print(time.perf_counter() - start)
 """
+# The same, stage by stage in a fresh process: each library's import (in the order the
+# language layer needs them), then each model's loading. What dominates is what to cut.
+STAGES = """
+import importlib, json, time
+stages = {}
+def stage(name, work):
+    start = time.perf_counter()
+    work()
+    stages[name] = round(time.perf_counter() - start, 3)
+for module in ("torch", "transformers", "sentence_transformers", "spacy", "sklearn.linear_model"):
+    stage(f"import {module}", lambda: importlib.import_module(module))
+stage("import dialoguestl.nl", lambda: importlib.import_module("dialoguestl.nl.understand"))
+embedding = importlib.import_module("dialoguestl.nl.embedding")
+understand = importlib.import_module("dialoguestl.nl.understand")  # the module, not the function of that name
+from dialoguestl.domain import load_domain
+stage("load all-MiniLM-L6-v2", embedding.shared_embedder)
+stage("load en_core_web_sm and the lexicon, embed the prototypes", understand.shared_model)
+stage("the paper world's atom classifier (from its disk cache)",
+      lambda: understand.DomainLanguage(understand.shared_model(), load_domain("paper")))
+print(json.dumps(stages))
+"""
 
 
 def main() -> None:
@@ -42,6 +63,10 @@ def main() -> None:
     subprocess.run([sys.executable, "-c", LOAD], check=True, capture_output=True)
     loads = [float(subprocess.run([sys.executable, "-c", LOAD], check=True, capture_output=True, text=True).stdout)
              for _ in range(3)]
+
+    stages = [json.loads(subprocess.run([sys.executable, "-c", STAGES], check=True, capture_output=True,
+                                        text=True).stdout) for _ in range(3)]
+    breakdown = {name: statistics.median(run[name] for run in stages) for name in stages[0]}
 
     from dialoguestl.domain import load_domain
     from dialoguestl.nl import language_for
@@ -66,6 +91,7 @@ def main() -> None:
         "machine": f"{platform.machine()}, {__import__('os').cpu_count()} cores",
         "load_seconds_median": statistics.median(loads),
         "load_seconds_runs": loads,
+        "load_breakdown_seconds": breakdown,
         "sentences": len(sentences),
         "sentence_ms_median": statistics.median(times) * 1e3,
         "sentence_ms_p90": statistics.quantiles(times, n=10)[-1] * 1e3,
@@ -73,6 +99,8 @@ def main() -> None:
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(result, indent=2) + "\n")
     print(f"model loading  {result['load_seconds_median']:.2f} s (median of 3 fresh processes; goal <= 5 s)")
+    for name, seconds in breakdown.items():
+        print(f"  {seconds:5.2f} s  {name}")
     print(f"per sentence   {result['sentence_ms_median']:.1f} ms median, {result['sentence_ms_p90']:.1f} ms p90 "
           f"over {len(sentences)} sentences x 5 (goal <= 20 ms median)")
     print(f"wrote {RESULTS}")
