@@ -31,6 +31,7 @@ bench: setup
 	$(PY) benchmarks/nl_accuracy.py
 	$(PY) benchmarks/nl_speed.py
 	$(PY) benchmarks/planner.py
+	$(PY) benchmarks/startup.py
 	$(VENV)/bin/dialoguestl bench benchmarks/dev.json --json benchmarks/results/dev.json --markdown benchmarks/results/dev.md
 	$(VENV)/bin/dialoguestl bench benchmarks/paper/tasks.json --json benchmarks/results/paper_tasks.json \
 		--markdown benchmarks/results/paper_tasks.md
