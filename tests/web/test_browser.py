@@ -7,19 +7,16 @@ from __future__ import annotations
 
 import os
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
-import threading
 from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
-import uvicorn
 from playwright import sync_api
 
-from dialoguestl.web import create_app
+from tests.web.conftest import Server, free_port
 
 CHROMIUM = "/usr/bin/chromium"
 # Without the networking flags the closed network refuses Chromium's own connections.
@@ -29,33 +26,6 @@ SHOTS = os.environ.get("DIALOGUESTL_SCREENSHOTS")
 
 if not Path(CHROMIUM).exists():
     pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium package (.ci/run does)", pytrace=False)
-
-
-class Server:
-    """The app on a port of this machine, in a thread; it can be stopped and started
-    again on the same port and file, as a server restart."""
-
-    def __init__(self, db: Path, world, language) -> None:
-        self.db, self.world, self.language = db, world, language
-        with socket.socket() as probe:
-            probe.bind(("127.0.0.1", 0))
-            self.port = probe.getsockname()[1]
-        self.url = f"http://127.0.0.1:{self.port}/"
-
-    def start(self) -> Server:
-        app = create_app(self.db, self.world, self.language)
-        self.server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=self.port, log_level="warning"))
-        self.thread = threading.Thread(target=self.server.run, daemon=True)
-        self.thread.start()
-        while not self.server.started:
-            if not self.thread.is_alive():
-                pytest.fail("the web server did not start")
-            self.thread.join(0.05)
-        return self
-
-    def stop(self) -> None:
-        self.server.should_exit = True
-        self.thread.join(10)
 
 
 @pytest.fixture(scope="module")
@@ -251,9 +221,7 @@ class Process:
 
     def __init__(self, db: Path) -> None:
         self.db = db
-        with socket.socket() as probe:
-            probe.bind(("127.0.0.1", 0))
-            self.port = probe.getsockname()[1]
+        self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}/"
         self.process = None
 

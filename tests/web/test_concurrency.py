@@ -1,15 +1,12 @@
 """Answers sent at once, against a real server: one answer per question is kept, the
 others are refused with the open question; an acknowledged answer is never lost."""
 
-import socket
 import threading
-import time
 
 import httpx
 import pytest
-import uvicorn
 
-from dialoguestl.web import create_app
+from tests.web.conftest import Server
 
 SENTENCE = "Turn on the lamp, then pick up the purple cube"
 DEMO = ["up"] * 5 + ["left"] * 3 + ["lampOn"] + ["right"] * 4 + ["pick:purpleCube"]
@@ -17,20 +14,9 @@ DEMO = ["up"] * 5 + ["left"] * 3 + ["lampOn"] + ["right"] * 4 + ["pick:purpleCub
 
 @pytest.fixture
 def server(db, world, language):
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    instance = uvicorn.Server(uvicorn.Config(create_app(db, world, language), host="127.0.0.1", port=port,
-                                             log_level="warning"))
-    thread = threading.Thread(target=instance.run, daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 30
-    while not instance.started:
-        assert time.monotonic() < deadline, "the server did not start"
-        time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}"
-    instance.should_exit = True
-    thread.join(10)
+    running = Server(db, world, language).start()
+    yield running.url.rstrip("/")
+    running.stop()
 
 
 def test_parallel_answers_to_one_question_keep_exactly_one(server):

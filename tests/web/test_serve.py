@@ -1,15 +1,14 @@
 """`dialoguestl serve` says where the page is only once the page answers."""
 
-import socket
 import subprocess
 import sys
 import urllib.request
 
+from tests.web.conftest import free_port
+
 
 def test_the_url_is_printed_when_the_port_answers(tmp_path):
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
+    port = free_port()
     server = subprocess.Popen([sys.executable, "-m", "dialoguestl", "serve", "--port", str(port), "--db",
                                str(tmp_path / "s.sqlite3")], stderr=subprocess.PIPE, text=True)
     try:
