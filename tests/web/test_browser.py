@@ -55,10 +55,10 @@ def page(server):
         yield page
 
 
-def shot(page, name: str) -> None:
+def shot(page, name: str, full_page: bool = True) -> None:
     if SHOTS:
         Path(SHOTS).mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(Path(SHOTS) / f"web_{name}.png"), full_page=True)
+        page.screenshot(path=str(Path(SHOTS) / f"web_{name}.png"), full_page=full_page)
 
 
 def demonstrate(page, keys: list[str]) -> None:
@@ -253,7 +253,8 @@ def test_a_server_restart_is_said_and_training_can_be_retried(tmp_path):
             sync_api.expect(page.locator("#cancel")).to_be_visible()
             server.kill()  # mid-training
             sync_api.expect(page.locator("#offline")).to_be_visible(timeout=10_000)
-            shot(page, "offline")
+            page.evaluate("window.scrollTo(0, 0)")
+            shot(page, "offline", full_page=False)  # the banner sits at the top of the window
             server.start()
             sync_api.expect(page.locator("#offline")).to_be_hidden(timeout=10_000)
             status = page.locator("#policy-status")
