@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from dialoguestl import __version__, stl
+from dialoguestl import __version__, stl, threads
 from dialoguestl.domain import check_task, load_benchmark, load_demo, load_domain
 from dialoguestl.domain.files import read_json
 from dialoguestl.domain.files import short as _short
@@ -27,6 +27,7 @@ USER_ERRORS = {
     "dialoguestl.nl.normalize": "InputError",
     "dialoguestl.dialogue.session": "SessionError",
     "dialoguestl.dialogue.users": "AnswerError",
+    "dialoguestl.threads": "ThreadsError",
 }
 
 
@@ -350,6 +351,9 @@ def _serve_command(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="dialoguestl", description=__doc__)
     parser.add_argument("--version", action="version", version=f"dialoguestl {__version__}")
+    parser.add_argument("--threads", type=_count(1, 4 * (os.cpu_count() or 1)),
+                        help=f"CPU threads for PyTorch (the embedder, DQN); default: ${threads.VARIABLE}, else "
+                             f"$OMP_NUM_THREADS, else {threads.DEFAULT}")
     commands = parser.add_subparsers(dest="command", required=True)
     formula = commands.add_parser("formula", help="parse a formula; print it, its canonical form, English, robustness")
     formula.add_argument("formula", help='STL text, e.g. "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"')
@@ -428,6 +432,8 @@ def main(argv: list[str] | None = None) -> int:
         args = build_parser().parse_args(argv)
     except SystemExit as done:  # --help, --version, or a usage error already printed in one line
         return int(done.code or 0)
+    if args.threads is not None:
+        os.environ[threads.VARIABLE] = str(args.threads)
     try:
         return args.run(args)
     except stl.ParseError as error:

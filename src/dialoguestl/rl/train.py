@@ -16,6 +16,7 @@ from dialoguestl.domain import Domain
 from dialoguestl.rl.env import STLEnv
 from dialoguestl.rl.rewards import REWARDS
 from dialoguestl.stl import Formula
+from dialoguestl.threads import use_torch_threads
 
 DEFAULT_REWARD = "shaped"
 EXPLORATION_STEPS = 10_000  # epsilon falls from 1 to its floor over this many steps, whatever the budget
@@ -154,6 +155,7 @@ def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_
     its current route passes; it is evaluated from the real start (or from random starts
     when ``random_start`` is 1, what it is then trained for). ``explore_all_actions``
     explores as plain DQN does; ``gamma`` overrides ``gamma_for`` the horizon."""
+    use_torch_threads()
     env = make_env(domain, formula, overrides, reward, max(random_start, exploring_starts), gamma=gamma)
     eval_env = make_env(domain, formula, overrides, reward, random_start, gamma=gamma)
     gamma = gamma or gamma_for(env.unwrapped.horizon)

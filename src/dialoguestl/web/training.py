@@ -13,9 +13,9 @@ from dialoguestl.domain import Domain
 from dialoguestl.rl.planner import plan
 from dialoguestl.rl.train import evaluate, make_env, train_dqn
 from dialoguestl.stl import Formula
+from dialoguestl.threads import parallel_jobs
 from dialoguestl.web.store import Store
 
-MAX_RUNNING = 2  # one per core
 PLAN_SECONDS = 60  # the planner's time; past it, training goes on without the optimum
 REPORT_EVERY = 0.5  # seconds between progress writes
 
@@ -57,8 +57,9 @@ class Trainer:
         with self.lock:
             if self.running(session_id):
                 raise Busy("a policy for this session is training already")
-            if sum(thread.is_alive() for thread, _ in self.jobs.values()) >= MAX_RUNNING:
-                raise Busy(f"{MAX_RUNNING} policies are training already; wait for one or cancel it")
+            running = parallel_jobs()  # one per share of the cores
+            if sum(thread.is_alive() for thread, _ in self.jobs.values()) >= running:
+                raise Busy(f"{running} policies are training already; wait for one or cancel it")
             cancelled = threading.Event()
             self.store.start_policy(session_id, steps)
             thread = threading.Thread(target=self._run, args=(session_id, formula, settings, steps, seed, cancelled),
