@@ -32,6 +32,8 @@ bench: setup
 	$(PY) benchmarks/nl_speed.py
 	$(PY) benchmarks/planner.py
 	$(PY) benchmarks/startup.py
+	$(PY) benchmarks/session.py
+	$(PY) benchmarks/policy.py
 	$(VENV)/bin/dialoguestl bench benchmarks/dev.json --json benchmarks/results/dev.json --markdown benchmarks/results/dev.md
 	$(VENV)/bin/dialoguestl bench benchmarks/paper/tasks.json --json benchmarks/results/paper_tasks.json \
 		--markdown benchmarks/results/paper_tasks.md

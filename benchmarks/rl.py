@@ -66,17 +66,16 @@ def combine(runs: list[dict]) -> list[dict]:
 
 
 def random_starts() -> dict:
-    import torch
+    from dialoguestl.rl import plan
+    from dialoguestl.rl.train import greedy_policy, make_env, train_dqn
 
-    from dialoguestl.rl import make_env, plan, train_dqn
-
-    torch.set_num_threads(1)
     domain, found = targets()
     formula, overrides = found["running example"]
     start = time.perf_counter()
     training = train_dqn(domain, formula, overrides, steps=RANDOM_START_STEPS, seed=SEEDS[0], random_start=True,
                          eval_every=100, eval_episodes=10)
     env = make_env(domain, formula, overrides, random_start=True)
+    act = greedy_policy(training.model, env)
     rng = np.random.default_rng(SEEDS[0])
     possible = successes = 0
     for _ in range(100):
@@ -85,7 +84,7 @@ def random_starts() -> dict:
             continue
         possible += 1
         while True:
-            obs, _, terminated, truncated, info = env.step(training.model.predict(obs, deterministic=True)[0])
+            obs, _, terminated, truncated, info = env.step(act(obs))
             if terminated or truncated:
                 successes += info["is_success"]
                 break

@@ -22,16 +22,13 @@ def targets():
 
 
 def train_run(name: str, seed: int, steps: int, **options):
-    """Train DQN on one target with one seed (one torch thread, so that two runs share
-    the two cores and a seed repeats), stopping once the greedy policy is as short as
+    """Train DQN on one target with one seed (one torch thread, the default, so that two
+    runs share the two cores and a seed repeats), stopping once the greedy policy is as short as
     the planner's optimum; then roll the greedy policy out. ``options`` go to
     ``train_dqn`` (the reward, the exploration). Returns the row, the training and the
     greedy evaluation."""
-    import torch
-
-    from dialoguestl.rl import evaluate, make_env, plan, train_dqn
-
-    torch.set_num_threads(1)
+    from dialoguestl.rl import plan
+    from dialoguestl.rl.train import evaluate, greedy_policy, make_env, train_dqn
     domain, found = targets()
     formula, overrides = found[name]
     optimum = plan(domain, formula, overrides).actions
@@ -39,7 +36,7 @@ def train_run(name: str, seed: int, steps: int, **options):
     # An invariant's episodes last its whole horizon, however short its optimum.
     stop = env.unwrapped.horizon if optimum == () else len(optimum or ())
     training = train_dqn(domain, formula, overrides, steps=steps, seed=seed, stop_length=stop, **options)
-    greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
+    greedy = evaluate(greedy_policy(training.model, env), env)
     row = {
         "task": name, "formula": str(formula), "optimum": None if optimum is None else len(optimum),
         "seed": seed, "success": greedy.success_rate, "robustness": greedy.mean_robustness,

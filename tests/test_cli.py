@@ -251,3 +251,11 @@ def test_commands_that_need_no_language_or_learning_do_not_load_them():
                           text=True, cwd=Path(__file__).parent.parent)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_policy_stops_once_the_greedy_policy_is_optimal(capsys, tmp_path):
+    model = tmp_path / "fire.zip"
+    assert main(["policy", "F[0,5](fireOff)", "--steps", "30000", "-o", str(model), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["satisfied"] and report["episode_length"] == report["optimum_length"] == 3
+    assert report["stopped_early"] and report["steps"] < 30_000 / 5

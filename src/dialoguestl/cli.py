@@ -253,8 +253,9 @@ def _bench_command(args: argparse.Namespace) -> int:
 
 
 def _policy_command(args: argparse.Namespace) -> int:
-    from dialoguestl.rl import evaluate, make_env, plan, train_dqn
     from dialoguestl.rl.figures import learning_curve
+    from dialoguestl.rl.planner import plan
+    from dialoguestl.rl.train import STABLE, evaluate, greedy_policy, make_env, train_dqn
 
     output = _output(args.output, "policy -o", (".zip",))
     stem = output.with_suffix("")
@@ -263,13 +264,26 @@ def _policy_command(args: argparse.Namespace) -> int:
     formula = stl.parse(args.formula)
     domain = load_domain(args.world or "paper", Path.cwd())
     overrides = _overrides(args.state)
-    domain.initial_state(overrides)
     domain.signals([domain.initial_state(overrides)], formula)  # every atom must be the domain's
-    training = train_dqn(domain, formula, overrides, steps=args.steps, seed=args.seed, reward=args.reward,
-                         progress_bar=not args.json)
+    # The planner first: its optimum is where training may stop. If it gives up, training
+    # stops once the greedy policy has satisfied the formula in STABLE evaluations in a row.
+    report_search = None if args.json or not sys.stderr.isatty() else _searching
+    optimum = plan(domain, formula, overrides, seconds=args.plan_seconds, progress_report=report_search)
+    if report_search:
+        print("\r\033[K", end="", file=sys.stderr)
+    if optimum.actions is None and optimum.complete:
+        raise UsageError(f"policy: no behaviour satisfies {formula} within its horizon ({optimum.horizon} steps): "
+                         f"the planner searched them all")
     env = make_env(domain, formula, overrides, args.reward)
-    greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
-    optimum = plan(domain, formula, overrides)
+    # an invariant's episodes last its whole horizon, however short its optimum
+    target = None if optimum.actions is None else (env.unwrapped.horizon if optimum.actions == () else
+                                                   len(optimum.actions))
+    early = not args.no_early_stop
+    training = train_dqn(domain, formula, overrides, steps=args.steps, seed=args.seed, reward=args.reward,
+                         progress_bar=not args.json and sys.stderr.isatty(),
+                         stop_length=target if early else None,
+                         stable=STABLE if early and target is None else None)
+    greedy = evaluate(greedy_policy(training.model, env), env)
     training.model.save(output)
     learning_curve(training.curve.points, curve_png, f"DQN on {formula}")
     domain.picture(greedy.trace).save(path_png)
@@ -280,7 +294,10 @@ def _policy_command(args: argparse.Namespace) -> int:
         "episode_length": len(greedy.actions),
         "actions": greedy.actions,
         "optimum_length": None if optimum.actions is None else len(optimum.actions),
+        "planner": "complete" if optimum.complete else f"stopped at its {optimum.stopped}",
         "episodes": training.curve.done_episodes,
+        "steps": training.steps,
+        "stopped_early": training.steps < args.steps,
         "first_perfect_episode": training.curve.first_perfect,
         "seconds": training.seconds,
         "model": str(output), "learning_curve": str(curve_png), "path_picture": str(path_png),
@@ -288,11 +305,13 @@ def _policy_command(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(report, indent=2))
         return 0
+    shortest = report["optimum_length"] if optimum.actions is not None else f"unknown ({report['planner']})"
     print(f"formula         {formula}")
     print(f"greedy policy   {'satisfies' if report['satisfied'] else 'violates'} it (robustness {report['robustness']:g}), "
-          f"{report['episode_length']} steps; the planner's optimum: {report['optimum_length']}")
+          f"{report['episode_length']} steps; the planner's optimum: {shortest}")
     print(f"actions         {' '.join(greedy.actions)}")
-    print(f"training        {report['episodes']} episodes, {training.seconds:.0f} s; first 100% greedy success "
+    stop = f", stopped early at step {training.steps:,} of {args.steps:,}" if report["stopped_early"] else ""
+    print(f"training        {report['episodes']} episodes, {training.seconds:.0f} s{stop}; first 100% greedy success "
           f"after {report['first_perfect_episode']} episodes")
     print(f"wrote           {output}, {curve_png}, {path_png}")
     return 0
@@ -393,6 +412,12 @@ def build_parser() -> argparse.ArgumentParser:
     policy.add_argument("--steps", type=_count(1, 10_000_000), default=30_000, help="training steps (default 30000)")
     policy.add_argument("--seed", type=_count(0, 2**32 - 1), default=0)
     policy.add_argument("--reward", default="shaped", choices=["shaped", "flag", "sparse", "dense"])
+    policy.add_argument("--no-early-stop", action="store_true",
+                        help="train all --steps (by default training stops once the greedy policy is as short as "
+                             "the planner's optimum, or, if the planner gives up, has satisfied the formula in "
+                             "several evaluations in a row)")
+    policy.add_argument("--plan-seconds", type=_count(1, 86_400), default=60,
+                        help="time for the planner's optimum (default 60); past it, training goes on without it")
     policy.add_argument("-o", "--output", required=True, help="model file (.zip); pictures are written beside it")
     policy.add_argument("--json", action="store_true", help="print the figures as JSON")
     policy.set_defaults(run=_policy_command)

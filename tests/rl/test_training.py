@@ -4,6 +4,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from dialoguestl.domain import load_domain
 from dialoguestl.rl import evaluate, make_env, train_dqn, train_tabular
+from dialoguestl.rl.train import greedy_policy
 from dialoguestl.stl import parse
 
 FIRE = parse("F[0,5](fireOff)")
@@ -15,7 +16,7 @@ def test_dqn_trains_and_records_a_curve():
     assert training.steps >= 1_200 and training.curve.done_episodes > 20
     assert training.curve.points and all(0 <= s <= 1 for _, s, _ in training.curve.points)
     env = make_env(world, FIRE)
-    result = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
+    result = evaluate(greedy_policy(training.model, env), env)
     assert result.episodes == 1 and len(result.actions) <= 5
 
 
@@ -37,3 +38,17 @@ def test_tabular_baseline_learns_a_tiny_formula():
     policy, env = train_tabular(world, FIRE, episodes=400, seed=0)
     result = evaluate(policy, env)
     assert result.success_rate == 1.0 and result.actions[-1] == "fireOff" and len(result.actions) <= 5
+
+
+def test_an_invariants_greedy_policy_takes_no_useless_action():
+    """Nothing needs doing for G(!robotAtWall) from the start: every action of the greedy
+    policy either changes the world or is the idle one, never one the world refuses or
+    that leaves it as it is (say, switching on a lamp that is not there)."""
+    world = load_domain("paper")
+    invariant = parse("G[0,200](!robotAtWall)")
+    training = train_dqn(world, invariant, steps=1_500, seed=0)
+    env = make_env(world, invariant)
+    result = evaluate(greedy_policy(training.model, env), env)
+    assert result.success_rate == 1.0
+    for action, before, after in zip(result.actions, result.trace, result.trace[1:]):
+        assert action == world.idle_action or after != before, action

@@ -44,6 +44,7 @@ from dialoguestl.synth.candidates import Candidate, Problem, Relation, enumerate
 from dialoguestl.synth.select import Example, Examples, permissive, simplify
 
 MAX_LABELS = 3
+SHOWN = 6  # candidates named in "ruled out"
 MAX_STEPS_PAST_DONE = 3  # a demonstration may go on this many steps after the task is done
 MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
 BEAM = 12
@@ -308,7 +309,8 @@ class Session:
 
     def _survivors(self, candidates: list[Candidate]) -> list[Candidate]:
         horizon = self.examples.horizon
-        return [c for c in candidates if self.examples.ruling_out(permissive(c.formula, horizon)) is None]
+        wrong = self.examples.ruling_out_each([permissive(c.formula, horizon) for c in candidates])
+        return [c for c, index in zip(candidates, wrong) if index is None]
 
     def _survivors_past_done(self, candidates: list[Candidate]) -> tuple[list[Candidate], list[str]]:
         """If nothing fits strictly: the candidates that fit when each positive
@@ -468,19 +470,26 @@ class Session:
         return Question("time", text, slot=str(node.interval.hi), operand=node.arg, operator="F")
 
     def _ruled_out(self, candidates, chosen, order) -> list[tuple[str, str]]:
-        """Close candidates and what rules each out: an example, or the order of the tasks."""
+        """The closest candidates (in the order of their prior, at most SHOWN) that were
+        ruled out, each with what rules it out: an example, else the order of the tasks.
+        Only as many are judged as it takes, a batch at a time in one pass each."""
         horizon = self.examples.horizon
-        by_example, by_order = [], []
-        for candidate in candidates:
-            if candidate.formula == chosen.formula:
-                continue
-            index = self.examples.ruling_out(permissive(candidate.formula, horizon))
-            if index is not None:
-                by_example.append((str(candidate.formula), self.examples.items[index].description))
-            elif not respects(candidate.formula, order):
-                a, b = next((a, b) for a, b in order if precedes(candidate.formula, a, b) is not True)
-                by_order.append((str(candidate.formula), f"the order: {a} before {b}"))
-        return (by_example + by_order)[:6]
+        others = [c for c in candidates if c.formula != chosen.formula]
+        shown: list[tuple[str, str]] = []
+        start, batch = 0, SHOWN * 2
+        while start < len(others) and len(shown) < SHOWN:
+            judged = others[start: start + batch]
+            for candidate, index in zip(judged, self.examples.ruling_out_each(
+                    [permissive(c.formula, horizon) for c in judged])):
+                if len(shown) == SHOWN:
+                    break
+                if index is not None:
+                    shown.append((str(candidate.formula), self.examples.items[index].description))
+                elif not respects(candidate.formula, order):
+                    a, b = next((a, b) for a, b in order if precedes(candidate.formula, a, b) is not True)
+                    shown.append((str(candidate.formula), f"the order: {a} before {b}"))
+            start, batch = start + batch, batch * 2
+        return shown
 
     def _why_not(self, tried) -> str:
         task, candidates = tried[0]

@@ -19,6 +19,7 @@ from dialoguestl.stl import Formula
 from dialoguestl.threads import use_torch_threads
 
 DEFAULT_REWARD = "shaped"
+STABLE = 4  # without a known optimum, training stops after this many satisfying evaluations in a row
 EXPLORATION_STEPS = 10_000  # epsilon falls from 1 to its floor over this many steps, whatever the budget
 MAX_STEPS_BETWEEN_EVALS = 2_000  # long episodes (invariants) are evaluated at least this often
 
@@ -66,6 +67,23 @@ class Evaluation:
     actions: list = field(default_factory=list)
 
 
+def greedy_policy(model: DQN, env):
+    """DQN's greedy action among the actions worth trying in ``env``'s current state (its
+    ``action_masks``): an action the world refuses, or one that changes nothing, is never
+    chosen; the idle action always may be. Without this an invariant's policy may be
+    "switch on the lamp" a thousand times where there is no lamp: satisfying, but not a
+    policy anyone would run."""
+    import torch
+
+    def act(obs) -> int:
+        with torch.no_grad():
+            values = model.q_net(torch.as_tensor(np.asarray(obs, dtype=np.float32)[None]))[0].numpy().copy()
+        values[~env.unwrapped.action_masks()] = -np.inf
+        return int(np.argmax(values))
+
+    return act
+
+
 def rollout(policy, env, seed: int) -> tuple[dict, list, list]:
     obs, _ = env.reset(seed=seed)
     actions = []
@@ -96,14 +114,15 @@ class LearningCurve(BaseCallback):
     Keeps the network of the best evaluation (all successful, then shortest), as
     Stable-Baselines3's EvalCallback keeps a best model: DQN's greedy policy can drift."""
 
-    def __init__(self, eval_env, every: int = 25, episodes: int = 1, stop_at_success: bool = False,
+    def __init__(self, eval_env, every: int = 25, episodes: int = 1, stable: int | None = None,
                  stop_length: int | None = None) -> None:
         super().__init__()
         self.eval_env = eval_env
         self.every = every
         self.episodes = episodes
-        self.stop_at_success = stop_at_success
+        self.stable = stable
         self.stop_length = stop_length
+        self.successes_in_a_row = 0
         self.points: list[tuple[int, float, float]] = []
         self.done_episodes = 0
         self.first_perfect: int | None = None
@@ -116,7 +135,7 @@ class LearningCurve(BaseCallback):
         long_episodes = self.num_timesteps - self.last_eval_step >= MAX_STEPS_BETWEEN_EVALS
         if self.locals["dones"].any() and (self.done_episodes % self.every == 0 or long_episodes):
             self.last_eval_step = self.num_timesteps
-            result = evaluate(lambda o: self.model.predict(o, deterministic=True)[0], self.eval_env, self.episodes)
+            result = evaluate(greedy_policy(self.model, self.eval_env), self.eval_env, self.episodes)
             self.points.append((self.done_episodes, result.success_rate, result.mean_robustness))
             score = (result.success_rate, -len(result.actions))
             if self.best is None or score > self.best:
@@ -124,9 +143,10 @@ class LearningCurve(BaseCallback):
                 self.best_weights = copy.deepcopy(self.model.policy.state_dict())
             if result.success_rate == 1.0 and self.first_perfect is None:
                 self.first_perfect = self.done_episodes
-            if result.success_rate == 1.0 and (
-                self.stop_at_success or (self.stop_length is not None and len(result.actions) <= self.stop_length)
-            ):
+            self.successes_in_a_row = self.successes_in_a_row + 1 if result.success_rate == 1.0 else 0
+            if self.stop_length is not None and result.success_rate == 1.0 and len(result.actions) <= self.stop_length:
+                return False
+            if self.stable is not None and self.successes_in_a_row >= self.stable:
                 return False
         return True
 
@@ -141,13 +161,14 @@ class Training:
 
 def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_000, seed: int = 0,
               reward: str = DEFAULT_REWARD, random_start: float = 0.0, progress_bar: bool = False,
-              stop_at_success: bool = False, eval_every: int = 25, eval_episodes: int = 1,
+              stable: int | None = None, eval_every: int = 25, eval_episodes: int = 1,
               stop_length: int | None = None, callback: BaseCallback | None = None,
               exploring_starts: float = 0.5, explore_all_actions: bool = False,
               gamma: float | None = None) -> Training:
-    """Train DQN for at most ``steps``; stop early once the greedy policy succeeds (with
-    ``stop_at_success``) or succeeds in at most ``stop_length`` steps, or when
-    ``callback`` (say, a progress bar with a cancel button) says stop.
+    """Train DQN for at most ``steps``; stop early once the greedy policy succeeds in at
+    most ``stop_length`` steps (the planner's optimum), or has succeeded in ``stable``
+    evaluations in a row (when no optimum is known), or when ``callback`` (say, a
+    progress bar with a cancel button) says stop.
 
     ``exploring_starts`` of the training episodes begin from a random variant of the
     start state (``Domain.randomize``: another start cell), as in Monte Carlo exploring
@@ -164,8 +185,7 @@ def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_
         gamma=gamma, train_freq=1, target_update_interval=250, exploration_fraction=min(0.4, EXPLORATION_STEPS / steps),
         exploration_final_eps=0.05, policy_kwargs={"net_arch": [128, 128]}, verbose=0, device="cpu",
     )
-    curve = LearningCurve(eval_env, every=eval_every, episodes=eval_episodes, stop_at_success=stop_at_success,
-                          stop_length=stop_length)
+    curve = LearningCurve(eval_env, every=eval_every, episodes=eval_episodes, stable=stable, stop_length=stop_length)
     start = time.perf_counter()
     model.learn(total_timesteps=steps, callback=CallbackList([curve, callback]) if callback else curve,
                 progress_bar=progress_bar)

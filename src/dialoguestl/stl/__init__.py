@@ -22,12 +22,12 @@ from dialoguestl.stl.ast import (
 from dialoguestl.stl.canonical import canonical, equivalent_syntax
 from dialoguestl.stl.english import Phrase, to_english
 from dialoguestl.stl.parametric import bind, parameters
-from dialoguestl.stl.semantics import SignalError, robustness, satisfies
+from dialoguestl.stl.semantics import SignalError, robustness, satisfies, satisfies_each
 from dialoguestl.stl.syntax import ParseError, format_formula, parse
 
 __all__ = [
     "FALSE", "INF", "TRUE", "Always", "And", "Atom", "Bottom", "Eventually", "Formula",
     "Implies", "Interval", "Not", "Or", "Param", "Phrase", "ParseError", "SignalError",
     "Top", "Until", "atoms", "bind", "canonical", "equivalent_syntax", "format_formula",
-    "parameters", "parse", "robustness", "satisfies", "to_english",
+    "parameters", "parse", "robustness", "satisfies", "satisfies_each", "to_english",
 ]

@@ -9,7 +9,7 @@ semantics, including its conventions at the end of a trace.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -69,6 +69,17 @@ def satisfies(formula: Formula, signals: Mapping[str, object], lengths=None):
     batch, valid, single = _prepare(formula, signals, lengths)
     values = _Evaluator(BOOLEAN, batch, valid).value(formula)[0]
     return bool(values[0]) if single else values
+
+
+def satisfies_each(formulas: Sequence[Formula], signals: Mapping[str, object], lengths=None) -> np.ndarray:
+    """Boolean satisfaction at ``t = 0`` of many formulas on the same signals, in one pass
+    that evaluates each sub-formula they share once: shape ``(len(formulas),)`` for 1-D
+    signals, ``(len(formulas), N)`` for a batch."""
+    batch, valid, single = _prepare(And(tuple(formulas)) if len(formulas) > 1 else formulas[0], signals, lengths) \
+        if formulas else _prepare(Top(), signals, lengths)
+    evaluator = _Evaluator(BOOLEAN, batch, valid)
+    values = np.array([evaluator.value(formula)[0] for formula in formulas], dtype=bool).reshape(len(formulas), -1)
+    return values[:, 0].copy() if single else values
 
 
 def _prepare(formula: Formula, signals: Mapping[str, object], lengths):

@@ -17,6 +17,7 @@ from dialoguestl.stl import (
     bind,
     parameters,
     satisfies,
+    satisfies_each,
 )
 from dialoguestl.stl.ast import map_children
 
@@ -59,9 +60,10 @@ class Examples:
         self.traces.append(trace if trace is not None else self.domain.replay(list(example.demo), self.overrides))
         self._signals.clear()
 
-    def signals(self, formula: Formula):
-        """The batch signals of the formula's atoms (each computed once) and the lengths."""
-        wanted = [a for a in atoms(formula) if str(a) not in self._signals]
+    def signals(self, formula: Formula | Sequence[Formula]):
+        """The batch signals of the formulas' atoms (each computed once) and the lengths."""
+        every = atoms(formula) if isinstance(formula, Formula) else [a for f in formula for a in atoms(f)]
+        wanted = list(dict.fromkeys(a for a in every if str(a) not in self._signals))
         if wanted:
             batch, _ = self.domain.batch_signals(self.traces, wanted)
             self._signals.update(batch)
@@ -75,9 +77,23 @@ class Examples:
         signals, lengths = self.signals(formula)
         return np.asarray(satisfies(formula, signals, lengths))
 
+    def verdicts_each(self, formulas: Sequence[Formula]) -> np.ndarray:
+        """Every formula on every example in one pass (shared sub-formulas evaluated
+        once): shape ``(len(formulas), len(examples))``."""
+        if not formulas:
+            return np.zeros((0, len(self.items)), dtype=bool)
+        signals, lengths = self.signals(formulas)
+        return np.asarray(satisfies_each(list(formulas), signals, lengths)).reshape(len(formulas), len(self.items))
+
     def ruling_out(self, formula: Formula) -> int | None:
         """The first example the formula gets wrong, or None."""
-        verdicts = self.verdicts(formula)
+        return self._first_wrong(formula, self.verdicts(formula))
+
+    def ruling_out_each(self, formulas: Sequence[Formula]) -> list[int | None]:
+        """:meth:`ruling_out` of each formula, all evaluated in one pass."""
+        return [self._first_wrong(f, row) for f, row in zip(formulas, self.verdicts_each(formulas))]
+
+    def _first_wrong(self, formula: Formula, verdicts) -> int | None:
         invariant = is_invariant(formula)
         for index, (example, verdict) in enumerate(zip(self.items, verdicts)):
             if example.prefix and invariant:

@@ -11,7 +11,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from dialoguestl.domain import Domain
 from dialoguestl.rl.planner import plan
-from dialoguestl.rl.train import evaluate, make_env, train_dqn
+from dialoguestl.rl.train import STABLE, evaluate, greedy_policy, make_env, train_dqn
 from dialoguestl.stl import Formula
 from dialoguestl.threads import parallel_jobs
 from dialoguestl.web.store import Store
@@ -100,8 +100,9 @@ class Trainer:
                 env.unwrapped.horizon if optimum.actions == () else len(optimum.actions))
             self.store.update_policy(session_id, phase="training")
             training = train_dqn(self.domain, formula, settings, steps=steps, seed=seed, stop_length=target,
-                                 stop_at_success=target is None, callback=_Progress(self.store, session_id, cancelled))
-            greedy = evaluate(lambda obs: training.model.predict(obs, deterministic=True)[0], env)
+                                 stable=STABLE if target is None else None,
+                                 callback=_Progress(self.store, session_id, cancelled))
+            greedy = evaluate(greedy_policy(training.model, env), env)
             result = {
                 "success": bool(greedy.success_rate == 1.0), "robustness": greedy.mean_robustness,
                 "length": len(greedy.actions), "actions": greedy.actions,
