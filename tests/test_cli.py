@@ -259,3 +259,13 @@ def test_policy_stops_once_the_greedy_policy_is_optimal(capsys, tmp_path):
     report = json.loads(capsys.readouterr().out)
     assert report["satisfied"] and report["episode_length"] == report["optimum_length"] == 3
     assert report["stopped_early"] and report["steps"] < 30_000 / 5
+
+
+def test_policy_goes_on_when_the_planner_gives_up(capsys, tmp_path, monkeypatch):
+    from dialoguestl.rl import planner
+
+    monkeypatch.setattr(planner, "plan", lambda *args, **kwargs: planner.Plan(None, 10, 5, False, "time limit"))
+    assert main(["policy", "F[0,5](fireOff)", "--steps", "30000", "-o", str(tmp_path / "m.zip"), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["planner"] == "stopped at its time limit" and report["optimum_length"] is None
+    assert report["satisfied"] and report["stopped_early"]  # after 4 satisfying evaluations in a row
