@@ -2,7 +2,7 @@ import pytest
 
 from dialoguestl.domain import DemoError, load_domain
 from dialoguestl.rl import horizon, plan
-from dialoguestl.stl import atoms, parse, satisfies
+from dialoguestl.stl import atoms, finite_reading, parse, satisfies
 from dialoguestl.stl.progression import progress, verdict_at_end
 
 
@@ -37,7 +37,9 @@ class Blind:
 
 def naive_shortest(world, formula, settings):
     """The oracle: breadth-first search over whole (world state, residual) pairs, no
-    heuristic, no merging, no dominance; the length of a shortest plan, or None."""
+    heuristic, no merging, no dominance; the length of a shortest plan, or None. In the
+    finite-trace reading, as the planner plans."""
+    formula = finite_reading(formula)
     wanted = atoms(formula)
 
     def monitor(residual, state):
@@ -86,7 +88,7 @@ def test_the_search_finds_what_naive_breadth_first_search_finds(text, settings):
     if informed.actions is not None:
         assert len(informed.actions) == len(blind.actions) == shortest
         trace = world.replay(list(informed.actions), settings)
-        assert satisfies(formula, world.signals(trace, formula))
+        assert satisfies(finite_reading(formula), world.signals(trace, formula))
     assert informed.explored <= blind.explored
 
 

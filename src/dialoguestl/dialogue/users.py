@@ -26,7 +26,7 @@ from pathlib import Path
 
 from dialoguestl.dialogue.questions import Question
 from dialoguestl.domain import Domain
-from dialoguestl.stl import Always, Eventually, Formula, Until, atoms, canonical, satisfies
+from dialoguestl.stl import Always, Eventually, Formula, Until, atoms, canonical, finite_reading, satisfies
 from dialoguestl.stl.ast import children
 from dialoguestl.synth.candidates import precedes
 
@@ -202,7 +202,7 @@ class OracleUser(User):
 
     def _label(self, question: Question) -> bool:
         trace = self.domain.replay(list(question.demo), self.overrides)
-        return bool(satisfies(self.target, self.domain.signals(trace, self.target)))
+        return bool(satisfies(finite_reading(self.target), self.domain.signals(trace, self.target)))
 
 
 def _preorder(formula: Formula):

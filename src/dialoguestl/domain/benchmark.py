@@ -7,7 +7,7 @@
                    "demos": {"positive": [["up", ...]], "negative": []},
                    "sentences": ["Open the door and then charge yourself"] } ] }
 
-``type`` is for reports only: nothing that solves a task may read it.
+``type`` is any label, for reports only: nothing that solves a task may read it.
 """
 
 from __future__ import annotations
@@ -21,9 +21,7 @@ import numpy as np
 from dialoguestl.domain.base import DemoError, Domain, DomainError
 from dialoguestl.domain.files import read_json
 from dialoguestl.domain.registry import load_domain
-from dialoguestl.stl import Always, And, Formula, ParseError, parse, robustness, satisfies
-
-TASK_TYPES = ("constraint", "single", "sequence", "choice", "conditional")
+from dialoguestl.stl import Always, And, Formula, ParseError, finite_reading, parse, robustness, satisfies
 
 
 class BenchmarkError(ValueError):
@@ -90,9 +88,9 @@ def _read_task(entry: object, index: int, domain: Domain) -> Task:
             raise BenchmarkError(f"{name}: field {key!r} must be {kind.__name__}")
         return value
 
-    task_type = field("type", str)
-    if task_type not in TASK_TYPES:
-        raise BenchmarkError(f"{name}: field 'type' must be one of {', '.join(TASK_TYPES)}")
+    task_type = field("type", str, "task")  # any label: for reports only
+    if not task_type.strip() or len(task_type) > 60:
+        raise BenchmarkError(f"{name}: field 'type' must be a label of 1 to 60 characters")
     overrides = field("world", dict, {})
     try:
         domain.initial_state(overrides)
@@ -136,8 +134,10 @@ def is_invariant(formula: Formula) -> bool:
 
 def check_task(domain: Domain, task: Task) -> TaskCheck:
     """Replay every demonstration: positives satisfy the target, given negatives and
-    (unless the target is an invariant) every strict prefix of a positive violate it."""
+    (unless the target is an invariant) every strict prefix of a positive violate it,
+    all in the finite-trace reading (:mod:`dialoguestl.stl.finite`)."""
     problems: list[str] = []
+    target = finite_reading(task.target)
     try:
         domain.signals([domain.initial_state(task.overrides)], task.target)
     except DomainError as error:
@@ -150,14 +150,14 @@ def check_task(domain: Domain, task: Task) -> TaskCheck:
                 problems.append(f"{kind} demo {number}: {error}")
                 continue
             signals = domain.signals(trace, task.target)
-            if satisfies(task.target, signals) != wanted:
-                rho = robustness(task.target, signals)[0]
+            if satisfies(target, signals) != wanted:
+                rho = robustness(target, signals)[0]
                 verb = "violates" if wanted else "satisfies"
                 problems.append(f"{kind} demo {number} {verb} the target (robustness {rho:g} at t=0)")
             if wanted and not is_invariant(task.target) and len(demo) > 1:
                 prefixes = [trace[: k + 1] for k in range(1, len(demo))]  # k actions, k < len(demo)
                 batch, lengths = domain.batch_signals(prefixes, task.target)
-                accepted = np.flatnonzero(satisfies(task.target, batch, lengths))
+                accepted = np.flatnonzero(satisfies(target, batch, lengths))
                 if accepted.size:
                     k = int(accepted[0]) + 1
                     problems.append(f"positive demo {number}: its first {k} action(s) already satisfy the target")

@@ -24,6 +24,7 @@ from dialoguestl.stl import (
     Until,
     atoms,
     canonical,
+    finite_reading,
     robustness,
     satisfies,
 )
@@ -76,7 +77,9 @@ class STLEnv(gym.Env):
     def __init__(self, domain: Domain, formula: Formula, overrides: dict | None = None, random_start: float = 0.0,
                  render_mode: str | None = None, max_steps: int = SAFETY_CAP) -> None:
         self.domain = domain
-        self.formula = formula
+        self.stated = formula
+        self.formula = finite_reading(formula)  # what is monitored: a later "stay for k s" lasts its k s
+        formula = self.formula
         self.overrides = dict(overrides or {})
         self.random_start = random_start
         self.render_mode = render_mode

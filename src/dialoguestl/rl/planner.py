@@ -25,7 +25,7 @@ from functools import lru_cache
 
 from dialoguestl.domain import DemoError, Domain
 from dialoguestl.rl.env import horizon
-from dialoguestl.stl import Formula, atoms
+from dialoguestl.stl import Formula, atoms, finite_reading
 from dialoguestl.stl.ast import Always, And, Atom, Bottom, Eventually, Implies, Not, Or, Top, Until
 from dialoguestl.stl.progression import progress, verdict_at_end
 
@@ -46,6 +46,7 @@ def plan(domain: Domain, formula: Formula, overrides: dict | None = None, start=
          seconds: float | None = None, progress_report: Callable[[int, int], None] | None = None) -> Plan:
     """The shortest plan; ``seconds`` bounds the search's time, ``progress_report(explored,
     depth bound)`` is called now and then while it runs."""
+    formula = finite_reading(formula)
     wanted = atoms(formula)
     limit = int(min(horizon(formula), 1_000))
     deadline = None if seconds is None else time.monotonic() + seconds

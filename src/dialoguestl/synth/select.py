@@ -15,6 +15,7 @@ from dialoguestl.stl import (
     Formula,
     atoms,
     bind,
+    finite_reading,
     parameters,
     satisfies,
     satisfies_each,
@@ -74,8 +75,9 @@ class Examples:
         return max(len(trace) for trace in self.traces)
 
     def verdicts(self, formula: Formula) -> np.ndarray:
+        """The formula on every example, in the finite-trace reading."""
         signals, lengths = self.signals(formula)
-        return np.asarray(satisfies(formula, signals, lengths))
+        return np.asarray(satisfies(finite_reading(formula), signals, lengths))
 
     def verdicts_each(self, formulas: Sequence[Formula]) -> np.ndarray:
         """Every formula on every example in one pass (shared sub-formulas evaluated
@@ -83,7 +85,8 @@ class Examples:
         if not formulas:
             return np.zeros((0, len(self.items)), dtype=bool)
         signals, lengths = self.signals(formulas)
-        return np.asarray(satisfies_each(list(formulas), signals, lengths)).reshape(len(formulas), len(self.items))
+        read = [finite_reading(f) for f in formulas]
+        return np.asarray(satisfies_each(read, signals, lengths)).reshape(len(formulas), len(self.items))
 
     def ruling_out(self, formula: Formula) -> int | None:
         """The first example the formula gets wrong, or None."""
