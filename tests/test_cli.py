@@ -171,7 +171,7 @@ def test_learn_in_a_terminal_asks_again_on_a_bad_answer(tmp_path):
         input="soon\n15\n10\n", capture_output=True, text=True, timeout=120,
     )
     assert process.returncode == 0, process.stderr
-    assert "(please give a whole number of seconds, e.g. 10)" in process.stdout
+    assert "(please give a whole number of seconds, e.g. 10 (or 'no limit', or 'does not apply'))" in process.stdout
     assert f"formula       {RUNNING}" in process.stdout
 
 

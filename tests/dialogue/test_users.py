@@ -1,6 +1,7 @@
 import pytest
 
 from dialoguestl.dialogue import AnswerError, OracleUser, Question, ScriptedUser, TerminalUser, parse_answer
+from dialoguestl.dialogue.users import NO_LIMIT, NOT_APPLICABLE
 from dialoguestl.domain import load_domain
 from dialoguestl.stl import parse
 
@@ -63,7 +64,7 @@ def test_terminal_asks_again_with_a_hint():
     shown = []
     user = TerminalUser(read=lambda prompt: next(answers), write=shown.append)
     assert user.ask(Question("time", "Within how many seconds?")) == 12
-    assert shown == ["  (please give a whole number of seconds, e.g. 10)"] * 2
+    assert shown == ["  (please give a whole number of seconds, e.g. 10 (or 'no limit', or 'does not apply'))"] * 2
 
 
 def test_scripted_answers_in_order(tmp_path):
@@ -84,3 +85,25 @@ def test_a_scripted_answer_that_does_not_fit_is_named_not_skipped(tmp_path):
     assert user.ask(Question("time", "Within how many seconds?")) == 12
     with pytest.raises(AnswerError, match=r"answer 2 \('soon'\) to: Within how many seconds\? — please give a whole"):
         user.ask(Question("time", "Within how many seconds?"))
+
+
+def test_the_oracle_says_when_a_time_question_does_not_fit_its_task():
+    world = load_domain("paper")
+    oracle = OracleUser(parse("F[0,10]((fireOn -> F[0,5](fireOff)) & (fireOff -> F[0,5](itemOnRobot(key))))"), world)
+    either = parse("fireOff | itemOnRobot(key)")  # a reading with one consequence for both
+    assert oracle.ask(Question("time", "?", operator="F", operand=either)) == NOT_APPLICABLE
+    assert oracle.ask(Question("time", "?", operator="G", operand=parse("fireOff"))) == NOT_APPLICABLE
+    assert oracle.ask(Question("time", "?", operator="F", operand=parse("fireOff"))) == 5
+    same_time = OracleUser(parse("F[0,5](fireOff & itemOnRobot(key))"), world)
+    assert same_time.ask(Question("time", "?", operator="F", operand=parse("itemOnRobot(key)"))) == 0
+    open_ended = OracleUser(parse("F[0,inf](itemOnRobot(key))"), world)
+    assert open_ended.ask(Question("time", "?", role="task", operator="F", operand=parse("F[0,t](itemOnRobot(key))",
+                                                                                        parameters={"t"}))) == NO_LIMIT
+
+
+def test_no_limit_and_does_not_apply_are_answers_to_a_time_question():
+    time = Question("time", "Within how many seconds?")
+    for text in ("no limit", "Any time", "whenever", "no time limit."):
+        assert parse_answer(time, text) == NO_LIMIT
+    for text in ("does not apply", "Doesn't apply", "n/a", "not applicable"):
+        assert parse_answer(time, text) == NOT_APPLICABLE

@@ -91,7 +91,8 @@ def test_the_dialogue_asks_keeps_a_bad_answer_out_and_finds_the_formula(client):
 
     bad = answer(client, view["id"], "soon")
     assert bad.status_code == 422
-    assert bad.json()["error"] == f"{question['text']} — please give a whole number of seconds, e.g. 10"
+    assert bad.json()["error"] == (f"{question['text']} — please give a whole number of seconds, e.g. 10 (or "
+                                   "'no limit', or 'does not apply')")
     assert client.get(f"/api/sessions/{view['id']}").json()["question"] == question  # still open, nothing lost
 
     done = answer(client, view["id"], "12").json()

@@ -20,7 +20,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 from dialoguestl.dialogue.questions import Exchange, Question
-from dialoguestl.dialogue.users import User
+from dialoguestl.dialogue.users import NO_LIMIT, NOT_APPLICABLE, User
 from dialoguestl.domain import DemoError, Domain
 from dialoguestl.nl import Understanding, language_for
 from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
@@ -52,6 +52,14 @@ BEAM = 12
 
 class SessionError(ValueError):
     """The dialogue could not find a formula; says why."""
+
+
+class _Rejected(Exception):
+    """The answers rule out the candidate being filled in; another is tried."""
+
+    def __init__(self, reason: str) -> None:
+        super().__init__(reason)
+        self.reason = reason
 
 
 @dataclass
@@ -127,6 +135,7 @@ class Session:
         self.overrides = dict(overrides or {})
         self.language = language or language_for(domain)
         self.exchanges: list[Exchange] = []
+        self.rejected: list[str] = []  # why each candidate the answers ruled out was
         check_demos(domain, positives, negatives, self.overrides)
         self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
         self.positives = [tuple(d) for d in positives]
@@ -157,13 +166,20 @@ class Session:
             if not survivors:
                 survivors, notes = self._survivors_past_done(ordered)
             tried.append((task, ordered))
-            if survivors:
+            while survivors:
                 chosen = self._disambiguate(survivors)
-                formula = self._fill_bounds(chosen, task, understanding)
+                try:
+                    formula = self._fill_bounds(chosen, task, understanding)
+                except _Rejected as rejected:  # the answers say it is another task: the next reading
+                    self.rejected.append(rejected.reason)
+                    survivors = [c for c in survivors if c is not chosen]
+                    continue
                 ruled_out = self._ruled_out(candidates, chosen, order)
                 english = to_english(formula, self.domain.phrases(formula))
                 return Result(formula, english, enumerated, self.exchanges, ruled_out,
                               time.perf_counter() - start, understanding, notes)
+        if self.rejected:  # readings the answers ruled out, the last one tried first
+            raise SessionError("; and before that, ".join(reversed(self.rejected)))
         raise SessionError(self._why_not(tried))
 
     def _settle_atom(self, clause: Clause, understanding: Understanding) -> AtomChoice:
@@ -401,19 +417,23 @@ class Session:
             said, answers = "The sentence says", []
             while value is None or (unfit := self._unfit(formula, values, name, value)) is not None:
                 needs = ""
-                if value is not None:
+                if value is not None and value != INF:
                     # a longer "always" only asks more, so only F and U can name a least bound that fits
                     least = None if isinstance(node, Always) else next(
                         (v for v in range(value + 1, self.examples.horizon + 1)
                          if self._unfit(formula, values, name, v) is None), None)
                     needs = f" (it needs at least {least})" if least is not None else ""
                 if len(answers) == MAX_TIME_ASKS:
-                    raise SessionError(f"after {len(answers)} answers ({_listed(answers)}) to '{question.text}', "
-                                       f"{unfit} still does not fit the time bound{needs}: the bound and the "
-                                       f"demonstrations disagree")
+                    raise _Rejected(f"after {len(answers)} answers ({_listed(answers)}) to '{question.text}', "
+                                    f"{unfit} still does not fit the time bound{needs}: the bound and the "
+                                    f"demonstrations disagree")
                 text = question.text if value is None else (
                     f"{said} {_seconds(value)}, but {unfit} does not fit that{needs}. {question.text}")
-                value = int(self.ask(replace(question, text=text)))
+                answer = self.ask(replace(question, text=text))
+                if answer == NOT_APPLICABLE:
+                    raise _Rejected(f"'{question.text}' does not apply, you said, so the task is not "
+                                    f"{_strip_params(chosen.formula)}")
+                value = INF if answer == NO_LIMIT else int(answer)
                 said = "You said"
                 answers.append(value)
             values[name] = value
@@ -510,13 +530,13 @@ def _conditions(understanding: Understanding) -> set[int]:
     return {k.first for k in understanding.connectives if k.kind in ("if", "else")}
 
 
-def _seconds(value: int) -> str:
-    return "1 second" if value == 1 else f"{value} seconds"
+def _seconds(value: int | float) -> str:
+    return "no time limit" if value == INF else ("1 second" if value == 1 else f"{value} seconds")
 
 
 def _listed(values: list[int]) -> str:
     """'4, 5 and 3 seconds'."""
-    words = [str(v) for v in values]
+    words = ["no limit" if v == INF else str(v) for v in values]
     return (", ".join(words[:-1]) + " and " + words[-1] if len(words) > 1 else words[0]) + (
         " second" if values == [1] else " seconds")
 

@@ -6,9 +6,11 @@ formula:
 
 - order ("should A happen before B?"): yes iff the target nests B deeper in time than A
   below where they meet (``A & F B``, ``A U B``, ``A -> F B``);
-- time: the upper bound of the target's temporal operator the question is about: the
-  outermost one for the whole task, else the one of the same kind over the same operand
-  (or the same atoms); 0 when the target has no such operator (B happens with A, at once);
+- time: the upper bound of the target's temporal operator the question is about: the one
+  of the same kind over the same operand (bounds aside), else over the same atoms, else,
+  for the whole task, the target's outermost one if it is of that kind; "no limit" where
+  that bound is open; 0 for an "eventually" over something the target has without it
+  (B happens with A, at once); else "does not apply" (the question fits another task);
 - argument: the value of that parameter in the target's atom of that name (the one no
   other clause uses, when there are several);
 - paraphrase: the domain's standard phrase for the target atom that the unclear phrase
@@ -20,18 +22,26 @@ from __future__ import annotations
 
 import json
 import re
+from dataclasses import replace
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from dialoguestl.dialogue.questions import Question
 from dialoguestl.domain import Domain
-from dialoguestl.stl import Always, Eventually, Formula, Until, atoms, canonical, finite_reading, satisfies
-from dialoguestl.stl.ast import children
+from dialoguestl.stl import Always, Eventually, Formula, Interval, Until, atoms, canonical, finite_reading, satisfies
+from dialoguestl.stl.ast import children, map_children
 from dialoguestl.synth.candidates import precedes
 
 
 MAX_SECONDS = 100_000  # a time answer above this is a typo, not a task
+# Time answers that are not a number of seconds: the two words the dialogue understands.
+NO_LIMIT = "no limit"  # "any time", "whenever": the bound is open (inf)
+NOT_APPLICABLE = "does not apply"  # the question does not fit the task: another reading is tried
+_NO_LIMIT = {"no limit", "no time limit", "unlimited", "any time", "anytime", "whenever", "no deadline", "inf",
+             "infinity", "forever", "as long as it takes", "no rush", "take your time", "never mind the time"}
+_NOT_APPLICABLE = {"does not apply", "doesn't apply", "not applicable", "n/a", "na", "does not fit",
+                   "doesn't fit", "that does not apply", "that doesn't apply", "no such thing", "irrelevant"}
 _SECONDS = re.compile(r"([0-9]{1,12})\s*(?:s|secs?|seconds?)?\.?", re.ASCII)
 
 
@@ -56,9 +66,14 @@ def parse_answer(question: Question, text: str) -> object:
             return False
         raise AnswerError("please answer yes or no")
     if question.kind == "time":
+        words = " ".join(text.lower().replace("’", "'").strip(" .!").split())
+        if words in _NO_LIMIT:
+            return NO_LIMIT
+        if words in _NOT_APPLICABLE:
+            return NOT_APPLICABLE
         seconds = _SECONDS.fullmatch(text.lower())
         if seconds is None:
-            raise AnswerError("please give a whole number of seconds, e.g. 10")
+            raise AnswerError("please give a whole number of seconds, e.g. 10 (or 'no limit', or 'does not apply')")
         value = int(seconds.group(1))
         if value > MAX_SECONDS:
             raise AnswerError(f"please give at most {MAX_SECONDS:,} seconds")
@@ -167,23 +182,23 @@ class OracleUser(User):
     def _order(self, question: Question) -> bool:
         return precedes(self.target, question.first, question.second) is True
 
-    def _time(self, question: Question) -> int:
+    def _time(self, question: Question) -> int | str:
         temporal = [node for node in _preorder(self.target) if isinstance(node, (Eventually, Always, Until))]
-        if not temporal:
-            return 0
-        if question.role == "task":
-            return _bound(temporal[0])
         kind = {"F": Eventually, "G": Always, "U": Until}[question.operator]
-        wanted = canonical(question.operand)
-        same_kind = [node for node in temporal[1:] if isinstance(node, kind)]
-        for node in same_kind:
-            if canonical(_operand(node)) == wanted:
-                return _bound(node)
-        wanted_atoms = set(atoms(question.operand))
-        for node in same_kind:
-            if set(atoms(_operand(node))) == wanted_atoms:
-                return _bound(node)
-        return 0
+        same_kind = [node for node in temporal if isinstance(node, kind)]
+        asked = question.operand  # the whole task's operator, or the operand of an inner one
+        wanted = _unbounded(_operand(asked) if question.role == "task" and isinstance(asked, kind) else asked)
+        found = next((node for node in same_kind if _unbounded(_operand(node)) == wanted), None)
+        if found is None:
+            wanted_atoms = set(atoms(question.operand))
+            found = next((node for node in same_kind if set(atoms(_operand(node))) == wanted_atoms), None)
+        if found is None and question.role == "task" and temporal and isinstance(temporal[0], kind):
+            found = temporal[0]
+        if found is not None:
+            return _bound(found)
+        if kind is Eventually and wanted in set(_preorder(_unbounded(self.target))):
+            return 0  # the target has it, but not later: at the same time
+        return NOT_APPLICABLE
 
     def _argument(self, question: Question) -> object:
         values = [a.args[question.position] for a in atoms(self.target) if a.name == question.atom]
@@ -215,9 +230,18 @@ def _operand(node: Formula) -> Formula:
     return node if isinstance(node, Until) else node.arg
 
 
-def _bound(node: Formula) -> int:
+def _bound(node: Formula) -> int | str:
     hi = node.interval.hi
-    return int(hi) if hi != float("inf") else 0
+    return NO_LIMIT if hi == float("inf") else int(hi)
 
 
-__all__ = ["AnswerError", "OracleUser", "ScriptedUser", "TerminalUser", "User", "parse_answer"]
+def _unbounded(formula: Formula) -> Formula:
+    """The formula with every interval open, in canonical form: what two temporal
+    operators share when only their bounds differ."""
+    if isinstance(formula, (Eventually, Always, Until)):
+        formula = replace(formula, interval=Interval())
+    return canonical(map_children(formula, _unbounded))
+
+
+__all__ = ["NOT_APPLICABLE", "NO_LIMIT", "AnswerError", "OracleUser", "ScriptedUser", "TerminalUser", "User",
+           "parse_answer"]
