@@ -169,6 +169,8 @@ def _parse_command(args: argparse.Namespace) -> int:
         print(json.dumps(result.to_json(), indent=2))
         return 0
     print(f"sentence    {result.sentence}")
+    for correction in result.corrections:
+        print(f"spelling    {correction.typed!r} -> {correction.meant!r}")
     print(f"normalized  {result.normalized}")
     for clause in result.clauses:
         marks = " ".join(filter(None, ["negated" if clause.negated else "", *clause.adverbs, "first" if clause.first else ""]))

@@ -8,6 +8,7 @@ as ``15 seconds``.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from dialoguestl.nl.lexicon import lexicon
@@ -104,13 +105,19 @@ _PHRASINGS = [(re.compile(pattern), replacement) for pattern, replacement in (
 class Normalized:
     original: str
     text: str
+    corrections: tuple = ()  # spelling.Correction: what was misspelt, in the lower-cased text
+
+
+Corrector = Callable[[str], tuple[str, tuple]]
 
 
 class InputError(ValueError):
     """A sentence that cannot be read at all (empty, too long, not text)."""
 
 
-def normalize(sentence: str) -> Normalized:
+def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
+    """The sentence in one spelling of each thing; ``correct`` (a domain's
+    :class:`~dialoguestl.nl.spelling.Speller`) mends misspelt words first."""
     if not isinstance(sentence, str):
         raise InputError(f"the task must be text, not {type(sentence).__name__}")
     if not sentence.strip():
@@ -120,6 +127,9 @@ def normalize(sentence: str) -> Normalized:
     text = sentence.translate(_QUOTES).lower()
     for pattern, replacement in _CONTRACTIONS:
         text = re.sub(pattern, replacement, text)
+    corrections: tuple = ()
+    if correct is not None:
+        text, corrections = correct(text)
     text = _NUMBER_RUN.sub(_number_words, text)
     text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
     text = re.sub(r"\b(?:half a minute|half minute)\b", "30 seconds", text)
@@ -132,7 +142,7 @@ def normalize(sentence: str) -> Normalized:
     text = re.sub(r"\s+", " ", text).strip(" .!?,;")
     if not re.search(r"[a-z]", text):
         raise InputError("the task has no words in it")
-    return Normalized(sentence, text)
+    return Normalized(sentence, text, corrections)
 
 
 def _number_words(match: re.Match) -> str:

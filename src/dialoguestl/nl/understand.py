@@ -19,6 +19,7 @@ from dialoguestl.nl.embedding import Embedder, shared_embedder
 from dialoguestl.nl.grounding import Grounded, Grounder
 from dialoguestl.nl.lexicon import Lexicon, lexicon
 from dialoguestl.nl.normalize import normalize
+from dialoguestl.nl.spelling import Correction, Speller
 from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, split
 from dialoguestl.stl import Atom
 
@@ -113,6 +114,7 @@ class Understanding:
     order: tuple[tuple[int, int], ...]  # (earlier, later) pairs the sentence fixes
     order_known: bool  # every pair of clauses that needs an order has one
     filler: tuple[str, ...] = field(default=())
+    corrections: tuple[Correction, ...] = field(default=())  # misspelt words, as mended
 
     def to_json(self) -> dict:
         return {
@@ -142,6 +144,7 @@ class Understanding:
             "order": [list(pair) for pair in self.order],
             "order_known": self.order_known,
             "filler": list(self.filler),
+            "corrections": [{"typed": c.typed, "meant": c.meant} for c in self.corrections],
         }
 
 
@@ -190,6 +193,7 @@ class DomainLanguage:
         examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [self._prepare(t) for t in filler if len(t) > 3]))
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: {"verbs": self._verbs(phrases)})
         self.action_verbs = self.predictor.extras["verbs"]
+        self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"])
 
     def _prepare(self, text: str) -> str:
         return self.grounder.ground(self.model.tokens(normalize(text).text)).masked
@@ -205,7 +209,7 @@ class DomainLanguage:
         return frozenset(verbs)
 
     def understand(self, sentence: str) -> Understanding:
-        normalized = normalize(sentence)
+        normalized = normalize(sentence, self.speller.correct)
         doc = self.model.nlp(normalized.text)
         raw = split(doc, self.model.lexicon, self.action_verbs)
         grounded = [self.grounder.ground(clause.text) for clause in raw.clauses]
@@ -237,7 +241,8 @@ class DomainLanguage:
             for t in raw.times
         )
         return Understanding(
-            sentence, normalized.text, tuple(kept), connectives, adverbs, times, order, known, tuple(filler)
+            sentence, normalized.text, tuple(kept), connectives, adverbs, times, order, known, tuple(filler),
+            normalized.corrections,
         )
 
     def _clause(self, index: int, clause: RawClause, ground: Grounded, ranking: list[Ranked]) -> Clause:
@@ -386,6 +391,27 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...]):
         )
         return _merge_repeats(kept, rest)
     return clauses, connectives
+
+
+def _known_phrases(domain: Domain, phrases: Mapping[str, Sequence[str]]) -> list[str]:
+    """Everything the language layer knows how to read: the domain's phrases and the names
+    of its things, and every phrase of the lexicon and the operator prototypes."""
+    known = [text for texts in phrases.values() for text in texts]
+    known += [" ".join((value.english, *value.words)) for values in domain.values.values() for value in values
+              if isinstance(value.symbol, str)]
+
+    def strings(data) -> list[str]:
+        if isinstance(data, str):
+            return [data]
+        if isinstance(data, dict):
+            return [s for key, value in data.items() for s in (strings(value) if key != "about" else [])]
+        if isinstance(data, list):
+            return [s for item in data for s in strings(item)]
+        return []
+
+    known += strings(lexicon())
+    known += strings(json.loads(resources.files("dialoguestl.nl").joinpath("data/operators.json").read_text()))
+    return known
 
 
 def _roles(kind: str, main: int, sub: int) -> tuple[int, int]:

@@ -1,0 +1,120 @@
+"""Spelling: misspelt words corrected against what the language layer knows.
+
+The known words are the domain's (its training phrases and the names of its things) and
+the lexicon's; English is symspellpy's frequency dictionary of 82,765 words. A word is
+corrected when it is neither known nor English ("teh", "lmap", "opne", "kye"): to the
+known word nearest in edit distance (symspellpy's SymSpell; at most 1 edit for words of 3
+to 5 letters, 2 for longer ones, none for shorter), the tie broken by the words around it
+(how often each reading's neighbouring pairs occur in the known phrases) and then by how
+common the word is in English. A real English word is corrected only where its pair with
+the word before is unknown and a known word one slip away makes a known pair with one of
+the two words before: a dropped double letter or two letters swapped ("turn of the fire",
+"turn it of" -> "off"). Informal
+spellings ("pls", "u") come from the lexicon's table, not from edit distance.
+"""
+
+from __future__ import annotations
+
+import re
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+
+WORD = re.compile(r"[a-z]+")
+# Inflections a dictionary may leave out: (suffix, a letter the stem may have lost with it).
+SUFFIXES = (("ing", "e"), ("ed", "e"), ("es", ""), ("s", ""), ("ly", ""), ("er", "e"), ("est", "e"))
+
+
+@dataclass(frozen=True)
+class Correction:
+    start: int  # character offsets in the text that was corrected
+    end: int
+    typed: str
+    meant: str
+
+
+@cache
+def english() -> dict[str, int]:
+    """symspellpy's English word frequencies."""
+    counts = {}
+    with resources.files("symspellpy").joinpath("frequency_dictionary_en_82_765.txt").open() as lines:
+        for line in lines:
+            word, count = line.split()
+            counts[word] = int(count)
+    return counts
+
+
+class Speller:
+    def __init__(self, phrases: Iterable[str], informal: dict[str, str]) -> None:
+        from symspellpy import SymSpell
+
+        self.informal = informal
+        self.english = english()
+        self.pairs: Counter[tuple[str, str]] = Counter()
+        self.known: Counter[str] = Counter()
+        for phrase in phrases:
+            words = WORD.findall(phrase.lower())
+            self.known.update(words)
+            self.pairs.update(zip(words, words[1:]))
+        self.symspell = SymSpell(max_dictionary_edit_distance=2, prefix_length=7)
+        for word in self.known:
+            if len(word) >= 3:
+                self.symspell.create_dictionary_entry(word, self.english.get(word, 1))
+
+    def correct(self, text: str) -> tuple[str, tuple[Correction, ...]]:
+        """The text with its misspellings corrected, and what was corrected where."""
+        words = list(WORD.finditer(text))
+        meant = [m.group(0) for m in words]
+        for _ in range(2):  # the second time, each choice sees its neighbours mended ("opne teh door")
+            for i, match in enumerate(words):
+                word = match.group(0)
+                before = meant[i - 1] if i else None
+                after = meant[i + 1] if i + 1 < len(meant) else None
+                if word in self.informal:
+                    meant[i] = self.informal[word]
+                elif word not in self.known and not self._english(word):
+                    meant[i] = self._nearest(word, before, after) or word
+                elif before is not None and self.pairs and (before, word) not in self.pairs:
+                    meant[i] = self._slip(word, [w for w in meant[max(0, i - 2): i]]) or word
+        corrections = tuple(Correction(m.start(), m.end(), m.group(0), w)
+                            for m, w in zip(words, meant) if w != m.group(0))
+        for c in reversed(corrections):
+            text = text[: c.start] + c.meant + text[c.end:]
+        return text, corrections
+
+    def _english(self, word: str) -> bool:
+        """An English word, or an inflection of one the dictionary lacks ("colored")."""
+        if word in self.english:
+            return True
+        for suffix, restore in SUFFIXES:
+            if word.endswith(suffix) and len(word) - len(suffix) >= 3:
+                stem = word[: -len(suffix)]
+                if stem in self.english or stem + restore in self.english:
+                    return True
+        return False
+
+    def _nearest(self, word: str, before: str | None, after: str | None) -> str | None:
+        from symspellpy import Verbosity
+
+        if len(word) < 3:
+            return None
+        distance = 1 if len(word) <= 5 else 2
+        found = self.symspell.lookup(word, Verbosity.CLOSEST, max_edit_distance=distance)
+        if not found:
+            return None
+
+        def fit(candidate) -> tuple:
+            context = self.pairs[(before, candidate.term)] + self.pairs[(candidate.term, after)]
+            return context > 0, context, candidate.count
+
+        return max(found, key=fit).term
+
+    def _slip(self, word: str, before: list[str]) -> str | None:
+        """The one known word a slip from ``word`` that makes a known pair with one of the
+        (up to two) words ``before`` it ("turn it of": "turn ... off")."""
+        slips = {word[:i] + word[i] + word[i:] for i in range(len(word))}  # a letter doubled
+        slips |= {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)}  # two swapped
+        fitting = [w for w in slips if w != word and w in self.known and any(self.pairs[(b, w)] for b in before)]
+        return fitting[0] if len(fitting) == 1 else None

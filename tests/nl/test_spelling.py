@@ -1,0 +1,41 @@
+import pytest
+
+from dialoguestl.domain import load_domain
+from dialoguestl.nl.lexicon import lexicon
+from dialoguestl.nl.spelling import Speller
+from dialoguestl.nl.understand import _known_phrases
+
+
+@pytest.fixture(scope="module")
+def speller():
+    world = load_domain("paper")
+    return Speller(_known_phrases(world, world.training_phrases()), lexicon()["informal_spellings"])
+
+
+@pytest.mark.parametrize(("typed", "meant"), [
+    ("turn on teh lamp befor picking up the cube", "turn on the lamp before picking up the cube"),
+    ("switch on the lmap", "switch on the lamp"),
+    ("opne the door", "open the door"),
+    ("turn of the fire", "turn off the fire"),  # a real word, out of place
+    ("if the fire is on turn it of", "if the fire is on turn it off"),
+    ("pls grab the purpel block", "please grab the purple block"),
+    ("sit on the chiar", "sit on the chair"),
+])
+def test_misspellings_are_mended(speller, typed, meant):
+    assert speller.correct(typed)[0] == meant
+
+
+@pytest.mark.parametrize("text", [
+    "pick up the purple-colored cube",  # an inflection the dictionary lacks is still English
+    "put it on the table",
+    "go to (7,4) and wait there",
+    "turn on the lamp, then pick up the purple cube",
+])
+def test_what_is_spelt_right_is_left_alone(speller, text):
+    assert speller.correct(text) == (text, ())
+
+
+def test_corrections_say_what_was_typed_and_where(speller):
+    text, corrections = speller.correct("opne teh door")
+    assert text == "open the door"
+    assert [(c.start, c.end, c.typed, c.meant) for c in corrections] == [(0, 4, "opne", "open"), (5, 8, "teh", "the")]
