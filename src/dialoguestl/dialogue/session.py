@@ -102,6 +102,10 @@ class _Task:
     allow_always: bool = False
     adverbs: int = 0
     negations: int = 0
+    constraints: set[int] = field(default_factory=set)  # to hold throughout: "never ...", "always ..."
+    optional_constraints: set[int] = field(default_factory=set)  # may be either a constraint or a goal
+    stays: set[int] = field(default_factory=set)  # goals kept a while once reached ("for 5 seconds")
+    any_order: bool = False
 
 
 def check_demos(domain: Domain, positives: Sequence[Sequence[str]], negatives: Sequence[Sequence[str]],
@@ -273,7 +277,7 @@ class Session:
                 task.conditions |= {k.first, extra}
                 task.operators += ["->", "&"]
                 continue
-            task.relations.append(Relation(k.kind, k.first, k.second))
+            task.relations.append(Relation(k.kind, k.first, k.second, k.denied))
             task.operators.append(k.operator)
             if k.kind == "if":
                 task.conditions.add(k.first)
@@ -285,12 +289,33 @@ class Session:
         task.allow_always = any(a.operator == "G" for a in understanding.adverbs) or (
             len(literals) == 1 and negated[0]
         )
+        self._roles(understanding, task, negated)
         return task
+
+    def _roles(self, understanding: Understanding, task: _Task, negated: list[bool]) -> None:
+        """Which literals are constraints (to hold throughout), which goals are to be kept a
+        while once reached, and whether the order is free."""
+        clauses = understanding.clauses
+        free = [i for i, c in enumerate(clauses) if i not in task.conditions]
+        always = {i for i in free if "G" in clauses[i].adverbs}
+        task.constraints = {i for i in always if negated[i]}  # "never A": throughout, whatever else
+        task.optional_constraints = always - task.constraints  # "always A": a constraint, or a response
+        others = [i for i in free if i not in always]
+        if any(not negated[i] for i in others):
+            # "get the cube without touching the water": a negated task beside a goal is most
+            # likely a constraint; the demonstrations and the answers may still say otherwise
+            task.optional_constraints |= {i for i in others if negated[i]}
+        else:
+            task.constraints |= {i for i in others if negated[i]}  # only negated tasks: all constraints
+        held = {t.clause for t in understanding.times if t.kind == "for" and t.clause is not None}
+        task.stays = {i for i in free if i in held and i not in always and not negated[i]}
+        task.any_order = understanding.any_order
 
     def _candidates(self, task: _Task) -> list[Candidate]:
         problem = Problem(
             tuple(task.literals), tuple(task.operators), tuple(task.relations), task.allow_always,
-            task.adverbs, task.negations, frozenset(task.conditions),
+            task.adverbs, task.negations, frozenset(task.conditions), frozenset(task.constraints),
+            frozenset(task.optional_constraints), frozenset(task.stays), task.any_order,
         )
         return [
             Candidate(fill(c.formula, task.literals), c.size, c.prior) for c in enumerate_candidates(problem)

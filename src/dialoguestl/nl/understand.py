@@ -93,6 +93,7 @@ class Connective:
     certain: bool  # the lexicon and parse fix it
     first: int
     second: int
+    denied: bool = False  # read from "do not B until/before A" (kind before, first A): B was kept off
 
 
 @dataclass(frozen=True)
@@ -114,6 +115,7 @@ class Understanding:
     order: tuple[tuple[int, int], ...]  # (earlier, later) pairs the sentence fixes
     order_known: bool  # every pair of clauses that needs an order has one
     filler: tuple[str, ...] = field(default=())
+    any_order: bool = False  # "in any order", "whichever first": the order is the robot's to choose
     corrections: tuple[Correction, ...] = field(default=())  # misspelt words, as mended
 
     def to_json(self) -> dict:
@@ -350,7 +352,7 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
             clauses[k.first] = replace(clauses[k.first], negated=False, adverbs=tuple(
                 a for a in clauses[k.first].adverbs if a != "G"))
             freed.add(k.first)
-            k = replace(k, kind="before", operator=before, first=k.second, second=k.first)
+            k = replace(k, kind="before", operator=before, first=k.second, second=k.first, denied=True)
         out.append(k)
     return clauses, tuple(out), freed
 

@@ -1,11 +1,23 @@
 """Parametric STL candidates: systematic enumeration over the predicted literals and
 operators, pruning by task order, and a prior from what the connectives say.
 
-A candidate uses every literal exactly once and the predicted binary operators; ``F``
-is always available, ``G`` where an adverb or a lone negated task asks for it. Its time
-bounds are parameters ``tau1, tau2, ...`` in pre-order, filled later. The grammar
-follows the paper's templates: a temporal operator wraps the whole formula, the right
-side of ``->`` and either side of ``&``; ``U`` and the left side of ``->`` take literals.
+A candidate uses every literal exactly once. Literals have roles:
+
+- *goals*, combined by the predicted binary operators in the paper's templates: a
+  temporal operator wraps the whole, the right side of ``->`` and either side of ``&``;
+  ``U`` and the left side of ``->`` take literals. Widened for what people ask beyond the
+  paper's tasks: a top-level ``&`` may split into parts each with its own ``F`` ("A and
+  B, in any order": ``F a & F b``), a top-level ``U`` needs no ``F`` ("keep A until B":
+  ``a U b``), and a goal to be kept a while once reached is ``G[0,k]`` of it ("sit down
+  and stay seated": ``F(G[0,k] sitting)``);
+- *constraints*, to hold throughout ("never touch the water", "always ..."): one ``G``
+  over all of them beside the goals, ``F(goals) & G(!water & !wall)``; a constraint with a
+  condition ("never A while B") is ``G(b -> !a)``. A negated task beside goals with no
+  "never" may be read either way; as a constraint first.
+
+Time bounds are parameters ``tau1, tau2, ...`` in pre-order, filled later. More than
+MAX_ENUMERATED goals are not enumerated: their readings come from the connectives
+directly (a chain of "then", a choice, both in any order).
 """
 
 from __future__ import annotations
@@ -18,6 +30,8 @@ from dialoguestl.stl import Always, And, Atom, Eventually, Formula, Implies, Int
 from dialoguestl.stl.ast import map_children
 
 COMMUTATIVE = {"&", "|"}
+MAX_ENUMERATED = 4  # goals; past this the trees are too many and the connectives decide
+GUARDS = {"if", "once", "while", "after"}  # "never A while B": B guards the constraint
 
 
 @dataclass(frozen=True)
@@ -27,6 +41,7 @@ class Relation:
     kind: str  # and, then, before, after, once, if, else, or, until, unless, while
     first: int
     second: int
+    denied: bool = False  # "do not B until/before A" (kind before): also `!B U A`
 
 
 @dataclass(frozen=True)
@@ -38,6 +53,10 @@ class Problem:
     adverbs: int = 0
     negations: int = 0
     conditions: frozenset[int] = frozenset()  # literals that only stand left of '->'
+    constraints: frozenset[int] = frozenset()  # literals to hold throughout ("never", "always")
+    optional_constraints: frozenset[int] = frozenset()  # negated tasks beside goals: either role
+    stays: frozenset[int] = frozenset()  # goals to keep a while once reached ("for 5 seconds")
+    any_order: bool = False  # "in any order", "whichever first"
 
     @property
     def size_bounds(self) -> tuple[int, int]:
@@ -90,38 +109,62 @@ def _trees(indices: tuple[int, ...], operators: tuple[str, ...], conditions: fro
                                 yield key
 
 
-def _wrapped(tree: tuple, literals: Sequence[Formula], slot: str) -> Iterator[Formula]:
-    """Formulas for a skeleton; ``slot`` says which temporal wrappers this place allows."""
-    for body in _bodies(tree, literals):
-        if slot == "root":
+class _Grammar:
+    """The formulas of one tree skeleton over placeholders, with the wrappers each place
+    allows."""
+
+    def __init__(self, slots: Sequence[Formula], stays: frozenset[int], allow_always: bool) -> None:
+        self.slots = slots
+        self.stays = stays
+        self.allow_always = allow_always
+
+    def root(self, tree: tuple) -> Iterator[Formula]:
+        for body in self.bodies(tree):
             yield Eventually(Interval(), body)
-            yield Always(Interval(), body)
-        elif slot == "free":
+            if self.allow_always:
+                yield Always(Interval(), body)
+            if isinstance(body, Until):
+                yield body  # "keep A until B": from the start, no F
+        if tree[0] == "&":  # "A and B, in any order": each part its own F
+            for left in self.parts(tree[1]):
+                for right in self.parts(tree[2]):
+                    yield And((left, right))
+
+    def parts(self, tree: tuple) -> Iterator[Formula]:
+        """A part of a split conjunction: an F of its own, or split further."""
+        for body in self.bodies(tree):
+            yield Eventually(Interval(), body)
+        if tree[0] == "&":
+            for left in self.parts(tree[1]):
+                for right in self.parts(tree[2]):
+                    yield And((left, right))
+
+    def wrapped(self, tree: tuple, free: bool) -> Iterator[Formula]:
+        for body in self.bodies(tree):
             yield body
-            if not isinstance(body, Eventually):
+            if free and not isinstance(body, Eventually):
                 yield Eventually(Interval(), body)
-        else:
-            yield body
 
-
-def _bodies(tree: tuple, literals: Sequence[Formula]) -> Iterator[Formula]:
-    if tree[0] == "lit":
-        yield literals[tree[1]]
-        return
-    op, left, right = tree
-    if op == "&":
-        for a in _wrapped(left, literals, "free"):
-            for b in _wrapped(right, literals, "free"):
-                yield And((a, b))
-    elif op == "|":
-        for a in _wrapped(left, literals, "none"):
-            for b in _wrapped(right, literals, "none"):
-                yield Or((a, b))
-    elif op == "->":
-        for b in _wrapped(right, literals, "free"):
-            yield Implies(literals[left[1]], b)
-    elif op == "U":
-        yield Until(Interval(), literals[left[1]], literals[right[1]])
+    def bodies(self, tree: tuple) -> Iterator[Formula]:
+        if tree[0] == "lit":
+            if tree[1] in self.stays:
+                yield Always(Interval(), self.slots[tree[1]])  # reached, then kept a while
+            yield self.slots[tree[1]]
+            return
+        op, left, right = tree
+        if op == "&":
+            for a in self.wrapped(left, True):
+                for b in self.wrapped(right, True):
+                    yield And((a, b))
+        elif op == "|":
+            for a in self.wrapped(left, False):
+                for b in self.wrapped(right, False):
+                    yield Or((a, b))
+        elif op == "->":
+            for b in self.wrapped(right, True):
+                yield Implies(self.slots[left[1]], b)
+        elif op == "U":
+            yield Until(Interval(), self.slots[left[1]], self.slots[right[1]])
 
 
 def _parametrise(formula: Formula, counter: list[int]) -> Formula:
@@ -156,24 +199,100 @@ def placeholder(index: int) -> Atom:
 def enumerate_candidates(problem: Problem) -> list[Candidate]:
     """Every candidate within the size bounds, best prior first, then smallest, one per
     canonical form. Candidates are over placeholders ``L0, L1, ...``: see :func:`fill`."""
-    low, high = problem.size_bounds
-    indices = tuple(range(len(problem.literals)))
-    slots = [placeholder(i) for i in indices]
     found: dict[Formula, Candidate] = {}
-    for tree in _trees(indices, tuple(problem.operators), problem.conditions):
-        for formula in _wrapped(tree, slots, "root"):
-            if isinstance(formula, Always) and not problem.allow_always:
-                continue
-            n = size(formula) + problem.negations
-            if not low <= n <= high:
-                continue
-            if problem.conditions and not _conditions_lead(formula, problem.conditions):
-                continue
+    roles = [(problem.constraints, 0.0)]
+    if problem.optional_constraints:  # "get the cube without touching the water": a constraint first
+        roles.insert(0, (problem.constraints | problem.optional_constraints, CONSTRAINT_READING))
+    for constraints, bonus in roles:
+        for formula, n, score in _readings(problem, constraints):
             key = canonical(formula)
-            if key in found:
-                continue
-            found[key] = Candidate(_parametrise(formula, [0]), n, prior(formula, problem))
+            if key not in found or found[key].prior < score + bonus:
+                found[key] = Candidate(_parametrise(formula, [0]), n, score + bonus)
     return sorted(found.values(), key=lambda c: (-c.prior, c.size, str(c.formula)))
+
+
+CONSTRAINT_READING = 1.0  # the prior a negated task gains as a constraint rather than a goal
+
+
+def _readings(problem: Problem, constraints: frozenset[int]) -> Iterator[tuple[Formula, int, float]]:
+    """(formula, size, prior) with the given literals as constraints, the rest goals."""
+    slots = [placeholder(i) for i in range(len(problem.literals))]
+    guards: dict[int, int] = {}  # constraint -> the literal that guards it ("never A while B")
+    for r in problem.relations:
+        if r.kind in GUARDS and (r.first in constraints) != (r.second in constraints):
+            kept, guard = (r.second, r.first) if r.second in constraints else (r.first, r.second)
+            guards.setdefault(kept, guard)
+    goals = tuple(i for i in range(len(problem.literals)) if i not in constraints and i not in guards.values())
+    bodies = [Implies(slots[guards[c]], slots[c]) if c in guards else slots[c] for c in sorted(constraints)]
+    constraint = Always(Interval(), bodies[0] if len(bodies) == 1 else And(tuple(bodies))) if bodies else None
+    if not goals:
+        if constraint is not None:
+            yield constraint, size(constraint) + problem.negations, 1.0
+        return
+    for formula, n in _goal_formulas(problem, goals, slots):
+        score = prior(formula, problem)
+        if constraint is None:
+            yield formula, n, score
+        else:
+            yield And((formula, constraint)), n + size(constraint), score
+
+
+def _goal_formulas(problem: Problem, goals: tuple[int, ...], slots: list[Formula]) -> Iterator[tuple[Formula, int]]:
+    """The goals' formulas within the size bounds (the paper's, widened for kept goals and
+    split conjunctions): enumerated trees, or for many goals the connectives' readings."""
+    relations = [r for r in problem.relations if r.first in goals and r.second in goals]
+    operators = _operators_among(problem, set(goals))
+    negations = sum(isinstance(problem.literals[i], Not) for i in goals)
+    n = len(goals)
+    low = 2 * n - 1
+    high = 2 * n + len(relations) + problem.adverbs + negations + 1 + len(problem.stays & set(goals)) + 1
+    grammar = _Grammar(slots, problem.stays, problem.allow_always)
+    if n > MAX_ENUMERATED:
+        for formula in _connective_readings(problem, goals, slots):
+            yield formula, size(formula) + negations
+        return
+    conditions = problem.conditions & set(goals)
+    for tree in _trees(goals, tuple(operators), conditions):
+        for formula in grammar.root(tree):
+            m = size(formula) + negations
+            if not low <= m <= high:
+                continue
+            if conditions and not _conditions_lead(formula, conditions):
+                continue
+            yield formula, m
+    for r in relations:  # "do not B until A": B kept off until A, from the start
+        if r.denied and set(goals) == {r.first, r.second}:
+            formula = Until(Interval(), Not(slots[r.second]), slots[r.first])
+            yield formula, size(formula) + negations
+
+
+def _operators_among(problem: Problem, goals: set[int]) -> list[str]:
+    """The binary operators of the relations between goals (an "else" brings two), padded
+    with ``&`` to one fewer than the goals."""
+    operators, position = [], 0
+    for r in problem.relations:
+        count = 2 if r.kind == "else" else 1
+        if r.first in goals and r.second in goals:
+            operators += problem.operators[position: position + count]
+        position += count
+    if len(goals) == len(problem.literals):
+        operators = list(problem.operators)
+    operators = (operators + ["&"] * len(goals))[: max(len(goals) - 1, 0)]
+    return operators
+
+
+def _connective_readings(problem: Problem, goals: tuple[int, ...], slots: list[Formula]) -> Iterator[Formula]:
+    """For many goals: the chain of them in the sentence's order (each later than the one
+    before), the choice of one, and all of them in any order."""
+    chain = slots[goals[-1]]
+    for i in reversed(goals[:-1]):
+        chain = And((slots[i], Eventually(Interval(), chain)))
+    kinds = {r.kind for r in problem.relations}
+    if kinds <= {"or", "unless"} and kinds:
+        yield Eventually(Interval(), Or(tuple(slots[i] for i in goals)))
+    if problem.any_order:
+        yield And(tuple(Eventually(Interval(), slots[i]) for i in goals))
+    yield Eventually(Interval(), chain)
 
 
 def fill(formula: Formula, literals: Sequence[Formula]) -> Formula:
@@ -247,7 +366,10 @@ def prior(formula: Formula, problem: Problem) -> float:
     for relation in problem.relations:
         a, b = placeholder(relation.first), placeholder(relation.second)
         shape = _shape(formula, a, b)
-        score += _PRIORS.get(relation.kind, {}).get(shape, 0.0)
+        kind = "any order" if relation.kind == "and" and problem.any_order else relation.kind
+        score += _PRIORS.get(kind, {}).get(shape, 0.0)
+    kept = {node.arg for node in _nodes(formula) if isinstance(node, Always)}
+    score += STAY * len(kept & {placeholder(i) for i in problem.stays})
     if problem.allow_always:
         score += 1.0 if isinstance(formula, Always) else 0.0
     elif isinstance(formula, Eventually):
@@ -255,15 +377,17 @@ def prior(formula: Formula, problem: Problem) -> float:
     return score
 
 
+STAY = 0.8  # a goal the sentence says to keep ("for 5 seconds"), kept
 # relation kind -> the shape the words mean -> score
 _PRIORS = {
-    "then": {"a&Fb": 2, "a&b": 1},
-    "after": {"a&Fb": 2, "a&b": 1},
-    "once": {"a&Fb": 2, "a->Fb": 1, "a&b": 1},
-    "and": {"a&Fb": 1.5, "b&Fa": 1.5, "a&b": 1.2},
+    "then": {"a&Fb": 2, "a&Gb": 2.2, "a&b": 1},
+    "after": {"a&Fb": 2, "a&Gb": 2.2, "a&b": 1},
+    "once": {"a&Fb": 2, "a&Gb": 2.2, "a->Fb": 1, "a&b": 1},
+    "any order": {"Fa&Fb": 3, "a&Fb": 1, "b&Fa": 1, "a&b": 1},
+    "and": {"a&Fb": 1.5, "b&Fa": 1.5, "a&b": 1.2, "Fa&Fb": 1.0},
     "while": {"a&b": 2},
-    "before": {"aUb": 2, "a&Fb": 1},
-    "until": {"aUb": 2, "a&Fb": 1},
+    "before": {"aUb": 2, "a&Fb": 1, "!bUa": 2},
+    "until": {"aUb": 2, "aUb@top": 2.2, "a&Fb": 1},
     "if": {"a->Fb": 2, "a->b": 1},
     "else": {"a->Fb": 2, "a->b": 1},
     "or": {"a|b": 2},
@@ -273,6 +397,10 @@ _PRIORS = {
 
 def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:
     """How ``a`` and ``b`` are combined where they meet."""
+    if isinstance(formula, Until) and formula.left == a and formula.right == b:
+        return "aUb@top"  # from the start
+    if isinstance(formula, Until) and formula.left == Not(b) and formula.right == a:
+        return "!bUa"  # b kept off until a
     for node in _nodes(formula):
         match node:
             case Until(_, left, right) if left == a and right == b:
@@ -285,10 +413,15 @@ def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:
             case And(args):
                 if a in args and b in args:
                     return "a&b"
+                if a in args and any(isinstance(x, Always) and x.arg == b for x in args):
+                    return "a&Gb"
                 if a in args and any(isinstance(x, Eventually) and _contains(x, b) for x in args):
                     return "a&Fb"
                 if b in args and any(isinstance(x, Eventually) and _contains(x, a) for x in args):
                     return "b&Fa"
+                if any(isinstance(x, Eventually) and _contains(x, a) and not _contains(x, b) for x in args) and any(
+                        isinstance(y, Eventually) and _contains(y, b) and not _contains(y, a) for y in args):
+                    return "Fa&Fb"
     return None
 
 
