@@ -190,7 +190,7 @@ def _parse_command(args: argparse.Namespace) -> int:
     for time in result.times:
         where = f"clause {time.clause}" if time.clause is not None else "the task"
         print(f"time        {time.text!r}: {time.kind} {time.seconds} seconds ({where})")
-    pairs = ", ".join(f"{a} before {b}" for a, b in result.order) or "none"
+    pairs = ", ".join(f"{a} before {b}" for a, b in result.order) or ("any" if result.any_order else "none")
     print(f"order       {pairs}{'' if result.order_known else ' (to be asked)'}")
     if result.filler:
         print(f"filler      {', '.join(map(repr, result.filler))}")

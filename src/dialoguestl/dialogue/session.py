@@ -327,7 +327,7 @@ class Session:
         pairs = [(task.literals[index_of[a]], task.literals[index_of[b]]) for a, b in understanding.order
                  if a in index_of and b in index_of]
         for relation in task.relations:
-            if relation.kind != "and":
+            if relation.kind != "and" or task.any_order:  # "in any order": nothing to ask
                 continue
             a, b = task.literals[relation.first], task.literals[relation.second]
             if any({x, y} == {a, b} for x, y in pairs):

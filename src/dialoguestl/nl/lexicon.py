@@ -10,8 +10,10 @@ from importlib import resources
 from spacy.matcher import PhraseMatcher
 from spacy.tokens import Doc
 
+NEGATING = "!"  # a connective's label ends so when it negates the clause it opens ("without")
 # When two matches overlap, the longer wins; on equal length, the earlier kind here.
-PRIORITY = ("time", "connective", "adverb", "negator", "first", "beforehand", "reason", "ignored", "filler")
+PRIORITY = ("time", "any_order", "connective", "adverb", "negator", "first", "beforehand", "reason", "ignored",
+            "filler")
 
 
 @dataclass(frozen=True)
@@ -44,6 +46,8 @@ class Lexicon:
 
         for kind_name, phrases in data["connectives"].items():
             add("connective", kind_name, phrases)
+        for kind_name, phrases in data["negating_connectives"].items():  # "A without B": "A while not B"
+            add("connective", kind_name + NEGATING, phrases)
         for operator, phrases in data["adverbs"].items():
             add("adverb", operator, phrases)
         add("negator", "!", data["negators"])
@@ -51,6 +55,7 @@ class Lexicon:
         add("beforehand", "beforehand", data["beforehand"])
         add("reason", "reason", data["reasons"])
         add("filler", "filler", data["fillers"])
+        add("any_order", "any_order", data["any_order"])
         add("ignored", "ignored", data["ignored"])
 
     def pieces(self, doc: Doc) -> list[Piece]:

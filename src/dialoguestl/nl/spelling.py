@@ -6,11 +6,12 @@ corrected when it is neither known nor English ("teh", "lmap", "opne", "kye"): t
 known word nearest in edit distance (symspellpy's SymSpell; at most 1 edit for words of 3
 to 5 letters, 2 for longer ones, none for shorter), the tie broken by the words around it
 (how often each reading's neighbouring pairs occur in the known phrases) and then by how
-common the word is in English. A real English word is corrected only where its pair with
-the word before is unknown and a known word one slip away makes a known pair with one of
-the two words before: a dropped double letter or two letters swapped ("turn of the fire",
-"turn it of" -> "off"). Informal
-spellings ("pls", "u") come from the lexicon's table, not from edit distance.
+common the word is in English; an English word a thousand times rarer than a known word
+one edit away is taken for a slip of it ("wile"). Any other real English word is
+corrected only where its pair with the word before is unknown and a known word one slip
+away makes a known pair with one of the two words before: a dropped double letter or two
+letters swapped ("turn of the fire", "turn it of" -> "off"). Informal spellings ("pls",
+"u") come from the lexicon's table, not from edit distance.
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ from importlib import resources
 
 WORD = re.compile(r"[a-z]+")
 # Inflections a dictionary may leave out: (suffix, a letter the stem may have lost with it).
-SUFFIXES = (("ing", "e"), ("ed", "e"), ("es", ""), ("s", ""), ("ly", ""), ("er", "e"), ("est", "e"))
+SUFFIXES = (("ing", "e"), ("ed", "e"), ("es", ""), ("s", ""), ("ly", ""))
+RARE = 1000  # an English word this many times rarer than a known word one edit away is taken for a slip
 
 
 @dataclass(frozen=True)
@@ -76,6 +78,8 @@ class Speller:
                     meant[i] = self.informal[word]
                 elif word not in self.known and not self._english(word):
                     meant[i] = self._nearest(word, before, after) or word
+                elif word not in self.known and word in self.english:
+                    meant[i] = self._nearest(word, before, after, rarer_than=self.english[word] * RARE) or word
                 elif before is not None and self.pairs and (before, word) not in self.pairs:
                     meant[i] = self._slip(word, [w for w in meant[max(0, i - 2): i]]) or word
         corrections = tuple(Correction(m.start(), m.end(), m.group(0), w)
@@ -95,13 +99,17 @@ class Speller:
                     return True
         return False
 
-    def _nearest(self, word: str, before: str | None, after: str | None) -> str | None:
+    def _nearest(self, word: str, before: str | None, after: str | None, rarer_than: int | None = None) -> str | None:
+        """The known word nearest to ``word``; with ``rarer_than``, one edit away and at least
+        that common in English ("wile" for "while", not "cary" for "carry")."""
         from symspellpy import Verbosity
 
         if len(word) < 3:
             return None
-        distance = 1 if len(word) <= 5 else 2
+        distance = 1 if len(word) <= 5 or rarer_than is not None else 2
         found = self.symspell.lookup(word, Verbosity.CLOSEST, max_edit_distance=distance)
+        if rarer_than is not None:
+            found = [c for c in found if c.distance > 0 and self.english.get(c.term, 0) >= rarer_than]
         if not found:
             return None
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from spacy.tokens import Doc
 
-from dialoguestl.nl.lexicon import Lexicon, Piece
+from dialoguestl.nl.lexicon import NEGATING, Lexicon, Piece
 
 _TIME = re.compile(
     r"\b(?P<lead>within|in under|in less than|in at most|in no more than|in|under|less than|at most|no later than|"
@@ -66,6 +66,7 @@ class SplitSentence:
     clauses: tuple[RawClause, ...]
     times: tuple[TimeBound, ...]
     adverbs: tuple[tuple[str, str, int | None], ...]  # (text, operator, clause)
+    any_order: bool = False  # "in any order", "whichever first"
 
 
 def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSentence:
@@ -178,7 +179,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     pending: dict = {"pieces": [], "connective": None}
     last_index = len(doc) - 1
     # "You have 10 seconds to ...": a bound after nothing but filler opens the sentence
-    fillers = {i for segment in segments for p in segment["pieces"] if p.kind == "filler" for i in range(p.start, p.end)}
+    fillers = {i for segment in segments for p in segment["pieces"] if p.kind in ("filler", "any_order")
+               for i in range(p.start, p.end)}
     opening = next((i for i in range(len(doc)) if not doc[i].is_punct and i not in fillers), 0)
     for segment in segments:
         content = _strip_fillers(doc, segment["content"], segment["pieces"])
@@ -194,6 +196,9 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
         clause.bare = all(doc[i].pos_ in ("DET", "NOUN", "PROPN", "PUNCT") for i in content)
         if connective is not None:
             kind, words = connective
+            if kind.endswith(NEGATING):  # "..., without touching the water": a clause negated
+                kind = kind[: -len(NEGATING)]
+                clause.negated = True
             if kind == "unknown":
                 clause.connective_unknown = words
             elif kind in lexicon.subordinators:
@@ -244,7 +249,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _resolve_pronouns(doc, clauses)
     _mark_approaches(clauses)
     _end_else_phrases(doc, clauses)
-    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs))
+    any_order = any(p.kind == "any_order" for segment in segments for p in segment["pieces"])
+    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order)
 
 
 def _only_punct_after(doc: Doc, end: int) -> bool:
@@ -253,7 +259,7 @@ def _only_punct_after(doc: Doc, end: int) -> bool:
 
 def _strip_fillers(doc: Doc, content: list[int], pieces: list[Piece]) -> list[int]:
     """Content tokens without the filler pieces at either end (fillers inside stay)."""
-    fillers = {i for piece in pieces if piece.kind == "filler" for i in range(piece.start, piece.end)}
+    fillers = {i for piece in pieces if piece.kind in ("filler", "any_order") for i in range(piece.start, piece.end)}
     if not fillers:
         return content
     tokens = sorted(set(content) | fillers)

@@ -231,20 +231,22 @@ class DomainLanguage:
         connectives = self._connectives(raw, mapping)
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"])
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
-        kept, connectives = _merge_repeats(kept, connectives)
+        kept, connectives, merged = _merge_repeats(kept, connectives)
+
+        def final(raw_index: int | None) -> int | None:  # a raw clause's index among those kept at last
+            return None if raw_index not in mapping else merged[mapping[raw_index]]
+
         order, known = _order(kept, connectives)
+        known = known or raw.any_order  # "in any order": no order to ask for
         adverbs = tuple(
-            Adverb(text, operator.rstrip("!"), operator.endswith("!"), mapping.get(clause))
+            Adverb(text, operator.rstrip("!"), operator.endswith("!"), final(clause))
             for text, operator, clause in raw.adverbs
             if not (operator == "G!" and mapping.get(clause) in freed)  # "never A before B" is "B before A"
         )
-        times = tuple(
-            TimeBound(t.seconds, t.kind, t.text, mapping.get(t.clause) if t.clause is not None else None, t.edge)
-            for t in raw.times
-        )
+        times = tuple(TimeBound(t.seconds, t.kind, t.text, final(t.clause), t.edge) for t in raw.times)
         return Understanding(
             sentence, normalized.text, tuple(kept), connectives, adverbs, times, order, known, tuple(filler),
-            normalized.corrections,
+            any_order=raw.any_order, corrections=normalized.corrections,
         )
 
     def _clause(self, index: int, clause: RawClause, ground: Grounded, ranking: list[Ranked]) -> Clause:
@@ -369,11 +371,13 @@ def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], befo
     return tuple(out)
 
 
-def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...]):
-    """"The purple cube, pick it up", "open the door, and once it is open, charge": two
-    neighbouring clauses that ground the same atom are one task; the later one goes, and
-    its relations pass to the earlier. Not when an order's condition follows another's
-    consequent: "when A, do B; when B holds, do C" has two conditionals."""
+def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], merged: dict[int, int] | None = None):
+    """"The purple cube, pick it up", "open the door, and once it is open, charge", "sit
+    down and stay seated": two neighbouring clauses that ground the same atom are one
+    task; the later one goes, and its relations (and time bounds, adverbs: see the
+    returned renumbering) pass to the earlier. Not when an order's condition follows
+    another's consequent: "when A, do B; when B holds, do C" has two conditionals."""
+    merged = {c.index: c.index for c in clauses} if merged is None else merged
     consequents = {k.second for k in connectives if k.kind == "if"}
     conditions = {k.first for k in connectives if k.kind == "if"}
     for a, b in zip(clauses, clauses[1:]):
@@ -391,8 +395,8 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...]):
             for k in connectives
             if {k.first, k.second} != {keep, drop}
         )
-        return _merge_repeats(kept, rest)
-    return clauses, connectives
+        return _merge_repeats(kept, rest, {old: renumber[new] for old, new in merged.items()})
+    return clauses, connectives, merged
 
 
 def _known_phrases(domain: Domain, phrases: Mapping[str, Sequence[str]]) -> list[str]:

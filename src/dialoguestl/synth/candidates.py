@@ -31,7 +31,11 @@ from dialoguestl.stl.ast import map_children
 
 COMMUTATIVE = {"&", "|"}
 MAX_ENUMERATED = 4  # goals; past this the trees are too many and the connectives decide
-GUARDS = {"if", "once", "while", "after"}  # "never A while B": B guards the constraint
+# "never A while B", "if B, never A": B, the clause the connective opens, guards the
+# constraint. The subordinate clause is the relation's first for these kinds, its second for
+# "while" (see the language layer's roles). "A while avoiding B" has no guard: B itself is
+# the constraint.
+GUARDS = {"if": "first", "once": "first", "after": "first", "while": "second"}
 
 
 @dataclass(frozen=True)
@@ -218,10 +222,15 @@ def _readings(problem: Problem, constraints: frozenset[int]) -> Iterator[tuple[F
     """(formula, size, prior) with the given literals as constraints, the rest goals."""
     slots = [placeholder(i) for i in range(len(problem.literals))]
     guards: dict[int, int] = {}  # constraint -> the literal that guards it ("never A while B")
+    expressed = 0.0  # the relations between goals and constraints, said by putting them side by side
     for r in problem.relations:
-        if r.kind in GUARDS and (r.first in constraints) != (r.second in constraints):
-            kept, guard = (r.second, r.first) if r.second in constraints else (r.first, r.second)
-            guards.setdefault(kept, guard)
+        if (r.first in constraints) == (r.second in constraints):
+            continue
+        guard = r.first if GUARDS.get(r.kind) == "first" else r.second if GUARDS.get(r.kind) == "second" else None
+        if guard is not None and guard not in constraints:
+            guards.setdefault(r.second if guard == r.first else r.first, guard)
+        else:
+            expressed += max(_PRIORS.get(r.kind, {}).values(), default=0.0)
     goals = tuple(i for i in range(len(problem.literals)) if i not in constraints and i not in guards.values())
     bodies = [Implies(slots[guards[c]], slots[c]) if c in guards else slots[c] for c in sorted(constraints)]
     constraint = Always(Interval(), bodies[0] if len(bodies) == 1 else And(tuple(bodies))) if bodies else None
@@ -230,7 +239,7 @@ def _readings(problem: Problem, constraints: frozenset[int]) -> Iterator[tuple[F
             yield constraint, size(constraint) + problem.negations, 1.0
         return
     for formula, n in _goal_formulas(problem, goals, slots):
-        score = prior(formula, problem)
+        score = prior(formula, problem) + expressed
         if constraint is None:
             yield formula, n, score
         else:
@@ -372,8 +381,9 @@ def prior(formula: Formula, problem: Problem) -> float:
     score += STAY * len(kept & {placeholder(i) for i in problem.stays})
     if problem.allow_always:
         score += 1.0 if isinstance(formula, Always) else 0.0
-    elif isinstance(formula, Eventually):
-        score += 0.5
+    elif isinstance(formula, (Eventually, Until)) or (
+            isinstance(formula, And) and all(isinstance(a, Eventually) for a in formula.args)):
+        score += 0.5  # a task to be done: an eventually, a top-level until, or parts each eventually
     return score
 
 
