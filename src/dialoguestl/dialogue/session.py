@@ -41,7 +41,7 @@ from dialoguestl.stl import (
 )
 from dialoguestl.stl.ast import children
 from dialoguestl.synth.candidates import Candidate, Problem, Relation, enumerate_candidates, fill, precedes, respects
-from dialoguestl.synth.select import Example, Examples, permissive, simplify
+from dialoguestl.synth.select import Example, Examples, simplify
 
 MAX_LABELS = 3
 SHOWN = 6  # candidates named in "ruled out"
@@ -350,7 +350,7 @@ class Session:
 
     def _survivors(self, candidates: list[Candidate]) -> list[Candidate]:
         horizon = self.examples.horizon
-        wrong = self.examples.ruling_out_each([permissive(c.formula, horizon) for c in candidates])
+        wrong = self.examples.ruling_out_each([self.examples.loosest(c.formula) for c in candidates])
         return [c for c, index in zip(candidates, wrong) if index is None]
 
     def _survivors_past_done(self, candidates: list[Candidate]) -> tuple[list[Candidate], list[str]]:
@@ -360,7 +360,7 @@ class Session:
         horizon = self.examples.horizon
         fits = []
         for candidate in candidates:
-            past = self.examples.steps_past_done(permissive(candidate.formula, horizon), MAX_STEPS_PAST_DONE)
+            past = self.examples.steps_past_done(self.examples.loosest(candidate.formula), MAX_STEPS_PAST_DONE)
             if past is not None:
                 fits.append((sum(past.values()), candidate, past))
         if not fits:
@@ -418,7 +418,7 @@ class Session:
         probe = Examples(self.domain, self.overrides)
         for variant, trace in pool:
             probe.add(Example(variant, True, ""), trace)
-        table = [probe.verdicts(permissive(c.formula, horizon + 1)) for c in candidates]
+        table = [probe.verdicts(self.examples.loosest(c.formula, horizon + 1)) for c in candidates]
         best, best_split = None, 0
         for column in range(len(pool)):
             votes = [bool(row[column]) for row in table]
@@ -467,7 +467,7 @@ class Session:
     def _unfit(self, formula: Formula, values: dict[str, int], name: str, value: int) -> str | None:
         """The first positive demonstration the bound rules out (the bounds not yet filled
         at their loosest), or None when every one fits it."""
-        trial = permissive(bind(formula, {**values, name: value}), self.examples.horizon)
+        trial = self.examples.loosest(bind(formula, {**values, name: value}))
         verdicts = self.examples.verdicts(trial)
         for example, verdict in zip(self.examples.items, verdicts):
             if example.accept and not verdict:
@@ -480,6 +480,8 @@ class Session:
         operand = node if isinstance(node, Until) else node.arg
         own = {task.clauses[i] for i, literal in enumerate(task.literals) if _mentions(operand, literal)}
         for bound in times:
+            if (bound.kind == "for") != isinstance(node, Always):
+                continue  # "for 5 seconds" is how long something holds; "within 5 seconds", how soon
             if role == "task":
                 fits = single or (bound.edge and bound.clause in (0, None))
             else:
@@ -525,7 +527,7 @@ class Session:
         while start < len(others) and len(shown) < SHOWN:
             judged = others[start: start + batch]
             for candidate, index in zip(judged, self.examples.ruling_out_each(
-                    [permissive(c.formula, horizon) for c in judged])):
+                    [self.examples.loosest(c.formula) for c in judged])):
                 if len(shown) == SHOWN:
                     break
                 if index is not None:
@@ -541,7 +543,7 @@ class Session:
         if not candidates:
             return "no candidate formula fits the words of the sentence"
         closest = candidates[0]
-        index = self.examples.ruling_out(permissive(closest.formula, self.examples.horizon))
+        index = self.examples.ruling_out(self.examples.loosest(closest.formula))
         example = self.examples.items[index] if index is not None else None
         why = example.description if example is not None else "the examples"
         hint = (f": it already does the task there, so the demonstration should end at that step (it may go on at "

@@ -20,7 +20,7 @@ from dialoguestl.stl import (
     satisfies,
     satisfies_each,
 )
-from dialoguestl.stl.ast import map_children
+from dialoguestl.stl.ast import Param, Until, children, map_children
 
 
 @dataclass(frozen=True)
@@ -41,6 +41,7 @@ class Examples:
     items: list[Example] = field(default_factory=list)
     traces: list[list] = field(default_factory=list)
     _signals: dict = field(default_factory=dict)
+    _loosest: dict = field(default_factory=dict)
 
     @classmethod
     def from_demos(cls, domain: Domain, overrides: dict, positives: Sequence[Sequence[str]],
@@ -60,6 +61,32 @@ class Examples:
         self.items.append(example)
         self.traces.append(trace if trace is not None else self.domain.replay(list(example.demo), self.overrides))
         self._signals.clear()
+        self._loosest.clear()
+
+    def loosest(self, formula: Formula, horizon: int | None = None) -> Formula:
+        """The parametric formula at its most permissive bounds for these examples: every
+        ``F`` and ``U`` bound, and a ``G`` over the whole task, at the horizon; a ``G`` kept
+        after something is reached ("... and stay seated for k seconds") at the longest
+        ``k`` every accepted example still satisfies (a longer one would rule out the
+        demonstrations, a shorter one lets their prefixes through)."""
+        horizon = self.horizon if horizon is None else horizon
+        key = (formula, horizon)
+        if key not in self._loosest:
+            kept = _kept_parameters(formula)
+            bounds = {p.name: horizon for p in parameters(formula) if p.name not in kept}
+            accepted = np.array([example.accept for example in self.items])
+            for name in kept:
+                low, high = 0, horizon  # the positives hold at `low`; find the largest such
+                while low < high:
+                    middle = (low + high + 1) // 2
+                    trial = bind(formula, {**bounds, **dict.fromkeys(kept, 0), name: middle})
+                    if self.verdicts(trial)[accepted].all():
+                        low = middle
+                    else:
+                        high = middle - 1
+                bounds[name] = low
+            self._loosest[key] = bind(formula, bounds)
+        return self._loosest[key]
 
     def signals(self, formula: Formula | Sequence[Formula]):
         """The batch signals of the formulas' atoms (each computed once) and the lengths."""
@@ -135,6 +162,17 @@ class Examples:
             if steps:
                 past[index] = steps
         return past
+
+
+def _kept_parameters(formula: Formula, inside: bool = False) -> list[str]:
+    """The parameters of the upper bounds of ``G`` below another temporal operator."""
+    found = []
+    if isinstance(formula, Always) and inside and isinstance(formula.interval.hi, Param):
+        found.append(formula.interval.hi.name)
+    temporal = isinstance(formula, (Always, Eventually, Until))
+    for child in children(formula):
+        found += [name for name in _kept_parameters(child, inside or temporal) if name not in found]
+    return found
 
 
 def permissive(formula: Formula, horizon: int) -> Formula:
