@@ -43,6 +43,17 @@ class Value:
 
 
 @dataclass(frozen=True)
+class Place:
+    """A thing that stands somewhere, named in English: the values it gives the parameter
+    types of a location ("the chair": ``{"column": 0, "row": 1}``), for atoms such as
+    "the robot is at (x, y)"."""
+
+    english: str
+    words: tuple[str, ...]
+    values: Mapping[str, object] = field(compare=False)
+
+
+@dataclass(frozen=True)
 class ParamSpec:
     name: str  # as in the phrase template: "item", "x"
     type: str  # a key of Domain.values: "item", "column"
@@ -182,6 +193,10 @@ class Domain(ABC):
     def settings(self) -> Mapping[str, Sequence[str]]:
         """The start-state settings ``initial_state`` takes, each with its words."""
         return {}
+
+    def places(self) -> Sequence[Place]:
+        """The named things that stand on a location, for "go to the chair"."""
+        return ()
 
     def settings_of(self, state: State) -> dict[str, str]:
         """Each setting's word for ``state`` (what the start state is, shown beside what

@@ -1,6 +1,7 @@
 """Stage 3: ground a clause's words in the domain: which values it mentions (items by
-colour and shape words, cells by coordinates), and the text with those mentions masked
-by their type, which is what the atom classifier reads."""
+colour and shape words, cells by coordinates), which of the domain's places it names
+("the chair": where the chair stands), and the text with the value mentions masked by
+their type, which is what the atom classifier reads."""
 
 from __future__ import annotations
 
@@ -26,11 +27,23 @@ class Mention:
 
 
 @dataclass(frozen=True)
+class PlaceMention:
+    """Words naming one of the domain's places, at tokens ``[start, end)`` of the clause."""
+
+    words: str
+    values: Mapping[str, object]  # parameter type -> value: where the place is
+    start: int
+    end: int
+    names: tuple[str, ...] = ()  # every word the place goes by
+
+
+@dataclass(frozen=True)
 class Grounded:
     masked: str
     mentions: tuple[Mention, ...]
     cells: tuple[tuple[int, int], ...]
-
+    places: tuple[PlaceMention, ...] = ()
+    value_spans: tuple[tuple[int, int], ...] = ()  # tokens of each mention, as ``places``
 
 class Grounder:
     """Finds mentions of a domain's nominal values (those with English words)."""
@@ -46,12 +59,18 @@ class Grounder:
             if index:
                 self.word_values[type_name] = index
         self.order = {type_name: [v.symbol for v in values] for type_name, values in domain.values.items()}
+        self.places = list(domain.places())
+        self.place_words: dict[str, set[int]] = {}  # word -> the places it may name
+        for number, place in enumerate(self.places):
+            for word in {w for phrase in place.words for w in phrase.split()}:
+                self.place_words.setdefault(word, set()).add(number)
 
     def ground(self, text: str) -> Grounded:
         cells = tuple((int(m.group(1)), int(m.group(2))) for m in _CELL.finditer(text))
         text = _CELL.sub(" location ", text)
         tokens = text.split()
         mentions: list[Mention] = []
+        spans: list[tuple[int, int]] = []
         out: list[str] = []
         i = 0
         while i < len(tokens):
@@ -62,11 +81,31 @@ class Grounder:
                 continue
             end, mention = found
             mentions.append(mention)
+            spans.append((i, end))
             if out and out[-1] in _ARTICLES:
                 out.pop()
             out.extend(["the", mention.type])
             i = end
-        return Grounded(" ".join(out), tuple(mentions), cells)
+        return Grounded(" ".join(out), tuple(mentions), cells, self._places(tokens), tuple(spans))
+
+    def _places(self, tokens: Sequence[str]) -> tuple[PlaceMention, ...]:
+        """The runs of words that name exactly one place ("the door", "the green cube"; not
+        "the cube": which one?)."""
+        found, i = [], 0
+        while i < len(tokens):
+            end, candidates = i, None
+            while end < len(tokens) and _stem(tokens[end], self.place_words) is not None:
+                named = self.place_words[_stem(tokens[end], self.place_words)]
+                if candidates is not None and not candidates & named:
+                    break
+                candidates = set(named) if candidates is None else candidates & named
+                end += 1
+            if candidates and len(candidates) == 1:
+                place = self.places[next(iter(candidates))]
+                names = tuple(w for phrase in place.words for w in phrase.split())
+                found.append(PlaceMention(" ".join(tokens[i:end]), place.values, i, end, names))
+            i = max(end, i + 1)
+        return tuple(found)
 
     def _mention(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
         for type_name, index in self.word_values.items():

@@ -6,6 +6,7 @@
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from functools import cache
@@ -16,7 +17,7 @@ import numpy as np
 from dialoguestl.domain import Domain
 from dialoguestl.nl.atoms import NONE, AtomPredictor, Ranked
 from dialoguestl.nl.embedding import Embedder, shared_embedder
-from dialoguestl.nl.grounding import Grounded, Grounder
+from dialoguestl.nl.grounding import Grounded, Grounder, PlaceMention
 from dialoguestl.nl.lexicon import Lexicon, lexicon
 from dialoguestl.nl.normalize import normalize
 from dialoguestl.nl.spelling import Correction, Speller
@@ -217,17 +218,23 @@ class DomainLanguage:
         grounded = [self.grounder.ground(clause.text) for clause in raw.clauses]
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
+        self._mark_approaches(raw, grounded, rankings)
         kept, filler, mapping = [], [], {}
         tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and c.aside is None
                  for c, r in zip(raw.clauses, rankings)]
         if not any(tasks):  # nothing but "filler": more likely words it does not know
             tasks = [True] * len(tasks)
+        last_place: Location | None = None  # where "there" points: the last place named
         for index, (clause, ground, ranking) in enumerate(zip(raw.clauses, grounded, rankings)):
+            here = _location(ground)
             if not tasks[index]:
                 filler.append(clause.text)
+                last_place = here or last_place
                 continue
             mapping[index] = len(kept)
-            kept.append(self._clause(len(kept), clause, ground, ranking))
+            there = last_place if here is None and _PLACE_PRONOUNS.search(clause.text) else None
+            kept.append(self._clause(len(kept), clause, ground, ranking, there))
+            last_place = here or last_place
         connectives = self._connectives(raw, mapping)
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"])
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
@@ -249,11 +256,45 @@ class DomainLanguage:
             any_order=raw.any_order, corrections=normalized.corrections,
         )
 
-    def _clause(self, index: int, clause: RawClause, ground: Grounded, ranking: list[Ranked]) -> Clause:
+    def _mark_approaches(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
+        """"Go to the charger and plug in", "head over to the lamp, then switch it on": going
+        to the place of the thing the next clause acts on is part of that act, not a task of
+        its own (the next clause's atom, in the domain's words, names the place). The next
+        clause takes over how the approach was joined to what came before."""
+        for i, (clause, after) in enumerate(zip(raw.clauses, raw.clauses[1:])):
+            if clause.aside or clause.negated or after.negated or clause.marker or after.marker:
+                continue
+            if after.joiner not in (None, "and", "then"):
+                continue
+            place = self._place_named(rankings[i][0].label, grounded[i])
+            label = rankings[i + 1][0].label
+            if place is None or label == NONE:
+                continue
+            spec = self.domain.atom_specs[label]
+            slots = self._slots(label, grounded[i + 1])
+            names = {slot.param: self.domain.english(slot.type, slot.value) for slot in slots if slot.value is not None}
+            acted_on = spec.holds.format_map(_Blank(names)).split()
+            if any(word in acted_on for word in place.names):
+                clause.aside = "approach"
+                after.joiner, after.joiner_text = clause.joiner, clause.joiner_text
+                after.connective_unknown = clause.connective_unknown
+                after.first |= clause.first
+
+    def _place_named(self, atom_name: str, ground: Grounded) -> PlaceMention | None:
+        """The place that gives the atom its location, if a place (not coordinates) does."""
+        if atom_name == NONE or ground.cells or not ground.places:
+            return None
+        spec = self.domain.atom_specs[atom_name]
+        if all(param.type in self.grounder.word_values for param in spec.params):
+            return None  # no location among its parameters
+        return ground.places[0]
+
+    def _clause(self, index: int, clause: RawClause, ground: Grounded, ranking: list[Ranked],
+                there: Location | None = None) -> Clause:
         choices = []
         top_slots: tuple[Slot, ...] = ()
         for rank, guess in enumerate(ranking[:TOP_ATOMS]):
-            slots = self._slots(guess.label, ground)
+            slots = self._slots(guess.label, ground, there)
             if rank == 0:
                 top_slots = slots
             choices.append(AtomChoice(guess.label, guess.probability, tuple(slot.value for slot in slots)))
@@ -264,25 +305,38 @@ class DomainLanguage:
             tuple(choices), top_slots, unclear, clause.bare,
         )
 
-    def _slots(self, atom_name: str, ground: Grounded) -> tuple[Slot, ...]:
+    def _slots(self, atom_name: str, ground: Grounded, there: Location | None = None) -> tuple[Slot, ...]:
+        """Each parameter's value: a value named by its words ("the green cube"), else the
+        coordinates in the clause, else the place it names ("the chair": where it stands;
+        not the thing named for another parameter: "bring the key to the chair"), else the
+        place "there" points back to."""
         if atom_name == NONE:
             return ()
         spec = self.domain.atom_specs[atom_name]
         slots = []
-        cells = [value for cell in ground.cells for value in cell]
+        used = []  # tokens of the mentions that fill value parameters
+        for param in spec.params:
+            if param.type in self.grounder.word_values:
+                at = next((i for i, m in enumerate(ground.mentions) if m.type == param.type), None)
+                if at is not None and at < len(ground.value_spans):
+                    used.append(ground.value_spans[at])
+        own = _location(ground, exclude=used)
+        location = own if own is not None else there
+        cells = list(location.cells) if location is not None else []
         for param in spec.params:
             values = [v.symbol for v in self.domain.values[param.type]]
             if param.type in self.grounder.word_values:
                 mention = next((m for m in ground.mentions if m.type == param.type), None)
                 candidates = mention.candidates if mention else tuple(values)
                 slots.append(self._slot(param.name, param.type, candidates, mention.words if mention else None))
-            elif cells:
-                value = cells.pop(0)
-                ok = value in values
-                slots.append(Slot(param.name, param.type, value if ok else None, "sentence" if ok else "missing",
-                                  tuple(values) if not ok else (), None if ok else f"Which {param.name} do you mean?"))
+                continue
+            value = location.values.get(param.type) if location is not None and location.values else (
+                cells.pop(0) if cells else None)
+            if value is not None and value in values:
+                slots.append(Slot(param.name, param.type, value, "sentence"))
             else:
-                slots.append(Slot(param.name, param.type, None, "missing", tuple(values), f"Which {param.name} do you mean?"))
+                slots.append(Slot(param.name, param.type, None, "missing", tuple(values),
+                                  f"Which {param.name} do you mean?"))
         return tuple(slots)
 
     def _slot(self, name: str, type_name: str, candidates: tuple, words: str | None) -> Slot:
@@ -341,6 +395,37 @@ class DomainLanguage:
                 first, second = mapping[kept[position - 1]], new
             out.append(Connective(text, kind, operator, confidence, certain, first, second))
         return tuple(out)
+
+
+@dataclass(frozen=True)
+class Location:
+    """Where a clause says: coordinates, in the order the atom's parameters take them, or a
+    place's values by parameter type."""
+
+    cells: tuple = ()
+    values: Mapping[str, object] | None = None
+
+
+_PLACE_PRONOUNS = re.compile(r"\b(?:" + "|".join(re.escape(p) for p in sorted(
+    lexicon()["place_pronouns"], key=len, reverse=True)) + r")\b")
+
+
+class _Blank(dict):
+    """A template's missing parameter names as nothing ("the robot holds the {item}")."""
+
+    def __missing__(self, key: str) -> str:
+        return ""
+
+
+def _location(ground: Grounded, exclude: Sequence[tuple[int, int]] = ()) -> Location | None:
+    """The clause's own location: its coordinates, else the first place it names outside
+    the ``exclude`` token spans."""
+    if ground.cells:
+        return Location(tuple(value for cell in ground.cells for value in cell))
+    for place in ground.places:
+        if not any(start <= place.start < end for start, end in exclude):
+            return Location(values=place.values)
+    return None
 
 
 def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], before: str):

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
+from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Place, Value
 from dialoguestl.domain.files import read_json
 
 Cell = tuple[int, int]
@@ -232,6 +232,24 @@ class GridWorld(Domain):
         than one step closer to holding (``tests/domain`` checks it on random walks), so
         the shortfall below 0 is a lower bound on the actions still needed."""
         return max(0, math.ceil(-self.signal(atom, state)))
+
+    @cached_property
+    def _places(self) -> tuple[Place, ...]:
+        """The objects on their cells, and each item on the cell it starts on."""
+        found = []
+        for thing, entry in self._vocabulary["places"]["objects"].items():
+            if thing in self.layout.objects:
+                x, y = self.layout.objects[thing]
+                found.append(Place(entry["english"], tuple(entry["words"]), {"column": x, "row": y}))
+        items = self._vocabulary["items"]
+        for item, cell in self._initial.items:
+            if cell is not None:
+                found.append(Place(f"the {items[item]['english']}", (*items[item]["english"].split(),),
+                                   {"column": cell[0], "row": cell[1]}))
+        return tuple(found)
+
+    def places(self) -> Sequence[Place]:
+        return self._places
 
     def settings_of(self, state: GridState) -> dict[str, str]:
         return {name: next(word for word, value in words.items() if value == getattr(state, field))
