@@ -394,7 +394,7 @@ class DomainLanguage:
             else:
                 first, second = mapping[kept[position - 1]], new
             out.append(Connective(text, kind, operator, confidence, certain, first, second))
-        return tuple(out)
+        return _serial_or(out, self.model.kind_operator["or"])
 
 
 @dataclass(frozen=True)
@@ -503,6 +503,19 @@ def _known_phrases(domain: Domain, phrases: Mapping[str, Sequence[str]]) -> list
     known += strings(lexicon())
     known += strings(json.loads(resources.files("dialoguestl.nl").joinpath("data/operators.json").read_text()))
     return known
+
+
+def _serial_or(connectives: list[Connective], operator: str) -> tuple[Connective, ...]:
+    """"A, B, or C": the commas of a list whose last item comes with "or" are "or" too."""
+    out = list(connectives)
+    for i, k in enumerate(out):
+        if k.kind != "or":
+            continue
+        j = i - 1
+        while j >= 0 and out[j].text == "," and not out[j].certain and out[j].second == out[j + 1].first:
+            out[j] = replace(out[j], kind="or", operator=operator, confidence=1.0, certain=True)
+            j -= 1
+    return tuple(out)
 
 
 def _roles(kind: str, main: int, sub: int) -> tuple[int, int]:

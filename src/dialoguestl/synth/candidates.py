@@ -348,6 +348,11 @@ def temporal_depths(formula: Formula, target: Formula) -> list[list[tuple[int, i
 def precedes(formula: Formula, first: Formula, second: Formula) -> bool | None:
     """True if ``formula`` forces ``first`` before ``second`` (``second`` sits deeper in
     time below their common ancestor), False if the other way, None if neither."""
+    for node in _nodes(formula):  # "not B until A": A comes first, B (if at all) after it
+        if isinstance(node, Until) and node.left == Not(second) and node.right == first:
+            return True
+        if isinstance(node, Until) and node.left == Not(first) and node.right == second:
+            return False
     a_paths, b_paths = temporal_depths(formula, first), temporal_depths(formula, second)
     if not a_paths or not b_paths:
         return None
