@@ -12,8 +12,8 @@ from spacy.tokens import Doc
 
 NEGATING = "!"  # a connective's label ends so when it negates the clause it opens ("without")
 # When two matches overlap, the longer wins; on equal length, the earlier kind here.
-PRIORITY = ("time", "any_order", "connective", "adverb", "negator", "first", "beforehand", "reason", "ignored",
-            "filler")
+PRIORITY = ("time", "any_order", "choice", "connective", "adverb", "negator", "first", "beforehand", "reason",
+            "ignored", "filler")
 
 
 @dataclass(frozen=True)
@@ -56,6 +56,7 @@ class Lexicon:
         add("reason", "reason", data["reasons"])
         add("filler", "filler", data["fillers"])
         add("any_order", "any_order", data["any_order"])
+        add("choice", "choice", data["choice"])
         add("ignored", "ignored", data["ignored"])
 
     def pieces(self, doc: Doc) -> list[Piece]:

@@ -145,8 +145,15 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     return Normalized(sentence, text, corrections)
 
 
+_PRONOUN_ONE = re.compile(r"(?:\b(?:that|this|any|each|every|the|which|no|only|just|another|other|either|either) )$")
+
+
 def _number_words(match: re.Match) -> str:
-    """Number words as digits; "seven four" is two numbers, "twenty one" one."""
+    """Number words as digits; "seven four" is two numbers, "twenty one" one. A lone "one"
+    that stands for a thing ("one of these", "that one") stays a word."""
+    if match.group(0) == "one" and (match.string.startswith(" of", match.end()) or
+                                    _PRONOUN_ONE.search(match.string, 0, match.start())):
+        return "one"
     out: list[str] = []
     total = current = None
     last = None  # kind of the last number word: ones, tens, scales

@@ -25,6 +25,7 @@ _TIME = re.compile(
 _FOR = {"for", "for at least", "for the next", "for the first", "during", "throughout", "over", "the entire", "the next", "the first"}
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--"}
 _NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
+SAID_ASIDE = ("filler", "any_order", "choice")  # pieces that are not part of any task's words
 
 
 @dataclass(frozen=True)
@@ -67,6 +68,7 @@ class SplitSentence:
     times: tuple[TimeBound, ...]
     adverbs: tuple[tuple[str, str, int | None], ...]  # (text, operator, clause)
     any_order: bool = False  # "in any order", "whichever first"
+    choice: bool = False  # "one of these: ...": the listed tasks are alternatives
 
 
 def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSentence:
@@ -179,7 +181,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     pending: dict = {"pieces": [], "connective": None}
     last_index = len(doc) - 1
     # "You have 10 seconds to ...": a bound after nothing but filler opens the sentence
-    fillers = {i for segment in segments for p in segment["pieces"] if p.kind in ("filler", "any_order")
+    fillers = {i for segment in segments for p in segment["pieces"] if p.kind in SAID_ASIDE
                for i in range(p.start, p.end)}
     opening = next((i for i in range(len(doc)) if not doc[i].is_punct and i not in fillers), 0)
     for segment in segments:
@@ -249,8 +251,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _resolve_pronouns(doc, clauses)
     _mark_approaches(clauses)
     _end_else_phrases(doc, clauses)
-    any_order = any(p.kind == "any_order" for segment in segments for p in segment["pieces"])
-    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order)
+    kinds = {p.kind for segment in segments for p in segment["pieces"]}
+    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), "any_order" in kinds, "choice" in kinds)
 
 
 def _only_punct_after(doc: Doc, end: int) -> bool:
@@ -259,7 +261,7 @@ def _only_punct_after(doc: Doc, end: int) -> bool:
 
 def _strip_fillers(doc: Doc, content: list[int], pieces: list[Piece]) -> list[int]:
     """Content tokens without the filler pieces at either end (fillers inside stay)."""
-    fillers = {i for piece in pieces if piece.kind in ("filler", "any_order") for i in range(piece.start, piece.end)}
+    fillers = {i for piece in pieces if piece.kind in SAID_ASIDE for i in range(piece.start, piece.end)}
     if not fillers:
         return content
     tokens = sorted(set(content) | fillers)
@@ -289,19 +291,38 @@ def _has_verb(doc: Doc, tokens: list[int]) -> bool:
     return any(doc[i].pos_ in ("VERB", "AUX") for i in tokens)
 
 
+_CELL_TEXT = re.compile(r"\( \d+,\d+ \)|\( \d+ , \d+ \)")
+
+
 def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str]) -> None:
-    """"turn on the lamp and the fire": the second clause borrows "turn on"."""
-    for before, clause in zip(clauses, clauses[1:]):
-        if clause.joiner not in ("and", "or", "then") or clause.marker or _has_verb(doc, clause.tokens):
+    """"turn on the lamp and the fire": the second clause borrows "turn on"; in a list
+    ("go to the lamp, the charger, or the door") every item does. A list item that is only
+    a cell takes the whole phrase before with its cell in place ("put the key down at
+    (2,5), (3,5) or (4,5)": "put the key down at (3,5)")."""
+    heads: dict[int, str] = {}  # clause -> the verb phrase it opens with, its own or borrowed
+    for number, (before, clause) in enumerate(zip(clauses, clauses[1:]), start=1):
+        head = heads.get(number - 1) or _head(doc, before, action_verbs)
+        listed = clause.joiner is None and clause.connective_unknown is None  # "A, B, or C"
+        if (clause.joiner not in ("and", "or", "then") and not listed) or clause.marker or _has_verb(doc, clause.tokens):
             continue
-        head = []
-        for i in before.tokens:
-            if doc[i].pos_ in ("VERB", "ADP", "PART") and (not head or doc[head[-1]].pos_ in ("VERB", "ADP", "PART")):
-                head.append(i)
-            else:
-                break
-        if head and doc[head[0]].pos_ == "VERB" and doc[head[0]].text in action_verbs:
-            clause.text = _text(doc, head) + " " + clause.text
+        if _CELL_TEXT.fullmatch(clause.text) and _CELL_TEXT.search(before.text):
+            clause.text = _CELL_TEXT.sub(clause.text, before.text, count=1)
+        elif head:
+            clause.text = head + " " + clause.text
+            heads[number] = head
+
+
+def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | None:
+    """The action verb and its particles a clause opens with ("turn on", "go to")."""
+    head = []
+    for i in clause.tokens:
+        if doc[i].pos_ in ("VERB", "ADP", "PART") and (not head or doc[head[-1]].pos_ in ("VERB", "ADP", "PART")):
+            head.append(i)
+        else:
+            break
+    if head and doc[head[0]].pos_ == "VERB" and doc[head[0]].text in action_verbs:
+        return _text(doc, head)
+    return None
 
 
 _PRONOUNS = re.compile(r"\b(it|them|that one|this one)\b")

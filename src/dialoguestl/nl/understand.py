@@ -394,7 +394,7 @@ class DomainLanguage:
             else:
                 first, second = mapping[kept[position - 1]], new
             out.append(Connective(text, kind, operator, confidence, certain, first, second))
-        return _serial_or(out, self.model.kind_operator["or"])
+        return _serial_or(out, self.model.kind_operator["or"], raw.choice)
 
 
 @dataclass(frozen=True)
@@ -505,9 +505,13 @@ def _known_phrases(domain: Domain, phrases: Mapping[str, Sequence[str]]) -> list
     return known
 
 
-def _serial_or(connectives: list[Connective], operator: str) -> tuple[Connective, ...]:
-    """"A, B, or C": the commas of a list whose last item comes with "or" are "or" too."""
+def _serial_or(connectives: list[Connective], operator: str, choice: bool) -> tuple[Connective, ...]:
+    """"A, B, or C": the commas of a list whose last item comes with "or" are "or" too; after
+    "one of these: ..." every item of the list is an alternative ("A, B and C" too)."""
     out = list(connectives)
+    if choice:
+        return tuple(replace(k, kind="or", operator=operator, confidence=1.0, certain=True)
+                     if (k.text == "," and not k.certain) or k.kind in ("and", "then") else k for k in out)
     for i, k in enumerate(out):
         if k.kind != "or":
             continue
