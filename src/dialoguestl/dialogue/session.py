@@ -211,6 +211,8 @@ class Session:
                     about=(clause.text,), choices=slot.choices, choice_names=names, atom=choice.name,
                     position=position, taken=tuple(a[position] for a in taken if a[position] is not None),
                 ))
+                if answer == NOT_APPLICABLE:  # not this atom at all: the likeliest one that is complete
+                    return next((a for a in clause.atoms[1:] if a.atom is not None), choice)
                 args[position] = answer
             choice = AtomChoice(choice.name, choice.probability, tuple(args))
         return choice
@@ -498,7 +500,7 @@ class Session:
                 text = "For how many seconds must the constraint hold?"
             else:
                 text = "Within how many seconds should the task be done?"
-            operator = "G" if isinstance(node, Always) else "F"
+            operator = "G" if isinstance(node, Always) else "U" if isinstance(node, Until) else "F"
             return Question("time", text, slot=str(node.interval.hi), operand=node, operator=operator, role="task")
         if isinstance(node, Until):
             left = to_english(_strip_params(node.left), phrases).rstrip(".")

@@ -12,7 +12,7 @@ formula:
   that bound is open; 0 for an "eventually" over something the target has without it
   (B happens with A, at once); else "does not apply" (the question fits another task);
 - argument: the value of that parameter in the target's atom of that name (the one no
-  other clause uses, when there are several);
+  other clause uses, when there are several); "does not apply" if it has none;
 - paraphrase: the domain's standard phrase for the target atom that the unclear phrase
   stands for: the first target atom no confident phrase grounds yet;
 - label: whether the target holds on the demonstration.
@@ -80,6 +80,8 @@ def parse_answer(question: Question, text: str) -> object:
         return value
     if question.kind == "argument":
         lowered = text.lower()
+        if " ".join(lowered.replace("’", "'").strip(" .!").split()) in _NOT_APPLICABLE:
+            return NOT_APPLICABLE
         for symbol, name in zip(question.choices, question.choice_names):
             if lowered in (str(symbol).lower(), name.lower()) or (lowered and lowered in name.lower().split()):
                 return symbol
@@ -204,9 +206,7 @@ class OracleUser(User):
         values = [a.args[question.position] for a in atoms(self.target) if a.name == question.atom]
         free = [v for v in values if v not in question.taken]
         pick = free or values
-        if not pick:
-            raise AnswerError(f"the target has no atom {question.atom}")
-        return pick[0]
+        return pick[0] if pick else NOT_APPLICABLE  # the target has no such atom: another reading
 
     def _paraphrase(self, question: Question) -> str:
         grounded = set(question.grounded)

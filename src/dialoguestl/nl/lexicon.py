@@ -11,6 +11,7 @@ from spacy.matcher import PhraseMatcher
 from spacy.tokens import Doc
 
 NEGATING = "!"  # a connective's label ends so when it negates the clause it opens ("without")
+LOCATIVE = "!at"  # the label of a negator that keeps away from a place
 # When two matches overlap, the longer wins; on equal length, the earlier kind here.
 PRIORITY = ("time", "any_order", "choice", "connective", "adverb", "negator", "first", "beforehand", "reason",
             "ignored", "filler")
@@ -51,6 +52,7 @@ class Lexicon:
         for operator, phrases in data["adverbs"].items():
             add("adverb", operator, phrases)
         add("negator", "!", data["negators"])
+        add("negator", LOCATIVE, data["locative_negators"])  # "stay away from the chair": not be at it
         add("first", "first", data["sequence_first"])
         add("beforehand", "beforehand", data["beforehand"])
         add("reason", "reason", data["reasons"])

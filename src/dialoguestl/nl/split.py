@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from spacy.tokens import Doc
 
-from dialoguestl.nl.lexicon import NEGATING, Lexicon, Piece
+from dialoguestl.nl.lexicon import LOCATIVE, NEGATING, Lexicon, Piece
 
 _TIME = re.compile(
     r"\b(?P<lead>within|in under|in less than|in at most|in no more than|in|under|less than|at most|no later than|"
@@ -54,6 +54,7 @@ class RawClause:
     # rest of the "else" phrase).
     aside: str | None = None
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
+    locative: bool = False  # negated by "stay away from", "keep off": not to be at the place it names
     marker: str | None = None  # subordinator that opens it ("before", "if", ...)
     joiner: str | None = None  # coordinator linking it to the previous clause
     joiner_text: str | None = None
@@ -214,6 +215,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
             words = doc[piece.start : piece.end].text
             if piece.kind == "negator":
                 clause.negated = True
+                clause.locative |= piece.label == LOCATIVE
             elif piece.kind == "adverb":
                 clause.adverbs.append(piece.label)
                 adverbs.append((words, piece.label, index))
@@ -241,6 +243,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 last.negated |= piece.label == "G!"
             elif piece.kind == "negator":
                 last.negated = True
+                last.locative |= piece.label == LOCATIVE
             elif piece.kind == "beforehand":
                 last.beforehand = True
             elif piece.kind == "time":
@@ -310,6 +313,10 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         elif head:
             clause.text = head + " " + clause.text
             heads[number] = head
+        if before.negated and not clause.negated and clause.joiner in ("and", "or", None):
+            # "never touch the water or the walls", "stay away from the chair and the lamp"
+            clause.negated, clause.locative = True, before.locative
+            clause.adverbs = clause.adverbs or list(before.adverbs)
 
 
 def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | None:

@@ -215,7 +215,8 @@ class DomainLanguage:
         normalized = normalize(sentence, self.speller.correct)
         doc = self.model.nlp(normalized.text)
         raw = split(doc, self.model.lexicon, self.action_verbs)
-        grounded = [self.grounder.ground(clause.text) for clause in raw.clauses]
+        # "stay away from the chair": the classifier reads what is not to be: being at the chair
+        grounded = [self.grounder.ground(("be at " if clause.locative else "") + clause.text) for clause in raw.clauses]
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
         self._mark_approaches(raw, grounded, rankings)
