@@ -305,7 +305,8 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
     heads: dict[int, str] = {}  # clause -> the verb phrase it opens with, its own or borrowed
     for number, (before, clause) in enumerate(zip(clauses, clauses[1:]), start=1):
         head = heads.get(number - 1) or _head(doc, before, action_verbs)
-        listed = clause.joiner is None and clause.connective_unknown is None  # "A, B, or C"
+        # "A, B, or C" (not "if A, B": the comma after a condition ends it)
+        listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
         if (clause.joiner not in ("and", "or", "then") and not listed) or clause.marker or _has_verb(doc, clause.tokens):
             continue
         if _CELL_TEXT.fullmatch(clause.text) and _CELL_TEXT.search(before.text):
@@ -313,7 +314,7 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         elif head:
             clause.text = head + " " + clause.text
             heads[number] = head
-        if before.negated and not clause.negated and clause.joiner in ("and", "or", None):
+        if before.negated and not clause.negated and (clause.joiner in ("and", "or") or listed):
             # "never touch the water or the walls", "stay away from the chair and the lamp"
             clause.negated, clause.locative = True, before.locative
             clause.adverbs = clause.adverbs or list(before.adverbs)
