@@ -173,7 +173,8 @@ def _parse_command(args: argparse.Namespace) -> int:
         print(f"spelling    {correction.typed!r} -> {correction.meant!r}")
     print(f"normalized  {result.normalized}")
     for clause in result.clauses:
-        marks = " ".join(filter(None, ["negated" if clause.negated else "", *clause.adverbs, "first" if clause.first else ""]))
+        marks = " ".join(filter(None, ["negated" if clause.negated else "", *clause.adverbs, "first" if clause.first else "",
+                                       "kept" if clause.persists else ""]))
         runner_up = ", ".join(f"{a.text} {a.probability:.2f}" for a in clause.atoms[1:3])
         print(f"clause {clause.index}    {clause.text!r} -> {clause.top.text} {clause.top.probability:.2f}"
               f"{'  [' + marks + ']' if marks else ''}  (then {runner_up})")

@@ -310,6 +310,7 @@ class Session:
         else:
             task.constraints |= {i for i in others if negated[i]}  # only negated tasks: all constraints
         held = {t.clause for t in understanding.times if t.kind == "for" and t.clause is not None}
+        held |= {c.index for c in clauses if c.persists}
         task.stays = {i for i in free if i in held and i not in always and not negated[i]}
         task.any_order = understanding.any_order
 

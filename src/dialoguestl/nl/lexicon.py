@@ -13,8 +13,8 @@ from spacy.tokens import Doc
 NEGATING = "!"  # a connective's label ends so when it negates the clause it opens ("without")
 LOCATIVE = "!at"  # the label of a negator that keeps away from a place
 # When two matches overlap, the longer wins; on equal length, the earlier kind here.
-PRIORITY = ("time", "any_order", "choice", "connective", "adverb", "negator", "first", "beforehand", "reason",
-            "ignored", "filler")
+PRIORITY = ("time", "any_order", "choice", "connective", "adverb", "negator", "persist", "first", "beforehand",
+            "reason", "ignored", "filler")
 
 
 @dataclass(frozen=True)
@@ -59,6 +59,7 @@ class Lexicon:
         add("filler", "filler", data["fillers"])
         add("any_order", "any_order", data["any_order"])
         add("choice", "choice", data["choice"])
+        add("persist", "persist", data["persisting"])
         add("ignored", "ignored", data["ignored"])
 
     def pieces(self, doc: Doc) -> list[Piece]:

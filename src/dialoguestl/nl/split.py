@@ -14,15 +14,18 @@ from dataclasses import dataclass, field
 
 from spacy.tokens import Doc
 
-from dialoguestl.nl.lexicon import LOCATIVE, NEGATING, Lexicon, Piece
+from dialoguestl.nl.lexicon import LOCATIVE, NEGATING, Lexicon, Piece, lexicon
 
+def _alternatives(phrases) -> str:
+    return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
+
+
+_TIME_WORDS = lexicon()["time"]
 _TIME = re.compile(
-    r"\b(?P<lead>within|in under|in less than|in at most|in no more than|in|under|less than|at most|no later than|"
-    r"no more than|not more than|by|before|inside of|inside|up to|for at least|for the next|for the first|for|during|"
-    r"throughout|over|the entire|the next|the first)?\s*(?P<n>\d+) seconds(?P<tail> or less| at most| max| tops| or fewer)?\b"
-    r"|\b(?P<now>immediately|right away|straight away|at once|instantly|without delay)\b"
+    rf"\b(?P<lead>{_alternatives(_TIME_WORDS['within'] + _TIME_WORDS['for'])})?\s*(?P<n>\d+) seconds"
+    rf"(?P<tail> (?:{_alternatives(_TIME_WORDS['tails'])}))?\b|\b(?P<now>{_alternatives(_TIME_WORDS['now'])})\b"
 )
-_FOR = {"for", "for at least", "for the next", "for the first", "during", "throughout", "over", "the entire", "the next", "the first"}
+_FOR = set(_TIME_WORDS["for"])
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--"}
 _NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
 SAID_ASIDE = ("filler", "any_order", "choice")  # pieces that are not part of any task's words
@@ -31,7 +34,7 @@ SAID_ASIDE = ("filler", "any_order", "choice")  # pieces that are not part of an
 @dataclass(frozen=True)
 class TimeBound:
     seconds: int
-    kind: str  # "within" (a deadline) or "for" (a duration)
+    kind: str  # "within" (a deadline), "for" (a duration) or "bare" (no word says which)
     text: str
     clause: int | None  # the clause it stands in, None if it stands alone
     edge: bool  # at the very start or end of the sentence
@@ -55,6 +58,7 @@ class RawClause:
     aside: str | None = None
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     locative: bool = False  # negated by "stay away from", "keep off": not to be at the place it names
+    persists: bool = False  # "stay there", "don't let go of it", "remain seated": kept a while once reached
     marker: str | None = None  # subordinator that opens it ("before", "if", ...)
     joiner: str | None = None  # coordinator linking it to the previous clause
     joiner_text: str | None = None
@@ -127,7 +131,7 @@ def _time_pieces(doc: Doc) -> list[Piece]:
             pieces.append(Piece("time", "within:1", span.start, span.end))
             continue
         lead = match.group("lead") or ""
-        kind = "for" if lead in _FOR else "within"
+        kind = "for" if lead in _FOR else "within" if lead else "bare"  # "wait there 4 seconds": the clause says
         pieces.append(Piece("time", f"{kind}:{match.group('n')}", span.start, span.end))
     return pieces
 
@@ -223,6 +227,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                     clause.negated = True
             elif piece.kind == "first":
                 clause.first = True
+            elif piece.kind == "persist":
+                clause.persists = True
             elif piece.kind == "beforehand":
                 clause.beforehand = True
             elif piece.kind == "reason" and clauses and piece.end <= content[0]:
@@ -246,6 +252,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 last.locative |= piece.label == LOCATIVE
             elif piece.kind == "beforehand":
                 last.beforehand = True
+            elif piece.kind == "persist":  # "go to (6,4) and don't move for 10 seconds"
+                last.persists = True
             elif piece.kind == "time":
                 kind, seconds = piece.label.split(":")
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))

@@ -76,6 +76,7 @@ class Clause:
     slots: tuple[Slot, ...]
     unclear: bool  # below the confidence threshold: ask for a paraphrase
     bare: bool = False  # names a thing without a verb ("the window first"): which state, the demonstrations say
+    persists: bool = False  # "stay there", "don't let go of it": kept a while once reached
 
     @property
     def top(self) -> AtomChoice:
@@ -233,7 +234,8 @@ class DomainLanguage:
                 last_place = here or last_place
                 continue
             mapping[index] = len(kept)
-            there = last_place if here is None and _PLACE_PRONOUNS.search(clause.text) else None
+            # "stay there", "wait" (nowhere said): where the robot was last sent
+            there = last_place if here is None and (_PLACE_PRONOUNS.search(clause.text) or clause.persists) else None
             kept.append(self._clause(len(kept), clause, ground, ranking, there))
             last_place = here or last_place
         connectives = self._connectives(raw, mapping)
@@ -251,7 +253,11 @@ class DomainLanguage:
             for text, operator, clause in raw.adverbs
             if not (operator == "G!" and mapping.get(clause) in freed)  # "never A before B" is "B before A"
         )
-        times = tuple(TimeBound(t.seconds, t.kind, t.text, final(t.clause), t.edge) for t in raw.times)
+        def kind(t: TimeBound) -> str:  # a bare "4 seconds": how long in a clause that says to stay, else how soon
+            persists = t.clause is not None and raw.clauses[t.clause].persists
+            return t.kind if t.kind != "bare" else "for" if persists else "within"
+
+        times = tuple(TimeBound(t.seconds, kind(t), t.text, final(t.clause), t.edge) for t in raw.times)
         return Understanding(
             sentence, normalized.text, tuple(kept), connectives, adverbs, times, order, known, tuple(filler),
             any_order=raw.any_order, corrections=normalized.corrections,
@@ -303,7 +309,7 @@ class DomainLanguage:
         return Clause(
             index, clause.text, clause.span, ground.masked, clause.negated,
             tuple(a.rstrip("!") for a in clause.adverbs), clause.first,
-            tuple(choices), top_slots, unclear, clause.bare,
+            tuple(choices), top_slots, unclear, clause.bare, clause.persists,
         )
 
     def _slots(self, atom_name: str, ground: Grounded, there: Location | None = None) -> tuple[Slot, ...]:
@@ -472,7 +478,8 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], m
         if a.index in consequents and b.index in conditions:
             continue
         keep, drop = a.index, b.index
-        kept = [c for c in clauses if c.index != drop]
+        kept = [replace(c, persists=a.persists or b.persists) if c.index == keep else c
+                for c in clauses if c.index != drop]
         renumber = {c.index: i for i, c in enumerate(kept)}
         renumber[drop] = renumber[keep]
         kept = [replace(c, index=renumber[c.index]) for c in kept]
