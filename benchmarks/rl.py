@@ -131,7 +131,7 @@ def main() -> None:
     if only and RESULTS.exists():  # re-run some formulas: keep the other rows
         earlier = json.loads(RESULTS.read_text())
         fresh = {row["task"]: row for row in rows}
-        earlier["formulas"] = [fresh.get(r["task"], r) for r in earlier["formulas"]]
+        earlier["formulas"] = [fresh.pop(r["task"], r) for r in earlier["formulas"]] + list(fresh.values())
         result = earlier
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(result, indent=2) + "\n")

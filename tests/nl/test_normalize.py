@@ -1,3 +1,6 @@
+import json
+from importlib import resources
+
 import pytest
 
 from dialoguestl.nl import InputError, normalize
@@ -54,3 +57,18 @@ def test_normal_forms(sentence, expected):
 def test_unreadable_input(sentence, message):
     with pytest.raises(InputError, match=message):
         normalize(sentence)
+
+
+def _rewrite_examples():
+    data = json.loads(resources.files("dialoguestl.nl").joinpath("data/rewrites.json").read_text())
+    for section in ("contractions", "phrasings"):
+        for number, entry in enumerate(data[section]):
+            for typed, expected in entry["examples"]:
+                yield pytest.param(typed, expected, id=f"{section}[{number}]: {typed}")
+    for typed, expected in data["numbers"]["examples"]:
+        yield pytest.param(typed, expected, id=f"numbers: {typed}")
+
+
+@pytest.mark.parametrize(("typed", "expected"), list(_rewrite_examples()))
+def test_every_rewrite_does_what_its_examples_say(typed, expected):
+    assert normalize(typed).text == expected

@@ -26,6 +26,7 @@ _TIME = re.compile(
     rf"(?P<tail> (?:{_alternatives(_TIME_WORDS['tails'])}))?\b|\b(?P<now>{_alternatives(_TIME_WORDS['now'])})\b"
 )
 _FOR = set(_TIME_WORDS["for"])
+_WORDS = lexicon()
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--"}
 _NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
 SAID_ASIDE = ("filler", "any_order", "choice")  # pieces that are not part of any task's words
@@ -160,16 +161,16 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
     if len(content) < 2 or content[-1] != i - 1:
         return False
     token, before = doc[i], doc[i - 1]
-    if token.text not in action_verbs or before.text in ("to", "not", "and", "you"):
+    if token.text not in action_verbs or before.text in _WORDS["no_task_after"]:
         return False
     condition = segment["connective"] is not None and segment["connective"][0] in subordinators
     if condition and (i + 1 == len(doc) or doc[i + 1].is_punct):
         return False  # "if you find the window open, shut it": the condition's last word, a state
-    if condition and (before.pos_ not in ("AUX", "PART", "DET", "PRON") or before.text in ("on", "off")):
+    if condition and (before.pos_ not in ("AUX", "PART", "DET", "PRON") or before.text in _WORDS["state_particles"]):
         return True  # "if light on switch light off", "when the oven is on turn it off": the task follows
     if before.pos_ in _NO_SPLIT_BEFORE:
         return False
-    if token.tag_ == "VBN" and doc[content[0]].text in ("have", "get", "make"):
+    if token.tag_ == "VBN" and doc[content[0]].text in _WORDS["causatives"]:
         return False  # "have the window shut": a causative's participle, not a new order
     if token.dep_ in ("ccomp", "xcomp") and token.head.i < i and token.head.i in content:
         return False  # "make the music stop playing": a verb that completes the one before
@@ -341,7 +342,7 @@ def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | No
     return None
 
 
-_PRONOUNS = re.compile(r"\b(it|them|that one|this one)\b")
+_PRONOUNS = re.compile(rf"\b({_alternatives(_WORDS['pronouns'])})\b")
 
 
 def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
@@ -373,14 +374,13 @@ def _is_statement(doc: Doc, clause: RawClause) -> bool:
     """"There is a fire", "the fire is burning": says how things are, in the present, with
     no modal or "has to" that would make it an order."""
     tokens = [doc[i] for i in clause.tokens]
-    if tokens[0].pos_ in ("VERB", "AUX") or any(t.tag_ == "MD" or t.lemma_ in ("have", "need") for t in tokens):
+    if tokens[0].pos_ in ("VERB", "AUX") or any(t.tag_ == "MD" or t.lemma_ in _WORDS["obligation_verbs"] for t in tokens):
         return False
     return any(t.lemma_ == "be" and t.tag_ in ("VBZ", "VBP") for t in tokens) and not any(t.tag_ == "VBN" for t in tokens)
 
 
-_APPROACH = re.compile(r"^(?:go|walk|head|move|run|drive|travel|proceed|come|navigate|make your way)"
-                       r"(?: (?:back|over|up|right|straight|down))?(?: (?:to|towards?|up to|near|over to))?"
-                       r"(?P<place>(?: [a-z]+)*)$")
+_APPROACH = re.compile(rf"^(?:{_alternatives(_WORDS['motion_verbs'])})(?: (?:{_alternatives(_WORDS['motion_particles'])}))?"
+                       rf"(?: (?:{_alternatives(_WORDS['motion_prepositions'])}))?(?P<place>(?: [a-z]+)*)$")
 
 
 def _mark_approaches(clauses: list[RawClause]) -> None:

@@ -26,7 +26,6 @@ from dialoguestl.stl import Atom
 
 CONFIDENCE_THRESHOLD = 0.3
 TOP_ATOMS = 4
-_STOP_VERBS = {"be", "have", "do", "make", "let", "keep", "stay"}
 
 
 @dataclass(frozen=True)
@@ -208,7 +207,7 @@ class DomainLanguage:
         verbs = set()
         for doc in self.model.nlp.pipe([normalize(t).text for t in firsts]):
             # Two-word state phrases ("light on") may tag a noun as a verb: skip them.
-            if len(doc) > 2 and doc[0].tag_ == "VB" and doc[0].text not in _STOP_VERBS:
+            if len(doc) > 2 and doc[0].tag_ == "VB" and doc[0].text not in lexicon()["not_action_verbs"]:
                 verbs.add(doc[0].text)
         return frozenset(verbs)
 
@@ -457,7 +456,7 @@ def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], befo
     so "the lamp on before the cube"."""
     out = []
     for k in connectives:
-        if k.kind in ("after", "once") and {"only", "having"} & {*k.text.split(), *clauses[k.second].text.split()}:
+        if k.kind in ("after", "once") and set(lexicon()["only_markers"]) & {*k.text.split(), *clauses[k.second].text.split()}:
             k = replace(k, kind="before", operator=before)
         out.append(k)
     return tuple(out)
