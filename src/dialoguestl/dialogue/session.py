@@ -47,6 +47,7 @@ MAX_LABELS = 3
 SHOWN = 6  # candidates named in "ruled out"
 MAX_STEPS_PAST_DONE = 3  # a demonstration may go on this many steps after the task is done
 MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
+MAX_READINGS = 3  # readings the answers may rule out before the session gives up
 BEAM = 12
 
 
@@ -176,6 +177,8 @@ class Session:
                     formula = self._fill_bounds(chosen, task, understanding)
                 except _Rejected as rejected:  # the answers say it is another task: the next reading
                     self.rejected.append(rejected.reason)
+                    if len(self.rejected) == MAX_READINGS:  # enough asking: say what went wrong
+                        raise SessionError("; and before that, ".join(reversed(self.rejected))) from None
                     survivors = [c for c in survivors if c is not chosen]
                     continue
                 ruled_out = self._ruled_out(candidates, chosen, order)
