@@ -240,6 +240,7 @@ class DomainLanguage:
         connectives = self._connectives(raw, mapping)
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"])
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
+        kept, connectives = _unless(kept, connectives, self.model.kind_operator["if"])
         kept, connectives, merged = _merge_repeats(kept, connectives)
 
         def final(raw_index: int | None) -> int | None:  # a raw clause's index among those kept at last
@@ -389,6 +390,8 @@ class DomainLanguage:
                 first, second = _roles(kind, main, new)
                 if kind == "if":
                     last_condition = first
+                elif kind == "unless":  # "unless A, B; otherwise C": A is the condition (see _unless)
+                    last_condition = second
             elif kind == "else" and last_condition is not None:
                 first, second = last_condition, new
             elif kind == "else":  # "do this, or else that" with no condition: a choice
@@ -448,6 +451,19 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
             k = replace(k, kind="before", operator=before, first=k.second, second=k.first, denied=True)
         out.append(k)
     return clauses, tuple(out), freed
+
+
+def _unless(clauses: list[Clause], connectives: tuple[Connective, ...], if_operator: str):
+    """"Unless A, do B", "do B unless A": if not A, do B (a condition on the opposite of A)."""
+    clauses = list(clauses)
+    out = []
+    for k in connectives:
+        if k.kind == "unless":  # roles: first the main clause B, second A
+            condition = clauses[k.second]
+            clauses[k.second] = replace(condition, negated=not condition.negated)
+            k = replace(k, kind="if", operator=if_operator, first=k.second, second=k.first)
+        out.append(k)
+    return clauses, tuple(out)
 
 
 def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], before: str):
