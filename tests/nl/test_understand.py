@@ -305,7 +305,7 @@ def test_telegraphic_text(read):
         ("Either open the door or charge yourself", "or", ()),
         ("When the door is open, charge yourself", "if", ((0, 1),)),
         ("Keep the door open until you charge yourself", "until", ((0, 1),)),
-        ("Open the door unless you charge yourself", "unless", ()),
+        ("Open the door unless you charge yourself", "if", ((1, 0),)),  # if you do not charge, open the door
         ("Open the door while you charge yourself", "while", ()),
     ],
 )
@@ -316,6 +316,8 @@ def test_connectives(read, sentence, kind, order):
     )
     assert [k.kind for k in result.connectives] == [kind]
     assert result.order == order
+    if "unless" in sentence:
+        assert [c.negated for c in result.clauses] == [False, True]
     assert result.order_known == (kind != "and")
 
 
