@@ -60,6 +60,9 @@ class RawClause:
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     locative: bool = False  # negated by "stay away from", "keep off": not to be at the place it names
     persists: bool = False  # "stay there", "don't let go of it", "remain seated": kept a while once reached
+    # A pronoun's other readings: the clause's text with each other earlier thing in its place,
+    # nearest first (the language layer keeps the reading its classifier is surest of).
+    readings: tuple[str, ...] = ()
     marker: str | None = None  # subordinator that opens it ("before", "if", ...)
     joiner: str | None = None  # coordinator linking it to the previous clause
     joiner_text: str | None = None
@@ -361,6 +364,9 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
         later = [m for m in mentions[index + 1 :] if m]
         antecedent = mentions[nearest] if nearest is not None else (later[0] if later else None)
         if antecedent:
+            others = [m for m in dict.fromkeys(mentions[j] for j in range(index - 1, -1, -1) if mentions[j])
+                      if m != antecedent]
+            clause.readings = tuple(_PRONOUNS.sub(m, clause.text, count=1) for m in others)
             clause.text = _PRONOUNS.sub(antecedent, clause.text, count=1)
         if nearest is None:
             continue

@@ -25,6 +25,7 @@ from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, split
 from dialoguestl.stl import Atom
 
 CONFIDENCE_THRESHOLD = 0.3
+PRONOUN_MARGIN = 0.2  # how much surer another reading of a pronoun must be than the nearest
 TOP_ATOMS = 4
 
 
@@ -219,6 +220,7 @@ class DomainLanguage:
         grounded = [self.grounder.ground(("be at " if clause.locative else "") + clause.text) for clause in raw.clauses]
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
+        self._settle_pronouns(raw, grounded, rankings)
         self._mark_approaches(raw, grounded, rankings)
         kept, filler, mapping = [], [], {}
         tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and c.aside is None
@@ -241,7 +243,7 @@ class DomainLanguage:
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"])
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
         kept, connectives = _unless(kept, connectives, self.model.kind_operator["if"])
-        kept, connectives, merged = _merge_repeats(kept, connectives)
+        kept, connectives, merged = _merge_repeats(kept, connectives, self._opposite)
 
         def final(raw_index: int | None) -> int | None:  # a raw clause's index among those kept at last
             return None if raw_index not in mapping else merged[mapping[raw_index]]
@@ -262,6 +264,28 @@ class DomainLanguage:
             sentence, normalized.text, tuple(kept), connectives, adverbs, times, order, known, tuple(filler),
             any_order=raw.any_order, corrections=normalized.corrections,
         )
+
+    def _settle_pronouns(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
+        """A pronoun stands for the nearest thing named before it, unless another reading of
+        the clause is a task the classifier is much surer of ("turn on the lamp before you
+        take the cube, and leave it on": 'it' is the lamp, which can be on, not the cube)."""
+        for i, clause in enumerate(raw.clauses):
+            if not clause.readings:
+                continue
+            texts = [("be at " if clause.locative else "") + text for text in clause.readings]
+            others = [self.grounder.ground(text) for text in texts]
+            scores = self.predictor.rank([g.masked for g in others], self.model.embedder.embed([g.masked for g in others]))
+
+            def sureness(ranking: list[Ranked]) -> float:
+                return 0.0 if ranking[0].label == NONE else ranking[0].probability
+
+            best = max(range(len(others)), key=lambda j: sureness(scores[j]))
+            if sureness(scores[best]) > sureness(rankings[i]) + PRONOUN_MARGIN:
+                clause.text, grounded[i], rankings[i] = clause.readings[best], others[best], scores[best]
+
+    def _opposite(self, atom: Atom) -> Atom | None:
+        other = self.domain.complement(atom)
+        return other if isinstance(other, Atom) else None
 
     def _mark_approaches(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
         """"Go to the charger and plug in", "head over to the lamp, then switch it on": going
@@ -478,23 +502,41 @@ def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], befo
     return tuple(out)
 
 
-def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], merged: dict[int, int] | None = None):
+def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], opposite=None,
+                   merged: dict[int, int] | None = None):
     """"The purple cube, pick it up", "open the door, and once it is open, charge", "sit
     down and stay seated": two neighbouring clauses that ground the same atom are one
     task; the later one goes, and its relations (and time bounds, adverbs: see the
-    returned renumbering) pass to the earlier. Not when an order's condition follows
-    another's consequent: "when A, do B; when B holds, do C" has two conditionals."""
+    returned renumbering) pass to the earlier. Further apart too when the later one only
+    says the state is to last: "turn on the lamp before you take the cube, and leave it on
+    till you have it", "... and do not turn it off in between" (the opposite, negated;
+    ``opposite`` gives an atom's). Not when an order's condition follows another's
+    consequent: "when A, do B; when B holds, do C" has two conditionals."""
     merged = {c.index: c.index for c in clauses} if merged is None else merged
     consequents = {k.second for k in connectives if k.kind == "if"}
     conditions = {k.first for k in connectives if k.kind == "if"}
-    for a, b in zip(clauses, clauses[1:]):
-        if a.top.atom is None or a.top.atom != b.top.atom or a.negated != b.negated:
+    lasting = {k.first for k in connectives if k.kind in ("until", "while")}
+
+    def same_state(a: Clause, b: Clause) -> bool:
+        if a.top.atom is None or b.top.atom is None:
+            return False
+        if a.top.atom == b.top.atom and a.negated == b.negated:
+            return True
+        return b.negated and not a.negated and opposite is not None and opposite(b.top.atom) == a.top.atom
+
+    pairs = [(a, b) for i, a in enumerate(clauses) for b in clauses[i + 1:]]
+    for a, b in pairs:
+        repeated = b.index == a.index + 1 and a.top.atom is not None and a.top.atom == b.top.atom and (
+            a.negated == b.negated)
+        lasts = same_state(a, b) and (b.persists or b.negated or b.index in lasting)
+        if not (repeated or lasts):
             continue
         if a.index in consequents and b.index in conditions:
             continue
         keep, drop = a.index, b.index
-        kept = [replace(c, persists=a.persists or b.persists) if c.index == keep else c
-                for c in clauses if c.index != drop]
+        # a state said to last until something: the until says so, it is not kept a while
+        persists = a.persists or (b.persists and b.index not in lasting)
+        kept = [replace(c, persists=persists) if c.index == keep else c for c in clauses if c.index != drop]
         renumber = {c.index: i for i, c in enumerate(kept)}
         renumber[drop] = renumber[keep]
         kept = [replace(c, index=renumber[c.index]) for c in kept]
@@ -503,8 +545,25 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], m
             for k in connectives
             if {k.first, k.second} != {keep, drop}
         )
-        return _merge_repeats(kept, rest, {old: renumber[new] for old, new in merged.items()})
+        rest = _one_relation_a_pair(rest)
+        return _merge_repeats(kept, rest, opposite, {old: renumber[new] for old, new in merged.items()})
     return clauses, connectives, merged
+
+
+def _one_relation_a_pair(connectives: tuple[Connective, ...]) -> tuple[Connective, ...]:
+    """Of the relations between one pair of clauses, the one that says most: "open the door
+    before you take the cube, and keep it open until you have it" leaves "before" and
+    "until" (and an "and") between the door and the cube; "and" says least."""
+    plain = ("and", "then")
+    out = []
+    for k in connectives:
+        pair = {k.first, k.second}
+        rivals = [o for o in out if {o.first, o.second} == pair]
+        if not rivals:
+            out.append(k)
+        elif all(o.kind in plain for o in rivals) and k.kind not in plain:
+            out = [o for o in out if {o.first, o.second} != pair] + [k]
+    return tuple(out)
 
 
 def _known_phrases(domain: Domain, phrases: Mapping[str, Sequence[str]]) -> list[str]:
