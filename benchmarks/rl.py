@@ -55,7 +55,7 @@ def combine(runs: list[dict]) -> list[dict]:
         rows.append({
             "task": name, "formula": mine[0]["formula"], "optimum": mine[0]["optimum"],
             "successes": sum(r["success"] == 1.0 for r in mine), "optimal": sum(
-                r["success"] == 1.0 and (r["length"] == r["optimum"] or r["optimum"] == 0) for r in mine),
+                r["success"] == 1.0 and r["length"] == r["optimum"] for r in mine),
             "lengths": [r["length"] for r in mine],
             "median_first_perfect_episode": float(np.median(firsts)) if len(firsts) == len(mine) else None,
             "max_first_perfect_episode": max(firsts) if len(firsts) == len(mine) else None,
@@ -101,7 +101,7 @@ def table(result: dict) -> str:
     for row in result["formulas"]:
         formula = row["formula"].replace("|", "\\|")
         lengths = ", ".join(str(n) for n in row["lengths"])
-        optimum = "the horizon; optimum 0" if row["optimum"] == 0 else row["optimum"]
+        optimum = row["optimum"]
         median, worst = row["median_first_perfect_episode"], row["max_first_perfect_episode"]
         first = "not in every seed" if median is None else f"{median:,.0f} ({worst:,})"
         lines.append(f"| {row['task']}: `{formula}` | {row['successes']}/{seeds} | {lengths} ({optimum}) | {first} "

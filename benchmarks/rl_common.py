@@ -48,14 +48,13 @@ def train_run(name: str, seed: int, steps: int, **options):
     formula, overrides = found[name]
     optimum = plan(domain, formula, overrides).actions
     env = make_env(domain, formula, overrides)
-    # An invariant's episodes last its whole horizon, however short its optimum.
-    stop = env.unwrapped.horizon if optimum == () else len(optimum or ())
+    stop = len(optimum or ())  # the task done as soon as the optimum does it
     training = train_dqn(domain, formula, overrides, steps=steps, seed=seed, stop_length=stop, **options)
     greedy = evaluate(greedy_policy(training.model, env), env)
     row = {
         "task": name, "formula": str(formula), "optimum": None if optimum is None else len(optimum),
         "seed": seed, "success": greedy.success_rate, "robustness": greedy.mean_robustness,
-        "length": len(greedy.actions), "first_perfect_episode": training.curve.first_perfect,
+        "length": greedy.done_at, "episode": len(greedy.actions), "first_perfect_episode": training.curve.first_perfect,
         "episodes": training.curve.done_episodes, "seconds": round(training.seconds, 1), "actions": greedy.actions,
     }
     return row, training, greedy

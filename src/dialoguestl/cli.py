@@ -278,9 +278,7 @@ def _policy_command(args: argparse.Namespace) -> int:
         raise UsageError(f"policy: no behaviour satisfies {formula} within its horizon ({optimum.horizon} steps): "
                          f"the planner searched them all")
     env = make_env(domain, formula, overrides, args.reward)
-    # an invariant's episodes last its whole horizon, however short its optimum
-    target = None if optimum.actions is None else (env.unwrapped.horizon if optimum.actions == () else
-                                                   len(optimum.actions))
+    target = None if optimum.actions is None else len(optimum.actions)  # when the task is done, not the episode
     early = not args.no_early_stop
     training = train_dqn(domain, formula, overrides, steps=args.steps, seed=args.seed, reward=args.reward,
                          progress_bar=not args.json and sys.stderr.isatty(),
@@ -295,6 +293,7 @@ def _policy_command(args: argparse.Namespace) -> int:
         "satisfied": greedy.success_rate == 1.0,
         "robustness": greedy.mean_robustness,
         "episode_length": len(greedy.actions),
+        "done_after": greedy.done_at,
         "actions": greedy.actions,
         "optimum_length": None if optimum.actions is None else len(optimum.actions),
         "planner": "complete" if optimum.complete else f"stopped at its {optimum.stopped}",
@@ -311,7 +310,8 @@ def _policy_command(args: argparse.Namespace) -> int:
     shortest = report["optimum_length"] if optimum.actions is not None else f"unknown ({report['planner']})"
     print(f"formula         {formula}")
     print(f"greedy policy   {'satisfies' if report['satisfied'] else 'violates'} it (robustness {report['robustness']:g}), "
-          f"{report['episode_length']} steps; the planner's optimum: {shortest}")
+          f"done after {report['done_after']} steps (the episode: {report['episode_length']}); the planner's optimum: "
+          f"{shortest}")
     print(f"actions         {' '.join(greedy.actions)}")
     stop = f", stopped early at step {training.steps:,} of {args.steps:,}" if report["stopped_early"] else ""
     print(f"training        {report['episodes']} episodes, {training.seconds:.0f} s{stop}; first 100% greedy success "

@@ -137,7 +137,7 @@ def test_teach_the_running_example_and_watch_the_learned_policy(page):
     status = page.locator("#policy-status[data-success]")
     status.wait_for(timeout=240_000)
     assert status.get_attribute("data-success") == "true"
-    sync_api.expect(status).to_contain_text("satisfies the formula in")
+    sync_api.expect(status).to_contain_text("satisfies the formula: the task is done after")
     sync_api.expect(page.locator("#policy-picture")).to_be_visible()
     page.wait_for_timeout(3_500)  # let the animation reach the end of the path
     shot(page, "policy")

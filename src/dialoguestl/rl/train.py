@@ -16,6 +16,7 @@ from dialoguestl.domain import Domain
 from dialoguestl.rl.env import STLEnv
 from dialoguestl.rl.rewards import REWARDS
 from dialoguestl.stl import Formula
+from dialoguestl.stl.progression import verdict_at_end
 from dialoguestl.threads import use_torch_threads
 
 DEFAULT_REWARD = "shaped"
@@ -65,6 +66,10 @@ class Evaluation:
     episodes: int
     trace: list = field(default_factory=list, repr=False)  # the last rollout's states
     actions: list = field(default_factory=list)
+    # The last rollout's task was done after this many actions: from then on the trace may
+    # end at any step and satisfy the formula (an invariant's episode runs to its horizon,
+    # "fetch the cube, never touch the water" past the cube). None if it never was.
+    done_at: int | None = None
 
 
 def greedy_policy(model: DQN, env):
@@ -84,28 +89,36 @@ def greedy_policy(model: DQN, env):
     return act
 
 
-def rollout(policy, env, seed: int) -> tuple[dict, list, list]:
+def rollout(policy, env, seed: int) -> tuple[dict, list, list, int | None]:
+    """One episode: its last info, trace and actions, and when the task was done."""
     obs, _ = env.reset(seed=seed)
     actions = []
+    may_end = [verdict_at_end(env.unwrapped.residual)]  # after each number of actions
     while True:
         action = policy(obs)
         obs, _, terminated, truncated, info = env.step(action)
         actions.append(env.unwrapped.domain.actions[int(action)])
+        may_end.append(verdict_at_end(env.unwrapped.residual))
         if terminated or truncated:
-            return info, list(env.unwrapped.trace), actions
+            done_at = None
+            for t in range(len(may_end) - 1, -1, -1):
+                if not may_end[t]:
+                    break
+                done_at = t
+            return info, list(env.unwrapped.trace), actions, done_at
 
 
 def evaluate(policy, env, episodes: int = 1, seed: int = 0) -> Evaluation:
     """Greedy rollouts; each episode starts from ``seed + i`` (a random start if the env has them)."""
-    infos, trace, actions = [], [], []
+    infos, trace, actions, done_at = [], [], [], None
     for i in range(episodes):
-        info, trace, actions = rollout(policy, env, seed + i)
+        info, trace, actions, done_at = rollout(policy, env, seed + i)
         infos.append(info)
     return Evaluation(
         float(np.mean([i["is_success"] for i in infos])),
         float(np.mean([np.clip(i["robustness"], -1e6, 1e6) for i in infos])),
         float(np.mean([len(t) - 1 for t in [trace]])) if episodes == 1 else float("nan"),
-        episodes, trace, actions,
+        episodes, trace, actions, done_at,
     )
 
 
@@ -137,14 +150,15 @@ class LearningCurve(BaseCallback):
             self.last_eval_step = self.num_timesteps
             result = evaluate(greedy_policy(self.model, self.eval_env), self.eval_env, self.episodes)
             self.points.append((self.done_episodes, result.success_rate, result.mean_robustness))
-            score = (result.success_rate, -len(result.actions))
+            done = result.done_at if result.done_at is not None else len(result.actions)
+            score = (result.success_rate, -done)
             if self.best is None or score > self.best:
                 self.best = score
                 self.best_weights = copy.deepcopy(self.model.policy.state_dict())
             if result.success_rate == 1.0 and self.first_perfect is None:
                 self.first_perfect = self.done_episodes
             self.successes_in_a_row = self.successes_in_a_row + 1 if result.success_rate == 1.0 else 0
-            if self.stop_length is not None and result.success_rate == 1.0 and len(result.actions) <= self.stop_length:
+            if self.stop_length is not None and result.success_rate == 1.0 and done <= self.stop_length:
                 return False
             if self.stable is not None and self.successes_in_a_row >= self.stable:
                 return False
@@ -165,8 +179,8 @@ def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_
               stop_length: int | None = None, callback: BaseCallback | None = None,
               exploring_starts: float = 0.5, explore_all_actions: bool = False,
               gamma: float | None = None) -> Training:
-    """Train DQN for at most ``steps``; stop early once the greedy policy succeeds in at
-    most ``stop_length`` steps (the planner's optimum), or has succeeded in ``stable``
+    """Train DQN for at most ``steps``; stop early once the greedy policy succeeds and has
+    done the task within ``stop_length`` steps (the planner's optimum), or has succeeded in ``stable``
     evaluations in a row (when no optimum is known), or when ``callback`` (say, a
     progress bar with a cancel button) says stop.
 

@@ -94,10 +94,9 @@ class Trainer:
                                                "searched them all)")
                 return
             env = make_env(self.domain, formula, settings)
-            # An invariant's episodes last its whole horizon, however short its optimum; without a
-            # plan (the planner gave up) training stops at the first satisfying greedy policy.
-            target = None if optimum.actions is None else (
-                env.unwrapped.horizon if optimum.actions == () else len(optimum.actions))
+            # Training stops once the greedy policy has done the task as soon as the planner's optimum;
+            # without a plan (the planner gave up), after a few satisfying evaluations in a row.
+            target = None if optimum.actions is None else len(optimum.actions)
             self.store.update_policy(session_id, phase="training")
             training = train_dqn(self.domain, formula, settings, steps=steps, seed=seed, stop_length=target,
                                  stable=STABLE if target is None else None,
@@ -105,7 +104,7 @@ class Trainer:
             greedy = evaluate(greedy_policy(training.model, env), env)
             result = {
                 "success": bool(greedy.success_rate == 1.0), "robustness": greedy.mean_robustness,
-                "length": len(greedy.actions), "actions": greedy.actions,
+                "length": len(greedy.actions), "done_after": greedy.done_at, "actions": greedy.actions,
                 "optimum": None if optimum.actions is None else list(optimum.actions),
                 "episodes": training.curve.done_episodes,
                 "first_success_episode": training.curve.first_perfect, "seconds": round(training.seconds, 1),

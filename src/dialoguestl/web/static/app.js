@@ -489,7 +489,7 @@ function showPolicy(policy) {
   const shortest = r.optimum === null ? " (the planner gave up on the shortest)"
     : r.optimum.length ? ` (the shortest possible: ${r.optimum.length})` : "";
   status.textContent = `Training ${policy.status} after ${r.episodes.toLocaleString()} episodes. ` +
-    `The learned behaviour ${verdict} in ${r.length} steps${shortest}.`;
+    `The learned behaviour ${verdict}: the task is done after ${r.done_after ?? r.length} steps${shortest}.`;
   status.dataset.success = String(r.success);
   animate($("policy-picture"), r.actions, page.session.settings, true);
 }
