@@ -313,7 +313,8 @@ class Session:
         else:
             task.constraints |= {i for i in others if negated[i]}  # only negated tasks: all constraints
         held = {t.clause for t in understanding.times if t.kind == "for" and t.clause is not None}
-        held |= {c.index for c in clauses if c.persists}
+        lasting = {r.first for r in task.relations if r.kind in ("until", "while")}  # kept until: the until says
+        held |= {c.index for c in clauses if c.persists and c.index not in lasting}
         task.stays = {i for i in free if i in held and i not in always and not negated[i]}
         task.any_order = understanding.any_order
 

@@ -243,7 +243,8 @@ class DomainLanguage:
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"])
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
         kept, connectives = _unless(kept, connectives, self.model.kind_operator["if"])
-        kept, connectives, merged = _merge_repeats(kept, connectives, self._opposite)
+        kept, connectives, merged = _merge_repeats(kept, connectives, self._opposite,
+                                                   until_operator=self.model.kind_operator["until"])
 
         def final(raw_index: int | None) -> int | None:  # a raw clause's index among those kept at last
             return None if raw_index not in mapping else merged[mapping[raw_index]]
@@ -503,7 +504,7 @@ def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], befo
 
 
 def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], opposite=None,
-                   merged: dict[int, int] | None = None):
+                   merged: dict[int, int] | None = None, until_operator: str = "U"):
     """"The purple cube, pick it up", "open the door, and once it is open, charge", "sit
     down and stay seated": two neighbouring clauses that ground the same atom are one
     task; the later one goes, and its relations (and time bounds, adverbs: see the
@@ -524,6 +525,9 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
             return True
         return b.negated and not a.negated and opposite is not None and opposite(b.top.atom) == a.top.atom
 
+    def neighbours_only(a: Clause, b: Clause) -> bool:  # "sit down and stay seated": a repeat, not kept until
+        return not any(k.first == b.index and k.second > b.index for k in connectives)
+
     pairs = [(a, b) for i, a in enumerate(clauses) for b in clauses[i + 1:]]
     for a, b in pairs:
         repeated = b.index == a.index + 1 and a.top.atom is not None and a.top.atom == b.top.atom and (
@@ -534,6 +538,12 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         if a.index in consequents and b.index in conditions:
             continue
         keep, drop = a.index, b.index
+        # "lamp on and keep it on, then take the cube": kept until the next task, an until
+        kept_until = lasts and b.persists and not neighbours_only(a, b)
+        connectives = tuple(
+            replace(k, kind="until", operator=until_operator) if kept_until and k.first == drop and k.second > drop
+            and k.kind in ("then", "and") else k for k in connectives)
+        lasting = {k.first for k in connectives if k.kind in ("until", "while")}
         # a state said to last until something: the until says so, it is not kept a while
         persists = a.persists or (b.persists and b.index not in lasting)
         kept = [replace(c, persists=persists) if c.index == keep else c for c in clauses if c.index != drop]
@@ -546,7 +556,7 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
             if {k.first, k.second} != {keep, drop}
         )
         rest = _one_relation_a_pair(rest)
-        return _merge_repeats(kept, rest, opposite, {old: renumber[new] for old, new in merged.items()})
+        return _merge_repeats(kept, rest, opposite, {old: renumber[new] for old, new in merged.items()}, until_operator)
     return clauses, connectives, merged
 
 
