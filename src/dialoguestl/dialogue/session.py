@@ -307,7 +307,7 @@ class Session:
         task.optional_constraints = always - task.constraints  # "always A": a constraint, or a response
         others = [i for i in free if i not in always]
         if any(not negated[i] for i in others):
-            # "get the cube without touching the water": a negated task beside a goal is most
+            # "get the key without touching the stove": a negated task beside a goal is most
             # likely a constraint; the demonstrations and the answers may still say otherwise
             task.optional_constraints |= {i for i in others if negated[i]}
         else:

@@ -52,7 +52,7 @@ class Lexicon:
         for operator, phrases in data["adverbs"].items():
             add("adverb", operator, phrases)
         add("negator", "!", data["negators"])
-        add("negator", LOCATIVE, data["locative_negators"])  # "stay away from the chair": not be at it
+        add("negator", LOCATIVE, data["locative_negators"])  # "stay away from the desk": not be at it
         add("first", "first", data["sequence_first"])
         add("beforehand", "beforehand", data["beforehand"])
         add("reason", "reason", data["reasons"])

@@ -69,7 +69,7 @@ class Speller:
         """The text with its misspellings corrected, and what was corrected where."""
         words = list(WORD.finditer(text))
         meant = [m.group(0) for m in words]
-        for _ in range(2):  # the second time, each choice sees its neighbours mended ("opne teh door")
+        for _ in range(2):  # the second time, each choice sees its neighbours mended ("opne teh box")
             for i, match in enumerate(words):
                 word = match.group(0)
                 before = meant[i - 1] if i else None

@@ -98,7 +98,10 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSent
         if piece is not None and piece.kind == "connective":
             segments.append(current)
             current = _new_segment()
-            current["connective"] = (piece.label, doc[piece.start : piece.end].text)
+            label = piece.label
+            if label == "after" and piece.end < len(doc) and doc[piece.end].tag_ == "VB":
+                label = "then"  # "and after go to the desk": the adverb, afterwards
+            current["connective"] = (label, doc[piece.start : piece.end].text)
             i = piece.end
             continue
         if piece is None and _unknown_connective(token, lexicon) and current["content"]:
@@ -207,7 +210,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
         clause.bare = all(doc[i].pos_ in ("DET", "NOUN", "PROPN", "PUNCT") for i in content)
         if connective is not None:
             kind, words = connective
-            if kind.endswith(NEGATING):  # "..., without touching the water": a clause negated
+            if kind.endswith(NEGATING):  # "..., without touching the stove": a clause negated
                 kind = kind[: -len(NEGATING)]
                 clause.negated = True
             if kind == "unknown":
@@ -327,7 +330,7 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
             clause.text = head + " " + clause.text
             heads[number] = head
         if before.negated and not clause.negated and (clause.joiner in ("and", "or") or listed):
-            # "never touch the water or the walls", "stay away from the chair and the lamp"
+            # "never touch the stove or the sink", "stay away from the desk and the bed"
             clause.negated, clause.locative = True, before.locative
             clause.adverbs = clause.adverbs or list(before.adverbs)
 

@@ -216,7 +216,7 @@ class DomainLanguage:
         normalized = normalize(sentence, self.speller.correct)
         doc = self.model.nlp(normalized.text)
         raw = split(doc, self.model.lexicon, self.action_verbs)
-        # "stay away from the chair": the classifier reads what is not to be: being at the chair
+        # "stay away from the desk": the classifier reads what is not to be: being at the desk
         grounded = [self.grounder.ground(("be at " if clause.locative else "") + clause.text) for clause in raw.clauses]
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
@@ -393,7 +393,10 @@ class DomainLanguage:
             forward = bool(clause.marker) and following is not None and (position == 0 or not (
                 following.marker or following.joiner or following.connective_unknown))
             kind, text, certain = None, None, True
-            if clause.marker:
+            if clause.marker == "after" and clause.joiner in ("and", "then") and following is None and position > 0:
+                # "open the box and after you take the key": nothing follows to come after it
+                kind, text = "then", f"{clause.joiner_text} {clause.marker_text}"
+            elif clause.marker:
                 kind, text = clause.marker, clause.marker_text
             elif clause.joiner and position > 0:
                 kind, text = clause.joiner, clause.joiner_text
@@ -538,7 +541,7 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         if a.index in consequents and b.index in conditions:
             continue
         keep, drop = a.index, b.index
-        # "lamp on and keep it on, then take the cube": kept until the next task, an until
+        # "light on and keep it on, then take the key": kept until the next task, an until
         kept_until = lasts and b.persists and not neighbours_only(a, b)
         connectives = tuple(
             replace(k, kind="until", operator=until_operator) if kept_until and k.first == drop and k.second > drop

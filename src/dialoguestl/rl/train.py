@@ -68,7 +68,7 @@ class Evaluation:
     actions: list = field(default_factory=list)
     # The last rollout's task was done after this many actions: from then on the trace may
     # end at any step and satisfy the formula (an invariant's episode runs to its horizon,
-    # "fetch the cube, never touch the water" past the cube). None if it never was.
+    # "fetch the key, never touch the stove" past the key). None if it never was.
     done_at: int | None = None
 
 

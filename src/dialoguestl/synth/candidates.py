@@ -205,7 +205,7 @@ def enumerate_candidates(problem: Problem) -> list[Candidate]:
     canonical form. Candidates are over placeholders ``L0, L1, ...``: see :func:`fill`."""
     found: dict[Formula, Candidate] = {}
     roles = [(problem.constraints, 0.0)]
-    if problem.optional_constraints:  # "get the cube without touching the water": a constraint first
+    if problem.optional_constraints:  # "get the key without touching the stove": a constraint first
         roles.insert(0, (problem.constraints | problem.optional_constraints, CONSTRAINT_READING))
     for constraints, bonus in roles:
         for formula, n, score in _readings(problem, constraints):
