@@ -92,6 +92,14 @@ def test_an_unclear_phrase_is_asked_again(paper_tasks):
     assert str(result.formula) == "F[0,5](fireOff)"
 
 
+def test_an_unclear_phrase_that_is_not_part_of_the_task_is_set_aside(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_0")
+    result = _learn(paper_tasks, task, "Please you never go into wall, in any time.")
+    assert [(e.question.kind, e.answer) for e in result.exchanges][0] == ("paraphrase", "does not apply")
+    assert str(result.formula) == "G[0,1000](!robotAtWall)"
+    assert result.understanding.filler == ("go into in any time",)
+
+
 def test_order_is_asked_only_when_the_sentence_leaves_it_open(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_5")
     kinds = [e.question.kind for e in _learn(paper_tasks, task, task.sentences[0]).exchanges]

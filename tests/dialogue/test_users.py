@@ -31,6 +31,8 @@ def test_argument_and_paraphrase_and_label(oracle):
     assert oracle.ask(Question("argument", "?", atom="itemOnRobot", position=0)) == "purpleCube"
     phrase = oracle.ask(Question("paraphrase", "?", grounded=(parse("lampOn"),)))
     assert phrase == "the robot holds the purple cube"
+    everything = (parse("lampOn"), parse("itemOnRobot(purpleCube)"))
+    assert oracle.ask(Question("paraphrase", "?", grounded=everything)) == NOT_APPLICABLE  # "yeah": not the task
     good = ("up", "up", "left", "up", "up", "left", "up", "left", "lampOn", "right", "right", "right", "right", "pick:purpleCube")
     assert oracle.ask(Question("label", "?", demo=good)) is True
     lamp_off_again = good[:9] + ("lampOff",) + good[9:]
@@ -57,6 +59,9 @@ def test_parse_answer():
     assert parse_answer(which, "green") == "greenCube"
     with pytest.raises(AnswerError, match="purple cube, green cube"):
         parse_answer(which, "red")
+    unclear = Question("paraphrase", "?")
+    assert parse_answer(unclear, " the lamp is on ") == "the lamp is on"
+    assert parse_answer(unclear, "Not part of the task.") == NOT_APPLICABLE
 
 
 def test_terminal_asks_again_with_a_hint():

@@ -387,3 +387,11 @@ def test_json_form(read):
     assert data["connectives"][0]["operator"] == "U"
     assert data["clauses"][0]["confidence"] > 0.5
     assert isinstance(data["clauses"][0]["runners_up"], list)
+
+
+def test_a_clause_set_aside_joins_its_neighbours(read):
+    result = read("Open the door, then turn on the lamp, and after that pick up the key")
+    aside = result.without([1])
+    assert atoms(aside) == ["doorOpen", "itemOnRobot(key)"]
+    assert relations(aside) == [("then", "&", 0, 1)]
+    assert aside.order == ((0, 1),) and aside.filler == ("turn on the lamp",)

@@ -157,8 +157,14 @@ class Session:
         understanding = self.understanding = self.language.understand(self.sentence)
         if not understanding.clauses:
             raise SessionError("the sentence names no task")
-        clauses = [self._brought_about(clause, self._settle_atom(clause, understanding))
-                   for clause in understanding.clauses]
+        settled = [self._settle_atom(clause, understanding) for clause in understanding.clauses]
+        dropped = [clause.index for clause, choice in zip(understanding.clauses, settled) if choice is None]
+        if dropped:  # the user said these are not part of the task
+            understanding = self.understanding = understanding.without(dropped)
+            settled = [choice for choice in settled if choice is not None]
+            if not understanding.clauses:
+                raise SessionError("the sentence names no task")
+        clauses = [self._brought_about(clause, choice) for clause, choice in zip(understanding.clauses, settled)]
         enumerated = 0
         tried = []
         for choice in self._beam(understanding, clauses):
@@ -189,16 +195,20 @@ class Session:
             raise SessionError("; and before that, ".join(reversed(self.rejected)))
         raise SessionError(self._why_not(tried))
 
-    def _settle_atom(self, clause: Clause, understanding: Understanding) -> AtomChoice:
-        """The clause's atom, after a paraphrase question if unclear and argument questions."""
+    def _settle_atom(self, clause: Clause, understanding: Understanding) -> AtomChoice | None:
+        """The clause's atom, after a paraphrase question if unclear and argument questions;
+        None if the user answers that the clause is not part of the task."""
         choice = clause.top
         slots = clause.slots
         if clause.unclear:
             grounded = tuple(c.top.atom for c in understanding.clauses if not c.unclear and c.top.atom is not None)
             answer = self.ask(Question(
-                "paraphrase", f"I don't understand '{clause.text}'. Could you say it another way?",
+                "paraphrase", f"I don't understand '{clause.text}'. Could you say it another way? "
+                "(or 'not part of the task')",
                 about=(clause.text,), grounded=grounded,
             ))
+            if answer == NOT_APPLICABLE:
+                return None
             reread = self.language.understand(str(answer))
             if reread.clauses:
                 choice, slots = reread.clauses[0].top, reread.clauses[0].slots

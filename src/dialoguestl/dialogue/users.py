@@ -14,7 +14,10 @@ formula:
 - argument: the value of that parameter in the target's atom of that name (the one no
   other clause uses, when there are several); "does not apply" if it has none;
 - paraphrase: the domain's standard phrase for the target atom that the unclear phrase
-  stands for: the first target atom no confident phrase grounds yet;
+  stands for: the first target atom no confident phrase grounds yet, else one the target
+  has more often than the phrases ground it; "does not apply" when the confident phrases
+  ground all of the target (the unclear one is not part of the task: "yeah", "whatever
+  you end up doing");
 - label: whether the target holds on the demonstration.
 """
 
@@ -22,6 +25,7 @@ from __future__ import annotations
 
 import json
 import re
+from collections import Counter
 from dataclasses import replace
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
@@ -29,7 +33,7 @@ from pathlib import Path
 
 from dialoguestl.dialogue.questions import Question
 from dialoguestl.domain import Domain
-from dialoguestl.stl import Always, Eventually, Formula, Interval, Until, atoms, canonical, finite_reading, satisfies
+from dialoguestl.stl import Atom, Always, Eventually, Formula, Interval, Until, atoms, canonical, finite_reading, satisfies
 from dialoguestl.stl.ast import children, map_children
 from dialoguestl.synth.candidates import precedes
 
@@ -42,6 +46,8 @@ _NO_LIMIT = {"no limit", "no time limit", "unlimited", "any time", "anytime", "w
              "infinity", "forever", "as long as it takes", "no rush", "take your time", "never mind the time"}
 _NOT_APPLICABLE = {"does not apply", "doesn't apply", "not applicable", "n/a", "na", "does not fit",
                    "doesn't fit", "that does not apply", "that doesn't apply", "no such thing", "irrelevant"}
+_NOT_PART = {"not part of the task", "not part of it", "ignore that", "ignore it", "ignore", "skip it",
+             "nothing", "never mind", "that is nothing", "that's nothing", "just talk"}
 _SECONDS = re.compile(r"([0-9]{1,12})\s*(?:s|secs?|seconds?)?\.?", re.ASCII)
 
 
@@ -86,6 +92,8 @@ def parse_answer(question: Question, text: str) -> object:
             if lowered in (str(symbol).lower(), name.lower()) or (lowered and lowered in name.lower().split()):
                 return symbol
         raise AnswerError(f"please choose one of: {', '.join(question.choice_names)}")
+    if " ".join(text.lower().replace("’", "'").strip(" .!").split()) in _NOT_APPLICABLE | _NOT_PART:
+        return NOT_APPLICABLE  # paraphrase: the phrase is not part of the task
     if not text:
         raise AnswerError("please type a phrase")
     return text
@@ -209,11 +217,15 @@ class OracleUser(User):
         return pick[0] if pick else NOT_APPLICABLE  # the target has no such atom: another reading
 
     def _paraphrase(self, question: Question) -> str:
-        grounded = set(question.grounded)
+        grounded = Counter(question.grounded)
         for atom in atoms(self.target):
             if atom not in grounded:
                 return self.domain.phrase(atom).holds
-        return self.domain.phrase(atoms(self.target)[0]).holds
+        uses = Counter(node for node in _preorder(self.target) if isinstance(node, Atom))
+        for atom, count in uses.items():
+            if count > grounded[atom]:
+                return self.domain.phrase(atom).holds
+        return NOT_APPLICABLE
 
     def _label(self, question: Question) -> bool:
         trace = self.domain.replay(list(question.demo), self.overrides)

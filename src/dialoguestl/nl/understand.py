@@ -120,6 +120,38 @@ class Understanding:
     any_order: bool = False  # "in any order", "whichever first": the order is the robot's to choose
     corrections: tuple[Correction, ...] = field(default=())  # misspelt words, as mended
 
+    def without(self, dropped: Sequence[int]) -> Understanding:
+        """The understanding with the clauses at ``dropped`` set aside as filler (the user
+        said they are not part of the task): the others renumbered, a dropped clause's
+        neighbours joined by the relation that led on from it ("A, yeah, then B": A then B),
+        its adverbs gone, its times the sentence's."""
+        gone = set(dropped)
+        new = {}
+        for clause in self.clauses:
+            if clause.index not in gone:
+                new[clause.index] = len(new)
+        connectives = list(self.connectives)
+        for index in sorted(gone):
+            touching = [k for k in connectives if index in (k.first, k.second)]
+            others = sorted({k.first if k.second == index else k.second for k in touching})
+            connectives = [k for k in connectives if k not in touching]
+            related = {frozenset((k.first, k.second)) for k in connectives}
+            if len(others) == 2 and frozenset(others) not in related:
+                before, after = others
+                lead = next(k for k in touching if after in (k.first, k.second))
+                connectives.append(replace(lead, first=before if lead.first == index else lead.first,
+                                           second=before if lead.second == index else lead.second))
+        clauses = tuple(replace(c, index=new[c.index]) for c in self.clauses if c.index in new)
+        connectives = tuple(replace(k, first=new[k.first], second=new[k.second]) for k in connectives)
+        order, known = _order(clauses, connectives)
+        return replace(
+            self, clauses=clauses, connectives=connectives, order=order, order_known=known or self.any_order,
+            adverbs=tuple(replace(a, clause=None if a.clause is None else new[a.clause])
+                          for a in self.adverbs if a.clause not in gone),
+            times=tuple(replace(b, clause=new.get(b.clause)) for b in self.times),
+            filler=self.filler + tuple(c.text for c in self.clauses if c.index in gone),
+        )
+
     def to_json(self) -> dict:
         return {
             "sentence": self.sentence,
