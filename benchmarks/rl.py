@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parent
 RESULTS = ROOT / "results" / "rl.json"
 TABLE = ROOT / "results" / "rl.md"
 DOCS = ROOT.parent / "docs"
-STEPS = 75_000  # the budget; training stops once the greedy policy is as short as the optimum
+STEPS = 150_000  # the budget; training stops once the greedy policy is as short as the optimum
 RANDOM_START_STEPS = 80_000
 SEEDS = (0, 1, 2)
 
