@@ -100,6 +100,14 @@ def test_an_unclear_phrase_that_is_not_part_of_the_task_is_set_aside(paper_tasks
     assert result.understanding.filler == ("go into in any time",)
 
 
+def test_an_act_said_twice_in_a_row_is_one_act(paper_tasks):
+    task = next(t for t in paper_tasks.tasks if t.id == "task_5")
+    result = _learn(paper_tasks, task, "Head to the far corner, (7,4), then pick up the green cube")
+    assert canonical(result.formula) == canonical(task.target)
+    assert [e.question.kind for e in result.exchanges] == ["time", "time"]  # the corner is (7,4): not asked
+    assert result.understanding.filler == ("head to the far corner",)
+
+
 def test_order_is_asked_only_when_the_sentence_leaves_it_open(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_5")
     kinds = [e.question.kind for e in _learn(paper_tasks, task, task.sentences[0]).exchanges]

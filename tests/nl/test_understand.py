@@ -395,3 +395,32 @@ def test_a_clause_set_aside_joins_its_neighbours(read):
     assert atoms(aside) == ["doorOpen", "itemOnRobot(key)"]
     assert relations(aside) == [("then", "&", 0, 1)]
     assert aside.order == ((0, 1),) and aside.filler == ("turn on the lamp",)
+
+
+@pytest.mark.parametrize(
+    ("sentence", "header", "expected"),
+    [
+        ("Do one of three things: sit down on the chair, open the door, or pick up the key",
+         "do one of 3 things", ["robotSittingOnChair", "doorOpen", "itemOnRobot(key)"]),
+        ("Grab any one of the items: the key or the green cube", "grab any one of the items",
+         ["itemOnRobot(key)", "itemOnRobot(greenCube)"]),
+        ("Get to one of these cells: 2,2 or 6,4 or 8,0", "get to one of these cells",
+         ["robotAt(2,2)", "robotAt(6,4)", "robotAt(8,0)"]),
+    ],
+)
+def test_a_clause_that_announces_a_list_is_not_a_task(read, sentence, header, expected):
+    result = read(sentence)
+    assert atoms(result) == expected and result.filler[-1].endswith(header.split()[-1])
+    assert {k.kind for k in result.connectives} == {"or"}
+
+
+def test_a_thing_and_its_state_borrow_no_verb(read):
+    result = read("pick up the purple cube, or sit on the chair, or lamp on")
+    assert [c.text for c in result.clauses][-1] == "lamp on" and atoms(result)[-1] == "lampOn"
+
+
+@pytest.mark.parametrize("sentence", ["lamp on, fire out, any order", "Two things, in any order: lamp on, fire out"])
+def test_a_list_in_any_order_has_no_order(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["lampOn", "fireOff"]
+    assert relations(result) == [("and", "&", 0, 1)] and result.order == () and result.order_known

@@ -55,6 +55,25 @@ class SessionError(ValueError):
     """The dialogue could not find a formula; says why."""
 
 
+def _repeats(understanding: Understanding, settled: list[AtomChoice | None], dropped: list[int]) -> list[int]:
+    """Clauses that say again what the clause they are joined to says: "the top right
+    corner, (8,0)", "take the key to (3,0) and put it down there", "grab one of the items:
+    the key, ...": the same atom, with the same sign, joined by 'and', 'or' or 'then' (a
+    state said twice in a row holds once; later, after another, it is a task again)."""
+    repeated: list[int] = []
+    for connective in understanding.connectives:
+        pair = (connective.first, connective.second)
+        if connective.operator not in ("&", "|") or any(i in dropped or i in repeated for i in pair):
+            continue
+        (a, b), (first, second) = (settled[i] for i in pair), (understanding.clauses[i] for i in pair)
+        if a.atom is not None and a.atom == b.atom and first.negated == second.negated \
+                and not (first.persists or second.persists):
+            # the one that said less (its parameters came from the other, or an answer), else the later
+            said_less = [c.index for c in (first, second) if c.top.atom is None]
+            repeated.append(said_less[0] if len(said_less) == 1 else max(pair))
+    return repeated
+
+
 class _Rejected(Exception):
     """The answers rule out the candidate being filled in; another is tried."""
 
@@ -159,9 +178,11 @@ class Session:
             raise SessionError("the sentence names no task")
         settled = [self._settle_atom(clause, understanding) for clause in understanding.clauses]
         dropped = [clause.index for clause, choice in zip(understanding.clauses, settled) if choice is None]
-        if dropped:  # the user said these are not part of the task
+        dropped += _repeats(understanding, settled, dropped)
+        if dropped:  # the user said these are not part of the task, or they say again what another says
+            dropped.sort()
             understanding = self.understanding = understanding.without(dropped)
-            settled = [choice for choice in settled if choice is not None]
+            settled = [choice for index, choice in enumerate(settled) if index not in dropped]
             if not understanding.clauses:
                 raise SessionError("the sentence names no task")
         clauses = [self._brought_about(clause, choice) for clause, choice in zip(understanding.clauses, settled)]
@@ -213,6 +234,9 @@ class Session:
             if reread.clauses:
                 choice, slots = reread.clauses[0].top, reread.clauses[0].slots
         if choice.atom is None and slots:
+            beside = self._said_beside(clause, understanding, choice, slots)
+            if beside is not None:
+                return beside
             args = list(choice.args)
             taken = tuple(c.top.args for c in understanding.clauses if c.top.name == choice.name and c is not clause)
             for position, slot in enumerate(slots):
@@ -229,6 +253,28 @@ class Session:
                 args[position] = answer
             choice = AtomChoice(choice.name, choice.probability, tuple(args))
         return choice
+
+    def _said_beside(self, clause: Clause, understanding: Understanding, choice: AtomChoice,
+                     slots) -> AtomChoice | None:
+        """The same act said beside it with what it leaves open: "carry the key to (3,0)
+        and set it down", "head to the far corner, (8,0)": a clause joined by 'and', 'or'
+        or 'then' with the same atom, complete, agreeing on every parameter this clause
+        says, where this one leaves a parameter open that nothing in its words narrows."""
+        for connective in understanding.connectives:
+            if connective.operator not in ("&", "|") or clause.index not in (connective.first, connective.second):
+                continue
+            other = understanding.clauses[connective.first + connective.second - clause.index]
+            top = other.top
+            if top.name != choice.name or top.atom is None or other.negated != clause.negated:
+                continue
+            fits = all(
+                value == slot.value if slot.value is not None
+                else len(slot.choices) == len(self.domain.values[slot.type]) and value in slot.choices
+                for slot, value in zip(slots, top.args)
+            )
+            if fits:
+                return AtomChoice(choice.name, choice.probability, top.args)
+        return None
 
     def _brought_about(self, clause: Clause, choice: AtomChoice) -> AtomChoice:
         """"The door first, then the charger" names the door, not what to do with it: if

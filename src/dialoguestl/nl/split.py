@@ -55,7 +55,7 @@ class RawClause:
     # Why the clause is not a task, if it is not: "mention" ("the window, shut it": it names
     # what a later pronoun refers to), "reason" ("the oven is hot, so turn it off"),
     # "approach" ("walk to the oven and turn it off"), "else" ("if it is not hot, ...": the
-    # rest of the "else" phrase).
+    # rest of the "else" phrase), "header" ("do one of these things: A, B or C").
     aside: str | None = None
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     locative: bool = False  # negated by "stay away from", "keep off": not to be at the place it names
@@ -322,7 +322,8 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         head = heads.get(number - 1) or _head(doc, before, action_verbs)
         # "A, B, or C" (not "if A, B": the comma after a condition ends it)
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
-        if (clause.joiner not in ("and", "or", "then") and not listed) or clause.marker or _has_verb(doc, clause.tokens):
+        if (clause.joiner not in ("and", "or", "then") and not listed) or clause.marker or _has_verb(doc, clause.tokens) \
+                or _states(doc, clause.tokens):
             continue
         if _CELL_TEXT.fullmatch(clause.text) and _CELL_TEXT.search(before.text):
             clause.text = _CELL_TEXT.sub(clause.text, before.text, count=1)
@@ -333,6 +334,13 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
             # "never touch the stove or the sink", "stay away from the desk and the bed"
             clause.negated, clause.locative = True, before.locative
             clause.adverbs = clause.adverbs or list(before.adverbs)
+
+
+def _states(doc: Doc, tokens: list[int]) -> bool:
+    """"lamp on", "the fire off": a thing and the state it is to be in, a clause with no verb
+    to borrow."""
+    last = doc[tokens[-1]]
+    return len(tokens) > 1 and last.text in _WORDS["state_particles"] and doc[tokens[-2]].pos_ in ("NOUN", "PROPN")
 
 
 def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | None:

@@ -254,6 +254,7 @@ class DomainLanguage:
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
         self._settle_pronouns(raw, grounded, rankings)
         self._mark_approaches(raw, grounded, rankings)
+        self._mark_headers(doc, raw, grounded, rankings)
         kept, filler, mapping = [], [], {}
         tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and c.aside is None
                  for c, r in zip(raw.clauses, rankings)]
@@ -261,14 +262,14 @@ class DomainLanguage:
             tasks = [True] * len(tasks)
         last_place: Location | None = None  # where "there" points: the last place named
         for index, (clause, ground, ranking) in enumerate(zip(raw.clauses, grounded, rankings)):
-            here = _location(ground)
+            here = _location(ground, last=True)  # "take the key to the desk and leave it there": the desk
             if not tasks[index]:
                 filler.append(clause.text)
                 last_place = here or last_place
                 continue
             mapping[index] = len(kept)
             # "stay there", "wait" (nowhere said): where the robot was last sent
-            there = last_place if here is None and (_PLACE_PRONOUNS.search(clause.text) or clause.persists) else None
+            there = last_place if _PLACE_PRONOUNS.search(clause.text) or clause.persists else None
             kept.append(self._clause(len(kept), clause, ground, ranking, there))
             last_place = here or last_place
         connectives = self._connectives(raw, mapping)
@@ -343,6 +344,18 @@ class DomainLanguage:
                 after.joiner, after.joiner_text = clause.joiner, clause.joiner_text
                 after.connective_unknown = clause.connective_unknown
                 after.first |= clause.first
+
+    def _mark_headers(self, doc, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
+        """"Do one of these three things: A, B or C", "get to one of these cells: ...": a
+        clause followed by a colon and two or more clauses, and names no whole task (no
+        atom, or one with a parameter it leaves open), announces the list after it."""
+        for i, clause in enumerate(raw.clauses[:-2]):
+            between = range(clause.tokens[-1] + 1, raw.clauses[i + 1].tokens[0])  # punctuation, filler
+            if clause.aside or clause.negated or not any(doc[j].text == ":" for j in between):
+                continue
+            label = rankings[i][0].label
+            if label == NONE or any(slot.value is None for slot in self._slots(label, grounded[i])):
+                clause.aside = "header"
 
     def _place_named(self, atom_name: str, ground: Grounded) -> PlaceMention | None:
         """The place that gives the atom its location, if a place (not coordinates) does."""
@@ -437,7 +450,8 @@ class DomainLanguage:
                 kind, confidence = self.model.kind_of(text)
                 certain = False
             elif position > 0 and not attached_forward:
-                kind, text, certain = "then", ",", False  # "do this, do that": a list of steps
+                # "do this, do that": a list of steps; in any order, a list of things to do
+                kind, text, certain = ("and", ",", True) if raw.any_order else ("then", ",", False)
             attached_forward = forward
             if kind is None:
                 continue
@@ -486,12 +500,12 @@ class _Blank(dict):
         return ""
 
 
-def _location(ground: Grounded, exclude: Sequence[tuple[int, int]] = ()) -> Location | None:
-    """The clause's own location: its coordinates, else the first place it names outside
-    the ``exclude`` token spans."""
+def _location(ground: Grounded, exclude: Sequence[tuple[int, int]] = (), last: bool = False) -> Location | None:
+    """The clause's own location: its coordinates, else the first (or ``last``) place it
+    names outside the ``exclude`` token spans."""
     if ground.cells:
         return Location(tuple(value for cell in ground.cells for value in cell))
-    for place in ground.places:
+    for place in reversed(ground.places) if last else ground.places:
         if not any(start <= place.start < end for start, end in exclude):
             return Location(values=place.values)
     return None
