@@ -30,6 +30,7 @@ def test_misspellings_are_mended(speller, typed, meant):
     "put it on the table",
     "go to (7,4) and wait there",
     "turn on the lamp, then pick up the purple cube",
+    "whenever the lamp is on, no water",  # "no" is not a slip of "on"
 ])
 def test_what_is_spelt_right_is_left_alone(speller, text):
     assert speller.correct(text) == (text, ())

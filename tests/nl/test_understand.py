@@ -424,3 +424,29 @@ def test_a_list_in_any_order_has_no_order(read, sentence):
     result = read(sentence)
     assert atoms(result) == ["lampOn", "fireOff"]
     assert relations(result) == [("and", "&", 0, 1)] and result.order == () and result.order_known
+
+
+@pytest.mark.parametrize("sentence", [
+    "Open the door and do not close it until you have picked up the green cube",
+    "Before taking the green cube, open the door, and don't close it until the cube is in your hands",
+])
+def test_not_undoing_a_state_until_something_keeps_it_until_then(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["doorOpen", "itemOnRobot(greenCube)"] or atoms(result) == ["itemOnRobot(greenCube)", "doorOpen"]
+    (relation,) = result.connectives
+    assert relation.operator == "U" and atoms(result)[relation.first] == "doorOpen"
+
+
+@pytest.mark.parametrize(("sentence", "second"), [
+    ("pick up the green cube, then put the cube down at (2,2)", "itemAt(greenCube,2,2)"),
+    ("pick up the purple cube, then the other cube", "itemOnRobot(greenCube)"),
+    ("pick up the purple cube, then a cube", "itemOnRobot(?)"),
+])
+def test_which_thing_a_determiner_picks(read, sentence, second):
+    assert atoms(read(sentence))[1] == second
+
+
+def test_the_one_who_acts_is_the_robot_not_a_thing(read):
+    result = read("Turn the lamp on and keep it on until it picks up the purple cube")
+    assert atoms(result) == ["lampOn", "itemOnRobot(purpleCube)"]
+    assert relations(result) == [("until", "U", 0, 1)]

@@ -7,14 +7,15 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from dialoguestl.domain import Domain
 from dialoguestl.nl.lexicon import lexicon
 
 _WORDS = "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True))
 _CELL = re.compile(rf"(?:\b(?:the |a )?(?:{_WORDS}) )?\(\s*(\d+)\s*,\s*(\d+)\s*\)")
-_ARTICLES = {"the", "a", "an", "that", "this", "one"}
+_DETERMINERS = lexicon()["determiners"]
+_ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"]}
 
 
 @dataclass(frozen=True)
@@ -24,6 +25,7 @@ class Mention:
     type: str
     words: str
     candidates: tuple
+    reference: str = "definite"  # "the box"; "indefinite": "a box"; "other": "the other box"
 
 
 @dataclass(frozen=True)
@@ -80,6 +82,9 @@ class Grounder:
                 i += 1
                 continue
             end, mention = found
+            before = out[-1] if out else None
+            reference = next((kind for kind in ("indefinite", "other") if before in _DETERMINERS[kind]), "definite")
+            mention = replace(mention, reference=reference)
             mentions.append(mention)
             spans.append((i, end))
             if out and out[-1] in _ARTICLES:

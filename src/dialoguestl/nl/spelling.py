@@ -10,7 +10,8 @@ common the word is in English; an English word a thousand times rarer than a kno
 one edit away is taken for a slip of it ("wile"). Any other real English word is
 corrected only where its pair with the word before is unknown and a known word one slip
 away makes a known pair with one of the two words before: a dropped double letter or two
-letters swapped ("turn of the fire", "turn it of" -> "off"). Informal spellings ("pls",
+letters swapped in a word of three or more ("turn of the fire", "turn it of" -> "off"; not
+"no" -> "on"). Informal spellings ("pls",
 "u") come from the lexicon's table, not from edit distance.
 """
 
@@ -123,6 +124,7 @@ class Speller:
         """The one known word a slip from ``word`` that makes a known pair with one of the
         (up to two) words ``before`` it ("turn it of": "turn ... off")."""
         slips = {word[:i] + word[i] + word[i:] for i in range(len(word))}  # a letter doubled
-        slips |= {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)}  # two swapped
+        if len(word) > 2:  # two swapped (of two letters, both readings are words: "no", "on")
+            slips |= {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)}
         fitting = [w for w in slips if w != word and w in self.known and any(self.pairs[(b, w)] for b in before)]
         return fitting[0] if len(fitting) == 1 else None

@@ -266,7 +266,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
     _share_verbs(doc, clauses, action_verbs)
-    _resolve_pronouns(doc, clauses)
+    _resolve_pronouns(doc, clauses, action_verbs)
     _mark_approaches(clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"]}
@@ -359,9 +359,10 @@ def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | No
 _PRONOUNS = re.compile(rf"\b({_alternatives(_WORDS['pronouns'])})\b")
 
 
-def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
+def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str] = frozenset()) -> None:
     """"If the gate is open, close it": 'it' becomes 'the gate' (the nearest other noun; in
-    its clause, the last one outside a prepositional phrase: "there is a box in the hall")."""
+    its clause, the last one outside a prepositional phrase: "there is a box in the hall").
+    Not the one who acts: in "until it picks up the box", 'it' is the robot."""
     mentions = []
     for index, clause in enumerate(clauses):
         tokens = set(clause.tokens)
@@ -369,7 +370,7 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
         direct = [chunk for chunk in chunks if chunk.root.dep_ != "pobj"] or chunks
         mentions.append(direct[-1].text if direct else None)
     for index, clause in enumerate(clauses):
-        if not _PRONOUNS.search(clause.text):
+        if not _PRONOUNS.search(clause.text) or _acts(doc, clause, action_verbs):
             continue
         nearest = next((j for j in range(index - 1, -1, -1) if mentions[j]), None)
         later = [m for m in mentions[index + 1 :] if m]
@@ -385,6 +386,13 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause]) -> None:
         if named.marker is None and named.joiner is None and (
                 named.text == antecedent or (nearest == index - 1 and _is_statement(doc, named))):
             named.aside = "mention"  # "the gate, close it", "the gate is open; close it"
+
+
+def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
+    """The clause's first pronoun is the subject of an action verb ("it picks up the box")."""
+    pronoun = next((doc[i] for i in clause.tokens if _PRONOUNS.fullmatch(doc[i].lower_)), None)
+    return pronoun is not None and pronoun.dep_ == "nsubj" and pronoun.head.pos_ == "VERB" and (
+        pronoun.head.lemma_ in action_verbs or pronoun.head.lower_ in action_verbs)
 
 
 def _is_statement(doc: Doc, clause: RawClause) -> bool:
