@@ -43,6 +43,6 @@ def test_the_lexicon_has_one_list_per_concept():
                     owner.setdefault(phrase, where)
 
     for section in ("connectives", "negating_connectives", "adverbs", "negators", "locative_negators", "fillers",
-                    "any_order", "choice", "persisting", "sequence_first", "beforehand", "reasons", "ignored"):
+                    "any_order", "choice", "persisting", "persisting_at", "sequence_first", "beforehand", "reasons", "ignored"):
         walk(data[section], section)
     assert not clashes, clashes

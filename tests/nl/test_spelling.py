@@ -20,6 +20,7 @@ def speller():
     ("if the fire is on turn it of", "if the fire is on turn it off"),
     ("pls grab the purpel block", "please grab the purple block"),
     ("sit on the chiar", "sit on the chair"),
+    ("if the dor is open, close it", "if the door is open, close it"),  # a rare word, out of place
 ])
 def test_misspellings_are_mended(speller, typed, meant):
     assert speller.correct(typed)[0] == meant
@@ -31,6 +32,7 @@ def test_misspellings_are_mended(speller, typed, meant):
     "go to (7,4) and wait there",
     "turn on the lamp, then pick up the purple cube",
     "whenever the lamp is on, no water",  # "no" is not a slip of "on"
+    "stay off (2,3) until the key is yours",  # a common word, not a slip of "your"
 ])
 def test_what_is_spelt_right_is_left_alone(speller, text):
     assert speller.correct(text) == (text, ())

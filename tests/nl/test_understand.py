@@ -450,3 +450,24 @@ def test_the_one_who_acts_is_the_robot_not_a_thing(read):
     result = read("Turn the lamp on and keep it on until it picks up the purple cube")
     assert atoms(result) == ["lampOn", "itemOnRobot(purpleCube)"]
     assert relations(result) == [("until", "U", 0, 1)]
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("Turn on the lamp and then stay right there at the lamp for 5 seconds", ["lampOn", "robotAt(0,0)"]),
+    ("Pick up the green cube and then stay where you are for 5 seconds", ["itemOnRobot(greenCube)", "robotAt(7,4)"]),
+    ("Grab the green cube, then don't move off its cell for five seconds", ["itemOnRobot(greenCube)", "robotAt(7,4)"]),
+    ("Douse the fire and then wait there for 6 seconds", ["fireOff", "robotAt(1,5)"]),
+])
+def test_staying_somewhere_after_a_task_is_being_at_that_place(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == expected and result.clauses[1].persists
+    assert [(t.seconds, t.kind, t.clause) for t in result.times] == [(int(sentence.split()[-2].replace("five", "5")), "for", 1)]
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("Open the door first, charge after", ["doorOpen", "chargerPlugged"]),  # 'charge': tagged a noun
+    ("so um, that fire - just shut it off for me", ["fireOff"]),  # 'that fire': no noun phrase in the parse
+    ("fire off first, keep it off, then key", ["fireOff", "itemOnRobot(key)"]),  # 'fire': tagged a verb
+])
+def test_telegraphic_orders_keep_their_words(read, sentence, expected):
+    assert atoms(read(sentence)) == expected

@@ -60,6 +60,7 @@ class Lexicon:
         add("any_order", "any_order", data["any_order"])
         add("choice", "choice", data["choice"])
         add("persist", "persist", data["persisting"])
+        add("persist", "at", data["persisting_at"]["at"])  # "do not leave the desk": stay at it
         add("ignored", "ignored", data["ignored"])
 
     def pieces(self, doc: Doc) -> list[Piece]:

@@ -7,7 +7,8 @@ known word nearest in edit distance (symspellpy's SymSpell; at most 1 edit for w
 to 5 letters, 2 for longer ones, none for shorter), the tie broken by the words around it
 (how often each reading's neighbouring pairs occur in the known phrases) and then by how
 common the word is in English; an English word a thousand times rarer than a known word
-one edit away is taken for a slip of it ("wile"). Any other real English word is
+one edit away is taken for a slip of it ("wile"), or, if it is uncommon, twenty times
+rarer where the known word fits the words around it ("the dor is open"; not "yours"). Any other real English word is
 corrected only where its pair with the word before is unknown and a known word one slip
 away makes a known pair with one of the two words before: a dropped double letter or two
 letters swapped in a word of three or more ("turn of the fire", "turn it of" -> "off"; not
@@ -28,6 +29,8 @@ WORD = re.compile(r"[a-z]+")
 # Inflections a dictionary may leave out: (suffix, a letter the stem may have lost with it).
 SUFFIXES = (("ing", "e"), ("ed", "e"), ("es", ""), ("s", ""), ("ly", ""))
 RARE = 1000  # an English word this many times rarer than a known word one edit away is taken for a slip
+RARE_IN_CONTEXT = 20  # ... or this many times, where the known word fits the words around it,
+UNCOMMON = 5_000_000  # for a word counted fewer times than this in the frequency list ("dor", not "yours")
 
 
 @dataclass(frozen=True)
@@ -80,7 +83,7 @@ class Speller:
                 elif word not in self.known and not self._english(word):
                     meant[i] = self._nearest(word, before, after) or word
                 elif word not in self.known and word in self.english:
-                    meant[i] = self._nearest(word, before, after, rarer_than=self.english[word] * RARE) or word
+                    meant[i] = self._nearest(word, before, after, rarer_than=self.english[word]) or word
                 elif before is not None and self.pairs and (before, word) not in self.pairs:
                     meant[i] = self._slip(word, [w for w in meant[max(0, i - 2): i]]) or word
         corrections = tuple(Correction(m.start(), m.end(), m.group(0), w)
@@ -101,24 +104,30 @@ class Speller:
         return False
 
     def _nearest(self, word: str, before: str | None, after: str | None, rarer_than: int | None = None) -> str | None:
-        """The known word nearest to ``word``; with ``rarer_than``, one edit away and at least
-        that common in English ("wile" for "while", not "cary" for "carry")."""
+        """The known word nearest to ``word``; for an English word as common as ``rarer_than``,
+        one edit away and RARE times commoner in English ("wile" for "while"), or
+        RARE_IN_CONTEXT times where it fits the words around ("the dor is open": "door")."""
         from symspellpy import Verbosity
 
         if len(word) < 3:
             return None
         distance = 1 if len(word) <= 5 or rarer_than is not None else 2
         found = self.symspell.lookup(word, Verbosity.CLOSEST, max_edit_distance=distance)
-        if rarer_than is not None:
-            found = [c for c in found if c.distance > 0 and self.english.get(c.term, 0) >= rarer_than]
+        if rarer_than is not None:  # an English word: only for a much commoner one, more so out of context
+            found = [c for c in found if c.distance > 0 and self.english.get(c.term, 0) >= rarer_than * (
+                RARE_IN_CONTEXT if rarer_than < UNCOMMON and self._context(before, c.term, after) else RARE)]
         if not found:
             return None
 
         def fit(candidate) -> tuple:
-            context = self.pairs[(before, candidate.term)] + self.pairs[(candidate.term, after)]
+            context = self._context(before, candidate.term, after)
             return context > 0, context, candidate.count
 
         return max(found, key=fit).term
+
+    def _context(self, before: str | None, word: str, after: str | None) -> int:
+        """How often ``word`` follows ``before`` and precedes ``after`` in the known phrases."""
+        return self.pairs[(before, word)] + self.pairs[(word, after)]
 
     def _slip(self, word: str, before: list[str]) -> str | None:
         """The one known word a slip from ``word`` that makes a known pair with one of the

@@ -60,6 +60,7 @@ class RawClause:
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     locative: bool = False  # negated by "stay away from", "keep off": not to be at the place it names
     persists: bool = False  # "stay there", "don't let go of it", "remain seated": kept a while once reached
+    stays_at: bool = False  # "do not leave it", "do not move off its cell": at the place it names, a while
     # A pronoun's other readings: the clause's text with each other earlier thing in its place,
     # nearest first (the language layer keeps the reading its classifier is surest of).
     readings: tuple[str, ...] = ()
@@ -80,7 +81,10 @@ class SplitSentence:
     choice: bool = False  # "one of these: ...": the listed tasks are alternatives
 
 
-def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSentence:
+def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words: frozenset[str] = frozenset()
+          ) -> SplitSentence:
+    """The sentence's task clauses, connectives, adverbs and times. ``action_verbs`` and
+    ``thing_words`` are the domain's: the verbs of its phrases, the words naming its things."""
     pieces = _time_pieces(doc) + lexicon.pieces(doc)
     pieces = _resolve(pieces)
     by_start = {piece.start: piece for piece in pieces}
@@ -121,7 +125,7 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSent
         current["content"].append(i)
         i += 1
     segments.append(current)
-    return _assemble(doc, segments, lexicon, action_verbs)
+    return _assemble(doc, segments, lexicon, action_verbs, thing_words)
 
 
 def _new_segment() -> dict:
@@ -186,7 +190,8 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
     return token.pos_ in ("ADV", "NOUN", "PROPN", "ADJ") and before.pos_ in ("ADJ", "NUM", "PUNCT") and i + 1 < len(doc)
 
 
-def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: frozenset[str]) -> SplitSentence:
+def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: frozenset[str],
+              thing_words: frozenset[str]) -> SplitSentence:
     clauses: list[RawClause] = []
     times: list[TimeBound] = []
     adverbs: list[tuple[str, str, int | None]] = []
@@ -236,6 +241,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 clause.first = True
             elif piece.kind == "persist":
                 clause.persists = True
+                clause.stays_at |= piece.label == "at"
             elif piece.kind == "beforehand":
                 clause.beforehand = True
             elif piece.kind == "reason" and clauses and piece.end <= content[0]:
@@ -266,7 +272,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
     _share_verbs(doc, clauses, action_verbs)
-    _resolve_pronouns(doc, clauses, action_verbs)
+    _resolve_pronouns(doc, clauses, action_verbs, thing_words)
     _mark_approaches(clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"]}
@@ -309,6 +315,7 @@ def _has_verb(doc: Doc, tokens: list[int]) -> bool:
     return any(doc[i].pos_ in ("VERB", "AUX") for i in tokens)
 
 
+_PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{_alternatives(_WORDS['place_pronouns'])})")
 _CELL_TEXT = re.compile(r"\( \d+,\d+ \)|\( \d+ , \d+ \)")
 
 
@@ -322,8 +329,18 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         head = heads.get(number - 1) or _head(doc, before, action_verbs)
         # "A, B, or C" (not "if A, B": the comma after a condition ends it)
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
+        if clause.persists and _PLACE_PRONOUN.fullmatch(clause.text):  # "stay where you are", "wait there"
+            clause.text = "be there"
+            continue
+        if clause.persists and not _has_verb(doc, clause.tokens):
+            if clause.stays_at:  # "do not leave the desk"
+                clause.text = "be at " + clause.text
+            elif doc[clause.tokens[0]].pos_ in ("ADP", "ADV", "SCONJ"):  # "stay (right there) at the desk"
+                clause.text = "be " + clause.text
+            continue  # the verb that says to stay is its own
         if (clause.joiner not in ("and", "or", "then") and not listed) or clause.marker or _has_verb(doc, clause.tokens) \
-                or _states(doc, clause.tokens):
+                or _states(doc, clause.tokens) or doc[clause.tokens[0]].lower_ in action_verbs:
+            # ("charge after": the tagger's noun is an order's verb, said first)
             continue
         if _CELL_TEXT.fullmatch(clause.text) and _CELL_TEXT.search(before.text):
             clause.text = _CELL_TEXT.sub(clause.text, before.text, count=1)
@@ -359,16 +376,25 @@ def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | No
 _PRONOUNS = re.compile(rf"\b({_alternatives(_WORDS['pronouns'])})\b")
 
 
-def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str] = frozenset()) -> None:
+def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str] = frozenset(),
+                      thing_words: frozenset[str] = frozenset()) -> None:
     """"If the gate is open, close it": 'it' becomes 'the gate' (the nearest other noun; in
-    its clause, the last one outside a prepositional phrase: "there is a box in the hall").
-    Not the one who acts: in "until it picks up the box", 'it' is the robot."""
+    its clause, the last one outside a prepositional phrase: "there is a box in the hall";
+    where the parse finds no noun phrase, "that box -", "box off first", the last word
+    naming one of the domain's things). Not the one who acts: in "until it picks up the
+    box", 'it' is the robot."""
     mentions = []
     for index, clause in enumerate(clauses):
         tokens = set(clause.tokens)
         chunks = [chunk for chunk in doc.noun_chunks if chunk.root.i in tokens and chunk.root.pos_ in ("NOUN", "PROPN")]
         direct = [chunk for chunk in chunks if chunk.root.dep_ != "pobj"] or chunks
-        mentions.append(direct[-1].text if direct else None)
+        named = [i for i in clause.tokens if doc[i].lower_ in thing_words]
+        if direct or not named:
+            mentions.append(direct[-1].text if direct else None)
+            continue
+        modifiers = [i for i in clause.tokens if i < named[-1]]  # "that box": the whole phrase
+        whole = all(doc[i].pos_ in ("DET", "ADJ", "NUM") for i in modifiers)
+        mentions.append(_text(doc, [*modifiers, named[-1]]) if whole else doc[named[-1]].lower_)
     for index, clause in enumerate(clauses):
         if not _PRONOUNS.search(clause.text) or _acts(doc, clause, action_verbs):
             continue

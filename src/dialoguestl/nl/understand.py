@@ -229,6 +229,11 @@ class DomainLanguage:
         examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [self._prepare(t) for t in filler if len(t) > 3]))
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: {"verbs": self._verbs(phrases)})
         self.action_verbs = self.predictor.extras["verbs"]
+        # the nouns that name its things: the last word of each name ("box" of "red box")
+        self.thing_words = frozenset(
+            name.split()[-1] for place in domain.places() for name in (place.english, *place.words) if name
+        ) | frozenset(name.split()[-1] for values in domain.values.values() for value in values
+                      if isinstance(value.symbol, str) for name in (value.english, *value.words) if name)
         self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"])
 
     def _prepare(self, text: str) -> str:
@@ -247,7 +252,7 @@ class DomainLanguage:
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)
         doc = self.model.nlp(normalized.text)
-        raw = split(doc, self.model.lexicon, self.action_verbs)
+        raw = split(doc, self.model.lexicon, self.action_verbs, self.thing_words)
         # "stay away from the desk": the classifier reads what is not to be: being at the desk
         grounded = [self.grounder.ground(("be at " if clause.locative else "") + clause.text) for clause in raw.clauses]
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
