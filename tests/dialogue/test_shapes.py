@@ -15,9 +15,12 @@ from dialoguestl.stl import canonical, parse
 SHAPES = json.loads((Path(__file__).parent.parent / "data" / "shapes.json").read_text())["tasks"]
 
 
-@pytest.mark.parametrize("task", SHAPES, ids=[t["id"] for t in SHAPES])
-def test_each_shape_is_learned_end_to_end(task, tmp_path, capsys):
-    argv = ["learn", task["sentences"][0], "--user", f"oracle:{task['target']}", "--json"]
+CASES = [(task, sentence) for task in SHAPES for sentence in task["sentences"]]
+
+
+@pytest.mark.parametrize(("task", "sentence"), CASES, ids=[f"{t['id']}: {s}" for t, s in CASES])
+def test_each_shape_is_learned_end_to_end(task, sentence, tmp_path, capsys):
+    argv = ["learn", sentence, "--user", f"oracle:{task['target']}", "--json"]
     for kind, flag in (("positive", "--demo"), ("negative", "--negative")):
         for number, demo in enumerate(task["demos"][kind]):
             path = tmp_path / f"{kind}{number}.json"

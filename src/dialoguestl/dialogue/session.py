@@ -74,6 +74,25 @@ def _repeats(understanding: Understanding, settled: list[AtomChoice | None], dro
     return repeated
 
 
+def _steps_towards(understanding: Understanding, settled: list[AtomChoice | None], dropped: list[int]) -> list[int]:
+    """Clauses that are a step of the act they are joined to by 'and': "take the key and
+    drop it at (2,5)", "go to (2,5) and put the key down there": the later atom says all the
+    earlier one does (its parameters) and more, so the earlier is how it is done. Steps
+    told one after another ("pick up the key, then drop it at (2,5)") stay steps."""
+    steps: list[int] = []
+    for connective in understanding.connectives:
+        earlier, later = connective.first, connective.second
+        if connective.kind != "and" or earlier > later or {earlier, later} & {*dropped, *steps}:
+            continue
+        a, b = settled[earlier], settled[later]
+        first, second = understanding.clauses[earlier], understanding.clauses[later]
+        if a.atom is None or b.atom is None or first.negated or second.negated or first.persists:
+            continue
+        if a.args and a.name != b.name and set(a.args) < set(b.args):
+            steps.append(earlier)
+    return steps
+
+
 class _Rejected(Exception):
     """The answers rule out the candidate being filled in; another is tried."""
 
@@ -179,6 +198,7 @@ class Session:
         settled = [self._settle_atom(clause, understanding) for clause in understanding.clauses]
         dropped = [clause.index for clause, choice in zip(understanding.clauses, settled) if choice is None]
         dropped += _repeats(understanding, settled, dropped)
+        dropped += _steps_towards(understanding, settled, dropped)
         if dropped:  # the user said these are not part of the task, or they say again what another says
             dropped.sort()
             understanding = self.understanding = understanding.without(dropped)

@@ -61,6 +61,7 @@ class RawClause:
     locative: bool = False  # negated by "stay away from", "keep off": not to be at the place it names
     persists: bool = False  # "stay there", "don't let go of it", "remain seated": kept a while once reached
     stays_at: bool = False  # "do not leave it", "do not move off its cell": at the place it names, a while
+    own_verb: bool = False  # its verb is in its text, not its tokens ("leave the key there"): none to borrow
     # A pronoun's other readings: the clause's text with each other earlier thing in its place,
     # nearest first (the language layer keeps the reading its classifier is surest of).
     readings: tuple[str, ...] = ()
@@ -239,6 +240,9 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                     clause.negated = True
             elif piece.kind == "first":
                 clause.first = True
+            elif piece.kind == "persist" and piece.label != "at" and _places_a_thing(doc, clause):
+                clause.text = f"{words.lower()} {clause.text}"  # "leave the key there": put it there
+                clause.own_verb = True
             elif piece.kind == "persist":
                 clause.persists = True
                 clause.stays_at |= piece.label == "at"
@@ -311,10 +315,18 @@ def _drop_consequent_then(clauses: list[RawClause]) -> None:
             clause.joiner = clause.joiner_text = None
 
 
+def _places_a_thing(doc: Doc, clause: RawClause) -> bool:
+    """"(leave) the key there", "(leave) it at (2,5)": a thing and a place, not a state."""
+    place = _PLACE_PRONOUN_WORDS.search(clause.text) or _CELL_TEXT.search(clause.text)
+    return bool(place) and any(doc[i].pos_ in ("NOUN", "PROPN", "PRON") for i in clause.tokens
+                               if doc[i].idx - doc[clause.tokens[0]].idx < place.start())
+
+
 def _has_verb(doc: Doc, tokens: list[int]) -> bool:
     return any(doc[i].pos_ in ("VERB", "AUX") for i in tokens)
 
 
+_PLACE_PRONOUN_WORDS = re.compile(rf"\b(?:{_alternatives(_WORDS['place_pronouns'])})\b")
 _PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{_alternatives(_WORDS['place_pronouns'])})")
 _CELL_TEXT = re.compile(r"\( \d+,\d+ \)|\( \d+ , \d+ \)")
 
@@ -329,6 +341,8 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         head = heads.get(number - 1) or _head(doc, before, action_verbs)
         # "A, B, or C" (not "if A, B": the comma after a condition ends it)
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
+        if clause.own_verb:
+            continue
         if clause.persists and _PLACE_PRONOUN.fullmatch(clause.text):  # "stay where you are", "wait there"
             clause.text = "be there"
             continue
