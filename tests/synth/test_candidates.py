@@ -1,6 +1,6 @@
 import pytest
 
-from dialoguestl.stl import bind, canonical, parameters, parse
+from dialoguestl.stl import Not, bind, canonical, parameters, parse
 from dialoguestl.synth import Problem, Relation, enumerate_candidates, fill, precedes, respects
 
 A, B = parse("doorOpen"), parse("chargerPlugged")
@@ -63,3 +63,10 @@ def test_order_pruning_keeps_only_what_forces_the_order():
     assert precedes(parse("F(a & b)"), parse("a"), parse("b")) is None
     assert precedes(parse("F(a U b)"), parse("a"), parse("b")) is True
     assert precedes(parse("F(a -> F b)"), parse("a"), parse("b")) is True
+
+
+def test_an_order_says_nothing_about_a_constraint():
+    a, b = parse("lampOn"), parse("robotAtWater")
+    assert respects(parse("F[0,5](lampOn) & G[0,5](!robotAtWater)"), [(a, Not(b))])  # held throughout
+    assert not respects(parse("F[0,5](F[0,5](lampOn) & !robotAtWater)"), [(a, Not(b))])
+    assert not respects(parse("F[0,5](lampOn) & G[0,5](!robotAtWater) & F[0,5](robotAtWater)"), [(a, b)])

@@ -370,8 +370,19 @@ def precedes(formula: Formula, first: Formula, second: Formula) -> bool | None:
 
 
 def respects(formula: Formula, order: Sequence[tuple[Formula, Formula]]) -> bool:
-    """Every (earlier, later) pair is forced by the formula."""
-    return all(precedes(formula, a, b) is True for a, b in order)
+    """Every (earlier, later) pair is forced by the formula, or has a constraint in it: a
+    literal only under a top-level "always" holds throughout, before and after anything
+    ("lamp on. stay off (2,2)": no order between the two)."""
+    held = _held_throughout(formula)
+    return all(precedes(formula, a, b) is True or a in held or b in held for a, b in order)
+
+
+def _held_throughout(formula: Formula) -> set[Formula]:
+    """The literals that occur only in top-level "always" conjuncts."""
+    parts = formula.args if isinstance(formula, And) else (formula,)
+    inside = {n for part in parts if isinstance(part, Always) for n in _nodes(part)}
+    outside = {n for part in parts if not isinstance(part, Always) for n in _nodes(part)}
+    return inside - outside
 
 
 def prior(formula: Formula, problem: Problem) -> float:
