@@ -471,3 +471,13 @@ def test_staying_somewhere_after_a_task_is_being_at_that_place(read, sentence, e
 ])
 def test_telegraphic_orders_keep_their_words(read, sentence, expected):
     assert atoms(read(sentence)) == expected
+
+
+@pytest.mark.parametrize(("sentence", "negated"), [
+    ("You must not douse the fire, light the lamp, or charge yourself at any time", [True, True, True]),
+    ("at no point should the door get opened or the charger get plugged in", [True, True]),
+    ("Hands off the key and the purple cube, always", [True, True]),
+    ("don't touch the water and go to the lamp", [True, False]),  # with 'and': an order of its own
+])
+def test_a_negation_before_alternatives_denies_each(read, sentence, negated):
+    assert [c.negated for c in read(sentence).clauses] == negated

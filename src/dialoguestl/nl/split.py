@@ -276,6 +276,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
     _share_verbs(doc, clauses, action_verbs)
+    _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words)
     _mark_approaches(clauses)
     _end_else_phrases(doc, clauses)
@@ -372,6 +373,26 @@ def _states(doc: Doc, tokens: list[int]) -> bool:
     to borrow."""
     last = doc[tokens[-1]]
     return len(tokens) > 1 and last.text in _WORDS["state_particles"] and doc[tokens[-2]].pos_ in ("NOUN", "PROPN")
+
+
+def _share_negation_in_choices(clauses: list[RawClause]) -> None:
+    """"You must not douse the fire, light the lamp, or charge": a negation before a list
+    of alternatives denies each of them, each with its own verb too (with 'and', "do not
+    run and walk slowly", the second is an order of its own)."""
+    start = 0
+    while start < len(clauses):
+        end = start + 1
+        while end < len(clauses) and clauses[end].marker is None and clauses[end].connective_unknown is None and (
+                clauses[end].joiner == "or" or clauses[end].joiner is None and clauses[end - 1].marker is None):
+            end += 1
+        run = clauses[start:end]
+        first = run[0]
+        if first.negated and any(c.joiner == "or" for c in run[1:]):
+            for clause in run[1:]:
+                if not clause.negated:
+                    clause.negated, clause.locative = True, first.locative
+                    clause.adverbs = clause.adverbs or list(first.adverbs)
+        start = end
 
 
 def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | None:
