@@ -481,3 +481,23 @@ def test_telegraphic_orders_keep_their_words(read, sentence, expected):
 ])
 def test_a_negation_before_alternatives_denies_each(read, sentence, negated):
     assert [c.negated for c in read(sentence).clauses] == negated
+
+
+@pytest.mark.parametrize(("sentence", "expected", "aside"), [
+    ("It is kinda dark in here - just turn on the lamp", ["lampOn"], "the lamp is kinda dark in here"),
+    ("There is a green cube at (7,4); go there and pick it up", ["robotAt(7,4)", "itemOnRobot(greenCube)"],
+     "there is a green cube at ( 7,4 )"),
+    ("See to it that the lamp is on, then pick up the purple cube", ["lampOn", "itemOnRobot(purpleCube)"], None),
+])
+def test_how_things_are_before_an_order_is_not_a_task(read, sentence, expected, aside):
+    result = read(sentence)
+    assert atoms(result) == expected and (aside is None or aside in result.filler)
+
+
+def test_a_condition_the_classifier_cannot_read_is_kept(read):
+    result = read("The fire - if it is going, turn it off")
+    assert atoms(result) == ["fireOn", "fireOff"] and relations(result) == [("if", "->", 0, 1)]
+
+
+def test_and_after_at_the_end_is_afterwards(read):
+    assert relations(read("Please open door and after you take green cube")) == [("then", "&", 0, 1)]

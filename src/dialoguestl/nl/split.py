@@ -55,7 +55,8 @@ class RawClause:
     # Why the clause is not a task, if it is not: "mention" ("the window, shut it": it names
     # what a later pronoun refers to), "reason" ("the oven is hot, so turn it off"),
     # "approach" ("walk to the oven and turn it off"), "else" ("if it is not hot, ...": the
-    # rest of the "else" phrase), "header" ("do one of these things: A, B or C").
+    # rest of the "else" phrase), "header" ("do one of these things: A, B or C"),
+    # "statement" ("it is dark in here - turn on the light").
     aside: str | None = None
     bare: bool = False  # "the window first, then ...": a thing named, not what to do with it
     locative: bool = False  # negated by "stay away from", "keep off": not to be at the place it names
@@ -278,6 +279,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _share_verbs(doc, clauses, action_verbs)
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words)
+    _set_aside_statements(doc, clauses, thing_words)
     _mark_approaches(clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"]}
@@ -450,10 +452,37 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
 
 
 def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
-    """The clause's first pronoun is the subject of an action verb ("it picks up the box")."""
+    """The clause's first pronoun is the subject of an action verb done to something ("it
+    picks up the box", "it arrives at the desk"; not "it is going": a thing can go)."""
     pronoun = next((doc[i] for i in clause.tokens if _PRONOUNS.fullmatch(doc[i].lower_)), None)
-    return pronoun is not None and pronoun.dep_ == "nsubj" and pronoun.head.pos_ == "VERB" and (
-        pronoun.head.lemma_ in action_verbs or pronoun.head.lower_ in action_verbs)
+    if pronoun is None or pronoun.dep_ != "nsubj" or pronoun.head.pos_ != "VERB":
+        return False
+    verb = pronoun.head
+    return (verb.lemma_ in action_verbs or verb.lower_ in action_verbs) and any(
+        child.dep_ in ("dobj", "prep") for child in verb.children)
+
+
+def _set_aside_statements(doc: Doc, clauses: list[RawClause], thing_words: frozenset[str]) -> None:
+    """"It is dark in here - turn on the light", "there is a box at (7,4), go and get it":
+    how a thing is (or "it", "there"), said before an order, is why or where, not a task;
+    not "see to it that the box is open, then ..." (what is to be), "your first stop is
+    (2,5)" (an order said as a plan)."""
+    for number, clause in enumerate(clauses):
+        if clause.marker or clause.aside or clause.negated or not _is_statement(doc, clause):
+            continue
+        start = clause.tokens[0]
+        if start > 0 and doc[start - 1].lower_ == "that":
+            continue
+        subject = next((doc[i] for i in clause.tokens if doc[i].dep_ in ("nsubj", "expl")), None)
+        if subject is None or not (subject.lower_ in thing_words or subject.lower_ in ("it", "there")):
+            continue
+        # the next clause with a verb ("it is dark and chilly in here - turn on the light")
+        after = next((c for c in clauses[number + 1:] if _has_verb(doc, c.tokens)), None)
+        if after is None or after.marker:
+            continue
+        first = next((doc[i] for i in after.tokens if doc[i].pos_ not in ("ADV", "INTJ", "PUNCT")), None)
+        if first is not None and first.tag_ == "VB":  # an order: its verb first ("just turn on ...")
+            clause.aside = "statement"
 
 
 def _is_statement(doc: Doc, clause: RawClause) -> bool:
@@ -472,10 +501,14 @@ _APPROACH = re.compile(rf"^(?:{_alternatives(_WORDS['motion_verbs'])})(?: (?:{_a
 def _mark_approaches(clauses: list[RawClause]) -> None:
     """"Walk over to the window and shut it", "head over and open it": going to the thing
     the next clause acts on is part of that act, not a task of its own. The next clause
-    takes over how the approach was joined to what came before."""
-    for clause, after in zip(clauses, clauses[1:]):
+    takes over how the approach was joined to what came before. Not going "there" when
+    the last place named is a cell ("there is a box at (7,4); go there and pick it up"):
+    a cell is a task of its own."""
+    for number, (clause, after) in enumerate(zip(clauses, clauses[1:])):
         match = _APPROACH.match(clause.text)
         if match is None or clause.negated or clause.marker or after.marker or after.joiner not in (None, "and", "then"):
+            continue
+        if match["place"].split() == ["there"] and any(_CELL_TEXT.search(c.text) for c in clauses[number - 1: number]):
             continue
         place = [w for w in match["place"].split() if w != "there"]
         if place and place[-1] not in after.text.split():

@@ -184,6 +184,9 @@ class Understanding:
         }
 
 
+CONDITIONS = ("if", "unless")  # the subordinators that make a clause a condition
+
+
 class LanguageModel:
     """Everything the pipeline loads once: parser, lexicon, embedder."""
 
@@ -261,8 +264,10 @@ class DomainLanguage:
         self._mark_approaches(raw, grounded, rankings)
         self._mark_headers(doc, raw, grounded, rankings)
         kept, filler, mapping = [], [], {}
-        tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated) and c.aside is None
-                 for c, r in zip(raw.clauses, rankings)]
+        # a condition ("if it is going") is part of the task's structure: if the classifier
+        # reads nothing in it, it is asked about, not dropped (unlike "once there")
+        tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated or c.marker in CONDITIONS)
+                 and c.aside is None for c, r in zip(raw.clauses, rankings)]
         if not any(tasks):  # nothing but "filler": more likely words it does not know
             tasks = [True] * len(tasks)
         last_place: Location | None = None  # where "there" points: the last place named
@@ -451,9 +456,10 @@ class DomainLanguage:
             forward = bool(clause.marker) and following is not None and (position == 0 or not (
                 following.marker or following.joiner or following.connective_unknown))
             kind, text, certain = None, None, True
-            if clause.marker == "after" and clause.joiner in ("and", "then") and following is None and position > 0:
+            coordinated = clause.joiner in ("and", "then") or (clause.marker_text or "").startswith(("and ", "then "))
+            if clause.marker == "after" and coordinated and following is None and position > 0:
                 # "open the box and after you take the key": nothing follows to come after it
-                kind, text = "then", f"{clause.joiner_text} {clause.marker_text}"
+                kind, text = "then", " ".join(filter(None, (clause.joiner_text, clause.marker_text)))
             elif clause.marker:
                 kind, text = clause.marker, clause.marker_text
             elif clause.joiner and position > 0:
