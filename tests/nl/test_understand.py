@@ -501,3 +501,13 @@ def test_a_condition_the_classifier_cannot_read_is_kept(read):
 
 def test_and_after_at_the_end_is_afterwards(read):
     assert relations(read("Please open door and after you take green cube")) == [("then", "&", 0, 1)]
+
+
+def test_keeping_it_that_way_keeps_the_state_before(read):
+    result = read("So, uh, get the door open first, yeah? And keep it that way till you've picked up the green cube")
+    assert atoms(result) == ["doorOpen", "itemOnRobot(greenCube)"] and relations(result) == [("until", "U", 0, 1)]
+
+
+def test_a_locative_negator_in_any_tense(read):
+    result = read("I'd appreciate it if you stayed clear of the walls the whole time")
+    assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated

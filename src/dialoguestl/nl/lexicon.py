@@ -53,6 +53,9 @@ class Lexicon:
             add("adverb", operator, phrases)
         add("negator", "!", data["negators"])
         add("negator", LOCATIVE, data["locative_negators"])  # "stay away from the desk": not be at it
+        # their verbs in any form ("if you stayed clear of the walls"): matched by lemma too
+        self.lemma_matcher = PhraseMatcher(nlp.vocab, attr="LEMMA")
+        self.lemma_matcher.add(f"negator:{LOCATIVE}", list(nlp.pipe(data["locative_negators"])))
         add("first", "first", data["sequence_first"])
         add("beforehand", "beforehand", data["beforehand"])
         add("reason", "reason", data["reasons"])
@@ -66,7 +69,7 @@ class Lexicon:
     def pieces(self, doc: Doc) -> list[Piece]:
         """Non-overlapping matches, longest first."""
         found = []
-        for match_id, start, end in self.matcher(doc):
+        for match_id, start, end in [*self.matcher(doc), *self.lemma_matcher(doc)]:
             kind, label = self.labels[doc.vocab.strings[match_id]]
             found.append(Piece(kind, label, start, end))
         found.sort(key=lambda p: (-(p.end - p.start), PRIORITY.index(p.kind), p.start))

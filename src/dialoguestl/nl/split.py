@@ -280,7 +280,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words)
     _set_aside_statements(doc, clauses, thing_words)
-    _mark_approaches(clauses)
+    _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"]}
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), "any_order" in kinds, "choice" in kinds)
@@ -329,6 +329,8 @@ def _has_verb(doc: Doc, tokens: list[int]) -> bool:
     return any(doc[i].pos_ in ("VERB", "AUX") for i in tokens)
 
 
+_STATE_ANAPHOR = re.compile(rf"(?:(?:{_alternatives(_WORDS['pronouns'])}) )?"
+                            rf"(?:{_alternatives(_WORDS['state_anaphors']['phrases'])})")
 _PLACE_PRONOUN_WORDS = re.compile(rf"\b(?:{_alternatives(_WORDS['place_pronouns'])})\b")
 _PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{_alternatives(_WORDS['place_pronouns'])})")
 _CELL_TEXT = re.compile(r"\( \d+,\d+ \)|\( \d+ , \d+ \)")
@@ -345,6 +347,9 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         # "A, B, or C" (not "if A, B": the comma after a condition ends it)
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
         if clause.own_verb:
+            continue
+        if clause.persists and _STATE_ANAPHOR.fullmatch(clause.text):  # "open the box and keep it that way"
+            clause.text = before.text
             continue
         if clause.persists and _PLACE_PRONOUN.fullmatch(clause.text):  # "stay where you are", "wait there"
             clause.text = "be there"
@@ -498,7 +503,7 @@ _APPROACH = re.compile(rf"^(?:{_alternatives(_WORDS['motion_verbs'])})(?: (?:{_a
                        rf"(?: (?:{_alternatives(_WORDS['motion_prepositions'])}))?(?P<place>(?: [a-z]+)*)$")
 
 
-def _mark_approaches(clauses: list[RawClause]) -> None:
+def _mark_approaches(doc: Doc, clauses: list[RawClause]) -> None:
     """"Walk over to the window and shut it", "head over and open it": going to the thing
     the next clause acts on is part of that act, not a task of its own. The next clause
     takes over how the approach was joined to what came before. Not going "there" when
@@ -506,7 +511,7 @@ def _mark_approaches(clauses: list[RawClause]) -> None:
     a cell is a task of its own."""
     for number, (clause, after) in enumerate(zip(clauses, clauses[1:])):
         match = _APPROACH.match(clause.text)
-        if match is None or clause.negated or clause.marker or after.marker or after.joiner not in (None, "and", "then"):
+        if match is None or doc[clause.tokens[-1]].pos_ not in ("NOUN", "PROPN", "ADV", "PRON") or clause.negated or clause.marker or after.marker or after.joiner not in (None, "and", "then"):
             continue
         if match["place"].split() == ["there"] and any(_CELL_TEXT.search(c.text) for c in clauses[number - 1: number]):
             continue
