@@ -53,7 +53,7 @@ class Lexicon:
             add("adverb", operator, phrases)
         add("negator", "!", data["negators"])
         add("negator", LOCATIVE, data["locative_negators"])  # "stay away from the desk": not be at it
-        # their verbs in any form ("if you stayed clear of the walls"): matched by lemma too
+        # their verbs in any form ("if you stayed clear of the stove"): matched by lemma too
         self.lemma_matcher = PhraseMatcher(nlp.vocab, attr="LEMMA")
         self.lemma_matcher.add(f"negator:{LOCATIVE}", list(nlp.pipe(data["locative_negators"])))
         add("first", "first", data["sequence_first"])
