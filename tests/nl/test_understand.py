@@ -511,3 +511,18 @@ def test_keeping_it_that_way_keeps_the_state_before(read):
 def test_a_locative_negator_in_any_tense(read):
     result = read("I'd appreciate it if you stayed clear of the walls the whole time")
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated
+
+
+def test_a_pronoun_reading_that_leaves_a_parameter_open_counts_less(read):
+    result = read("if there is no fire, grab the purple cube, but if it is burning, put it out")
+    assert atoms(result)[-1] == "fireOff"
+
+
+def test_one_who_has_something_is_the_robot(read):
+    result = read("The robot, whenever it has the key, must keep out of the water")
+    assert atoms(result) == ["itemOnRobot(key)", "robotAtWater"] and relations(result) == [("if", "->", 0, 1)]
+
+
+def test_dropping_a_thing_is_putting_it_somewhere(read):
+    # where: the dialogue takes it from the act beside it (tests/dialogue/test_shapes.py)
+    assert atoms(read("Carry the green cube to cell 2,3 and drop it")) == ["itemAt(greenCube,2,3)", "itemAt(greenCube,?,?)"]

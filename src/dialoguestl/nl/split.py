@@ -457,14 +457,17 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
 
 
 def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
-    """The clause's first pronoun is the subject of an action verb done to something ("it
-    picks up the box", "it arrives at the desk"; not "it is going": a thing can go)."""
+    """The clause's first pronoun is the subject of a verb with an object ("it picks up the
+    box", "whenever it has the key"), or of an action verb done somewhere ("it arrives at
+    the desk"); not "it is going": a thing can go."""
     pronoun = next((doc[i] for i in clause.tokens if _PRONOUNS.fullmatch(doc[i].lower_)), None)
     if pronoun is None or pronoun.dep_ != "nsubj" or pronoun.head.pos_ != "VERB":
         return False
     verb = pronoun.head
+    if any(child.dep_ == "dobj" for child in verb.children):  # "whenever it has the box": things do not
+        return True
     return (verb.lemma_ in action_verbs or verb.lower_ in action_verbs) and any(
-        child.dep_ in ("dobj", "prep") for child in verb.children)
+        child.dep_ == "prep" for child in verb.children)
 
 
 def _set_aside_statements(doc: Doc, clauses: list[RawClause], thing_words: frozenset[str]) -> None:

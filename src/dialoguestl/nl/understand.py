@@ -26,6 +26,7 @@ from dialoguestl.stl import Atom
 
 CONFIDENCE_THRESHOLD = 0.3
 PRONOUN_MARGIN = 0.2  # how much surer another reading of a pronoun must be than the nearest
+OPEN_READING = 0.5  # what a reading whose task leaves a parameter open counts for
 TOP_ATOMS = 4
 
 
@@ -314,7 +315,9 @@ class DomainLanguage:
     def _settle_pronouns(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
         """A pronoun stands for the nearest thing named before it, unless another reading of
         the clause is a task the classifier is much surer of ("turn on the lamp before you
-        take the cube, and leave it on": 'it' is the lamp, which can be on, not the cube)."""
+        take the cube, and leave it on": 'it' is the lamp, which can be on, not the cube). A
+        reading whose task leaves a parameter open counts half ("if it is burning, put it
+        out": putting the cube out somewhere, where?)."""
         for i, clause in enumerate(raw.clauses):
             if not clause.readings:
                 continue
@@ -322,11 +325,14 @@ class DomainLanguage:
             others = [self.grounder.ground(text) for text in texts]
             scores = self.predictor.rank([g.masked for g in others], self.model.embedder.embed([g.masked for g in others]))
 
-            def sureness(ranking: list[Ranked]) -> float:
-                return 0.0 if ranking[0].label == NONE else ranking[0].probability
+            def sureness(ranking: list[Ranked], ground: Grounded) -> float:
+                if ranking[0].label == NONE:
+                    return 0.0
+                open_ = any(slot.value is None for slot in self._slots(ranking[0].label, ground))
+                return ranking[0].probability * (OPEN_READING if open_ else 1.0)
 
-            best = max(range(len(others)), key=lambda j: sureness(scores[j]))
-            if sureness(scores[best]) > sureness(rankings[i]) + PRONOUN_MARGIN:
+            best = max(range(len(others)), key=lambda j: sureness(scores[j], others[j]))
+            if sureness(scores[best], others[best]) > sureness(rankings[i], grounded[i]) + PRONOUN_MARGIN:
                 clause.text, grounded[i], rankings[i] = clause.readings[best], others[best], scores[best]
 
     def _opposite(self, atom: Atom) -> Atom | None:
