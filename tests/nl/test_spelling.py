@@ -21,6 +21,7 @@ def speller():
     ("pls grab the purpel block", "please grab the purple block"),
     ("sit on the chiar", "sit on the chair"),
     ("if the dor is open, close it", "if the door is open, close it"),  # a rare word, out of place
+    ("opne door, then get the cube", "open door, then get the cube"),  # "open the door": one word between
 ])
 def test_misspellings_are_mended(speller, typed, meant):
     assert speller.correct(typed)[0] == meant

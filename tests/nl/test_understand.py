@@ -526,3 +526,8 @@ def test_one_who_has_something_is_the_robot(read):
 def test_dropping_a_thing_is_putting_it_somewhere(read):
     # where: the dialogue takes it from the act beside it (tests/dialogue/test_shapes.py)
     assert atoms(read("Carry the green cube to cell 2,3 and drop it")) == ["itemAt(greenCube,2,3)", "itemAt(greenCube,?,?)"]
+
+
+def test_a_list_header_before_filler_and_a_colon(read):
+    result = read("Four things, in this order please: fire on, lamp on, door open, charger plugged in")
+    assert atoms(result) == ["fireOn", "lampOn", "doorOpen", "chargerPlugged"]

@@ -3,17 +3,17 @@
 The known words are the domain's (its training phrases and the names of its things) and
 the lexicon's; English is symspellpy's frequency dictionary of 82,765 words. A word is
 corrected when it is neither known nor English ("teh", "lmap", "opne", "kye"): to the
-known word nearest in edit distance (symspellpy's SymSpell; at most 1 edit for words of 3
-to 5 letters, 2 for longer ones, none for shorter), the tie broken by the words around it
-(how often each reading's neighbouring pairs occur in the known phrases) and then by how
-common the word is in English; an English word a thousand times rarer than a known word
-one edit away is taken for a slip of it ("wile"), or, if it is uncommon, twenty times
-rarer where the known word fits the words around it ("the dor is open"; not "yours"). Any other real English word is
-corrected only where its pair with the word before is unknown and a known word one slip
-away makes a known pair with one of the two words before: a dropped double letter or two
-letters swapped in a word of three or more ("turn of the fire", "turn it of" -> "off"; not
-"no" -> "on"). Informal spellings ("pls",
-"u") come from the lexicon's table, not from edit distance.
+known word nearest in edit distance (symspellpy's SymSpell; at most 1 edit for words of
+3 to 5 letters, 2 for longer ones, none for shorter), the tie broken by the words around
+it (how often each reading stands next to them, or one word from them, in the known
+phrases) and then by how common the word is in English; an English word a thousand times
+rarer than a known word one edit away is taken for a slip of it ("wile"), or, if it is
+uncommon, twenty times rarer where the known word fits the words around it ("the dor is
+open"; not "yours"). Any other real English word is corrected only where its pair with
+the word before is unknown and a known word one slip away makes a known pair with one of
+the two words before: a dropped double letter or two letters swapped in a word of three
+or more ("turn of the fire", "turn it of" -> "off"; not "no" -> "on"). Informal
+spellings ("pls", "u") come from the lexicon's table, not from edit distance.
 """
 
 from __future__ import annotations
@@ -59,11 +59,13 @@ class Speller:
         self.informal = informal
         self.english = english()
         self.pairs: Counter[tuple[str, str]] = Counter()
+        self.skips: Counter[tuple[str, str]] = Counter()  # a word and the one after the next
         self.known: Counter[str] = Counter()
         for phrase in phrases:
             words = WORD.findall(phrase.lower())
             self.known.update(words)
             self.pairs.update(zip(words, words[1:]))
+            self.skips.update(zip(words, words[2:]))
         self.symspell = SymSpell(max_dictionary_edit_distance=2, prefix_length=7)
         for word in self.known:
             if len(word) >= 3:
@@ -126,8 +128,9 @@ class Speller:
         return max(found, key=fit).term
 
     def _context(self, before: str | None, word: str, after: str | None) -> int:
-        """How often ``word`` follows ``before`` and precedes ``after`` in the known phrases."""
-        return self.pairs[(before, word)] + self.pairs[(word, after)]
+        """How often ``word`` follows ``before`` and precedes ``after`` in the known phrases,
+        next to each other or with one word between ("opne door": "open the door")."""
+        return self.pairs[(before, word)] + self.pairs[(word, after)] + self.skips[(before, word)] + self.skips[(word, after)]
 
     def _slip(self, word: str, before: list[str]) -> str | None:
         """The one known word a slip from ``word`` that makes a known pair with one of the

@@ -368,7 +368,9 @@ class DomainLanguage:
         clause followed by a colon and two or more clauses, and names no whole task (no
         atom, or one with a parameter it leaves open), announces the list after it."""
         for i, clause in enumerate(raw.clauses[:-2]):
-            between = range(clause.tokens[-1] + 1, raw.clauses[i + 1].tokens[0])  # punctuation, filler
+            # the next clause that is not filler ("four things, in this order please: ...")
+            j = next((j for j in range(i + 1, len(raw.clauses)) if rankings[j][0].label != NONE), i + 1)
+            between = range(clause.tokens[-1] + 1, raw.clauses[j].tokens[0])  # punctuation, filler
             if clause.aside or clause.negated or not any(doc[j].text == ":" for j in between):
                 continue
             label = rankings[i][0].label
