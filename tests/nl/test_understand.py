@@ -531,3 +531,8 @@ def test_dropping_a_thing_is_putting_it_somewhere(read):
 def test_a_list_header_before_filler_and_a_colon(read):
     result = read("Four things, in this order please: fire on, lamp on, door open, charger plugged in")
     assert atoms(result) == ["fireOn", "lampOn", "doorOpen", "chargerPlugged"]
+
+
+def test_to_a_place_with_no_verb_is_going_there(read):
+    result = read("to the charger first, then open the door")
+    assert atoms(result) == ["robotAt(8,5)", "doorOpen"] and result.order == ((0, 1),)

@@ -276,6 +276,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 kind, seconds = piece.label.split(":")
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
+    _going_to(doc, clauses)
     _share_verbs(doc, clauses, action_verbs)
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words)
@@ -380,6 +381,21 @@ def _states(doc: Doc, tokens: list[int]) -> bool:
     to borrow."""
     last = doc[tokens[-1]]
     return len(tokens) > 1 and last.text in _WORDS["state_particles"] and doc[tokens[-2]].pos_ in ("NOUN", "PROPN")
+
+
+def _going_to(doc: Doc, clauses: list[RawClause]) -> None:
+    """"To the desk first, then ...": a place after a bare motion preposition, with no
+    verb, is going there."""
+    inside = {i for clause in clauses for i in clause.tokens}
+    for clause in clauses:
+        start = clause.tokens[0]
+        if start == 0 or _has_verb(doc, clause.tokens) or start - 1 in inside:
+            continue
+        before = doc[start - 1]
+        if before.lower_ in _WORDS["motion_prepositions"] and (start == 1 or doc[start - 2].is_punct
+                                                                or doc[start - 2].i not in inside):
+            clause.text = f"go {before.lower_} {clause.text}"
+            clause.own_verb = True
 
 
 def _share_negation_in_choices(clauses: list[RawClause]) -> None:
