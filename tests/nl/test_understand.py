@@ -536,3 +536,8 @@ def test_a_list_header_before_filler_and_a_colon(read):
 def test_to_a_place_with_no_verb_is_going_there(read):
     result = read("to the charger first, then open the door")
     assert atoms(result) == ["robotAt(8,5)", "doorOpen"] and result.order == ((0, 1),)
+
+
+def test_staying_away_from_a_thing_is_not_being_at_its_place(read):
+    result = read("Stay away from the green cube and the purple cube")
+    assert atoms(result) == ["robotAt(7,4)", "robotAt(4,0)"] and all(c.negated for c in result.clauses)

@@ -262,6 +262,7 @@ class DomainLanguage:
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
         self._settle_pronouns(raw, grounded, rankings)
+        self._locate(raw, grounded, rankings)
         self._mark_approaches(raw, grounded, rankings)
         self._mark_headers(doc, raw, grounded, rankings)
         kept, filler, mapping = [], [], {}
@@ -334,6 +335,20 @@ class DomainLanguage:
             best = max(range(len(others)), key=lambda j: sureness(scores[j], others[j]))
             if sureness(scores[best], others[best]) > sureness(rankings[i], grounded[i]) + PRONOUN_MARGIN:
                 clause.text, grounded[i], rankings[i] = clause.readings[best], others[best], scores[best]
+
+    def _locate(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
+        """"Stay away from the green cube": a locative negator says not to be at a place,
+        so the reading is the likeliest atom that is only a location, at the place the
+        clause names (with the top one's confidence), whatever the masked words suggest."""
+        for i, clause in enumerate(raw.clauses):
+            if not clause.locative:
+                continue
+            located = [r for r in rankings[i] if r.label != NONE and self._place_named(r.label, grounded[i]) and all(
+                param.type not in self.grounder.word_values for param in self.domain.atom_specs[r.label].params)]
+            if located and located[0] is not rankings[i][0]:
+                top = Ranked(located[0].label, rankings[i][0].probability)
+                rankings[i] = [top] + [Ranked(r.label, located[0].probability) if r is rankings[i][0] else r
+                                       for r in rankings[i] if r is not located[0]]
 
     def _opposite(self, atom: Atom) -> Atom | None:
         other = self.domain.complement(atom)
