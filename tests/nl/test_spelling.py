@@ -22,6 +22,7 @@ def speller():
     ("sit on the chiar", "sit on the chair"),
     ("if the dor is open, close it", "if the door is open, close it"),  # a rare word, out of place
     ("opne door, then get the cube", "open door, then get the cube"),  # "open the door": one word between
+    ("do not plug in the charger wile the door is open", "do not plug in the charger while the door is open"),
 ])
 def test_misspellings_are_mended(speller, typed, meant):
     assert speller.correct(typed)[0] == meant

@@ -41,6 +41,14 @@ class Correction:
     meant: str
 
 
+def _slip_kind(typed: str, meant: str) -> int:
+    """2 if two letters of ``meant`` were swapped, 1 if one was dropped, else 0."""
+    if sorted(typed) == sorted(meant):
+        return 2
+    letters = iter(meant)
+    return int(len(meant) == len(typed) + 1 and all(letter in letters for letter in typed))
+
+
 @cache
 def english() -> dict[str, int]:
     """symspellpy's English word frequencies."""
@@ -121,9 +129,11 @@ class Speller:
         if not found:
             return None
 
-        def fit(candidate) -> tuple:
-            context = self._context(before, candidate.term, after)
-            return context > 0, context, candidate.count
+        def fit(candidate) -> tuple:  # next to the words around first, then one word from them,
+            # then the likelier slip: two letters swapped, a letter dropped ("wile": "while", not "will")
+            beside = self.pairs[(before, candidate.term)] + self.pairs[(candidate.term, after)]
+            near = self._context(before, candidate.term, after)
+            return beside > 0, near > 0, _slip_kind(word, candidate.term), beside, near, candidate.count
 
         return max(found, key=fit).term
 
