@@ -31,3 +31,5 @@ def test_each_shape_is_learned_end_to_end(task, sentence, tmp_path, capsys):
     assert main(argv) == 0, capsys.readouterr().err
     learned = json.loads(capsys.readouterr().out)
     assert canonical(parse(learned["formula"])) == canonical(parse(task["target"])), learned
+    if task["id"] == "but_never":  # a constraint holds throughout: no order to ask about
+        assert all(q["kind"] != "order" for q in learned["questions"]), learned["questions"]

@@ -409,9 +409,10 @@ class Session:
         index_of = {clause: i for i, clause in enumerate(task.clauses) if clause is not None}
         pairs = [(task.literals[index_of[a]], task.literals[index_of[b]]) for a, b in understanding.order
                  if a in index_of and b in index_of]
+        held = task.constraints | task.optional_constraints  # a constraint holds throughout: no order
         for relation in task.relations:
-            if relation.kind != "and" or task.any_order:  # "in any order": nothing to ask
-                continue
+            if relation.kind != "and" or task.any_order or {relation.first, relation.second} & held:
+                continue  # ("in any order": nothing to ask)
             a, b = task.literals[relation.first], task.literals[relation.second]
             if any({x, y} == {a, b} for x, y in pairs):
                 continue
