@@ -1,6 +1,6 @@
 from dialoguestl.domain import load_domain
 from dialoguestl.stl import parse
-from dialoguestl.synth import Examples, permissive, simplify
+from dialoguestl.synth import Examples, simplify
 
 DEMO = ["up", "up", "right", "right", "openDoor", "right", "right", "right", "down", "down", "plugCharger"]
 
@@ -24,7 +24,9 @@ def test_ruling_out_names_the_first_wrong_example():
     assert examples.ruling_out(parse("G[0,20](!robotAtWater)")) is None
 
 
-def test_permissive_and_simplify():
-    assert str(permissive(parse("F[0,a](x & F[0,b] y)"), 9)) == "F[0,9](x & F[0,9](y))"
+def test_loosest_and_simplify():
+    examples = Examples.from_demos(load_domain("paper"), {"door": "closed"}, [DEMO])
+    assert str(examples.loosest(parse("F[0,a](doorOpen & F[0,b] chargerPlugged)"), 9)) == \
+        "F[0,9](doorOpen & F[0,9](chargerPlugged))"
     assert str(simplify(parse("F[0,5](x & F[0,0](y))"))) == "F[0,5](x & y)"
     assert str(simplify(parse("F[0,5](x U[0,0] y)"))) == "F[0,5](x U[0,0] y)"

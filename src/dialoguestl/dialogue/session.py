@@ -40,7 +40,9 @@ from dialoguestl.stl import (
     to_english,
 )
 from dialoguestl.stl.ast import children
-from dialoguestl.synth.candidates import Candidate, Problem, Relation, enumerate_candidates, fill, precedes, respects
+from dialoguestl.synth.candidates import (
+    Candidate, Problem, Relation, enumerate_candidates, fill, precedes, respects, unrespected,
+)
 from dialoguestl.synth.select import Example, Examples, simplify
 
 MAX_LABELS = 3
@@ -433,7 +435,6 @@ class Session:
         return str(task.literals[literal]) if clause is None else self.understanding.clauses[clause].text
 
     def _survivors(self, candidates: list[Candidate]) -> list[Candidate]:
-        horizon = self.examples.horizon
         wrong = self.examples.ruling_out_each([self.examples.loosest(c.formula) for c in candidates])
         return [c for c, index in zip(candidates, wrong) if index is None]
 
@@ -441,7 +442,6 @@ class Session:
         """If nothing fits strictly: the candidates that fit when each positive
         demonstration may go on a few steps after the task is done (the fewest such steps
         first), and a note for each demonstration that does."""
-        horizon = self.examples.horizon
         fits = []
         for candidate in candidates:
             past = self.examples.steps_past_done(self.examples.loosest(candidate.formula), MAX_STEPS_PAST_DONE)
@@ -604,7 +604,6 @@ class Session:
         """The closest candidates (in the order of their prior, at most SHOWN) that were
         ruled out, each with what rules it out: an example, else the order of the tasks.
         Only as many are judged as it takes, a batch at a time in one pass each."""
-        horizon = self.examples.horizon
         others = [c for c in candidates if c.formula != chosen.formula]
         shown: list[tuple[str, str]] = []
         start, batch = 0, SHOWN * 2
@@ -616,9 +615,8 @@ class Session:
                     break
                 if index is not None:
                     shown.append((str(candidate.formula), self.examples.items[index].description))
-                elif not respects(candidate.formula, order):
-                    a, b = next((a, b) for a, b in order if precedes(candidate.formula, a, b) is not True)
-                    shown.append((str(candidate.formula), f"the order: {a} before {b}"))
+                elif (pair := unrespected(candidate.formula, order)) is not None:
+                    shown.append((str(candidate.formula), f"the order: {pair[0]} before {pair[1]}"))
             start, batch = start + batch, batch * 2
         return shown
 

@@ -51,6 +51,11 @@ _NOT_PART = {"not part of the task", "not part of it", "ignore that", "ignore it
 _SECONDS = re.compile(r"([0-9]{1,12})\s*(?:s|secs?|seconds?)?\.?", re.ASCII)
 
 
+def _words(text: str) -> str:
+    """An answer's words as the answer sets spell them: lower case, one space, no end stop."""
+    return " ".join(text.lower().replace("’", "'").strip(" .!").split())
+
+
 class AnswerError(ValueError):
     """An answer that does not fit its question; says what would."""
 
@@ -72,7 +77,7 @@ def parse_answer(question: Question, text: str) -> object:
             return False
         raise AnswerError("please answer yes or no")
     if question.kind == "time":
-        words = " ".join(text.lower().replace("’", "'").strip(" .!").split())
+        words = _words(text)
         if words in _NO_LIMIT:
             return NO_LIMIT
         if words in _NOT_APPLICABLE:
@@ -86,13 +91,13 @@ def parse_answer(question: Question, text: str) -> object:
         return value
     if question.kind == "argument":
         lowered = text.lower()
-        if " ".join(lowered.replace("’", "'").strip(" .!").split()) in _NOT_APPLICABLE:
+        if _words(text) in _NOT_APPLICABLE:
             return NOT_APPLICABLE
         for symbol, name in zip(question.choices, question.choice_names):
             if lowered in (str(symbol).lower(), name.lower()) or (lowered and lowered in name.lower().split()):
                 return symbol
         raise AnswerError(f"please choose one of: {', '.join(question.choice_names)}")
-    if " ".join(text.lower().replace("’", "'").strip(" .!").split()) in _NOT_APPLICABLE | _NOT_PART:
+    if _words(text) in _NOT_APPLICABLE | _NOT_PART:
         return NOT_APPLICABLE  # paraphrase: the phrase is not part of the task
     if not text:
         raise AnswerError("please type a phrase")

@@ -392,8 +392,8 @@ def _going_to(doc: Doc, clauses: list[RawClause]) -> None:
         if start == 0 or _has_verb(doc, clause.tokens) or start - 1 in inside:
             continue
         before = doc[start - 1]
-        if before.lower_ in _WORDS["motion_prepositions"] and (start == 1 or doc[start - 2].is_punct
-                                                                or doc[start - 2].i not in inside):
+        if before.lower_ in _WORDS["motion_prepositions"] and (start == 1 or start - 2 not in inside
+                                                                or doc[start - 2].is_punct):
             clause.text = f"go {before.lower_} {clause.text}"
             clause.own_verb = True
 

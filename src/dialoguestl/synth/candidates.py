@@ -373,8 +373,14 @@ def respects(formula: Formula, order: Sequence[tuple[Formula, Formula]]) -> bool
     """Every (earlier, later) pair is forced by the formula, or has a constraint in it: a
     literal only under a top-level "always" holds throughout, before and after anything
     ("lamp on. stay off (2,2)": no order between the two)."""
+    return unrespected(formula, order) is None
+
+
+def unrespected(formula: Formula, order: Sequence[tuple[Formula, Formula]]) -> tuple[Formula, Formula] | None:
+    """The first (earlier, later) pair the formula does not respect (see :func:`respects`)."""
     held = _held_throughout(formula)
-    return all(precedes(formula, a, b) is True or a in held or b in held for a, b in order)
+    return next(((a, b) for a, b in order if precedes(formula, a, b) is not True and a not in held and b not in held),
+                None)
 
 
 def _held_throughout(formula: Formula) -> set[Formula]:

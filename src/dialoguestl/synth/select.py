@@ -8,9 +8,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dialoguestl.domain import Domain, strict_prefixes
+from dialoguestl.domain.benchmark import is_invariant
 from dialoguestl.stl import (
     Always,
-    And,
     Eventually,
     Formula,
     atoms,
@@ -175,17 +175,6 @@ def _kept_parameters(formula: Formula, inside: bool = False) -> list[str]:
     return found
 
 
-def permissive(formula: Formula, horizon: int) -> Formula:
-    """Every time bound at the horizon: the loosest reading of a parametric formula."""
-    return bind(formula, {p.name: horizon for p in parameters(formula)})
-
-
-def is_invariant(formula: Formula) -> bool:
-    if isinstance(formula, And):
-        return all(map(is_invariant, formula.args))
-    return isinstance(formula, Always)
-
-
 def simplify(formula: Formula) -> Formula:
     """``F[0,0] x`` and ``G[0,0] x`` are ``x``: an answer of 0 seconds means "at once"."""
     if isinstance(formula, (Eventually, Always)) and formula.interval.lo == 0 and formula.interval.hi == 0:
@@ -193,4 +182,4 @@ def simplify(formula: Formula) -> Formula:
     return map_children(formula, simplify)
 
 
-__all__ = ["Example", "Examples", "is_invariant", "permissive", "simplify"]
+__all__ = ["Example", "Examples", "simplify"]
