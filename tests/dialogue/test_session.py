@@ -157,3 +157,33 @@ def test_a_demonstration_may_go_on_a_few_steps_after_the_task_is_done(paper_task
                                            r"does the task there, so the demonstration should end at that step"):
         Session(world, "Pick up the purple cube", [demo + ["left", "right"] * 3],
                 OracleUser(task.target, world, task.overrides), overrides=task.overrides).run()
+
+
+def test_before_may_also_be_only_first(paper_tasks):
+    # the paper's "before" keeps the first until the second; when the answers say there is
+    # no such bound, it is a sequence
+    task = next(t for t in paper_tasks.tasks if t.id == "task_4")
+    result = _learn(paper_tasks, task, "Before you plug into the charger, open the door.")
+    assert canonical(result.formula) == canonical(task.target)
+    task = next(t for t in paper_tasks.tasks if t.id == "task_6")
+    assert canonical(_learn(paper_tasks, task, task.sentences[0]).formula) == canonical(task.target)
+
+
+def test_a_question_that_does_not_apply_is_not_asked_again(paper_tasks):
+    # "hold onto it" with no duration the task has: the reading without the hold, asked once
+    task = next(t for t in paper_tasks.tasks if t.id == "task_2")
+    result = _learn(paper_tasks, task, "Fetch the purple cube and hold onto it.")
+    assert canonical(result.formula) == canonical(task.target)
+    answers = [(e.question.text, e.answer) for e in result.exchanges]
+    assert sum(a == "does not apply" for _, a in answers) == 1
+    assert len({q for q, _ in answers}) == len(answers)
+
+
+def test_a_condition_and_the_opposite_state_as_a_consequence():
+    # the order "2 before 3" is about the second conditional's lampOff, not the first's
+    domain = load_domain("paper")
+    target = "F[0,10]((lampOff -> F[0,15](itemOnRobot(purpleCube))) & (lampOn -> F[0,15](lampOff)))"
+    demo = [["up", "up", "up", "up", "up", "right", "pick:purpleCube"]]
+    result = Session(domain, "If the lamp isn't on, pick up the purple cube; if it is on, turn it off.", demo,
+                     OracleUser(parse(target), domain)).run()
+    assert canonical(result.formula) == canonical(parse(target))

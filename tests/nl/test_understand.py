@@ -541,3 +541,75 @@ def test_to_a_place_with_no_verb_is_going_there(read):
 def test_staying_away_from_a_thing_is_not_being_at_its_place(read):
     result = read("Stay away from the green cube and the purple cube")
     assert atoms(result) == ["robotAt(7,4)", "robotAt(4,0)"] and all(c.negated for c in result.clauses)
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("so, grab the key, and the lamp has to stay off the whole time", ["itemOnRobot(key)", "lampOff"]),
+    ("Until you sit down on the chair, the lamp stays off.", ["robotSittingOnChair", "lampOff"]),
+])
+def test_a_thing_that_stays_off_is_its_state_not_a_place_to_avoid(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == expected and not any(c.negated for c in result.clauses)
+
+
+def test_the_walls_stay_away_from_them_is_still_a_place_to_avoid(read):
+    result = read("The walls, stay away from them")
+    assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated
+
+
+def test_a_hyphen_inside_a_word_does_not_split(read):
+    result = read("Move to the upper-right corner cell, then wade into some water")
+    assert len(result.clauses) == 2 and "upper - right" in result.clauses[0].text
+
+
+@pytest.mark.parametrize("sentence", [
+    "so uh, first thing, turn the lamp on, and then after that, um, grab the purple cube",
+    "you need to do two things, turning the lamp on and taking the purple cube, in any order",
+])
+def test_a_clause_naming_no_particular_thing_is_no_task(read, sentence):
+    assert atoms(read(sentence)) == ["lampOn", "itemOnRobot(purpleCube)"]
+
+
+def test_informal_and(read):
+    result = read("stay out of the water n off the walls")
+    assert atoms(result) == ["robotAtWater", "robotAtWall"] and relations(result)[0][0] == "and"
+
+
+@pytest.mark.parametrize(("sentence", "expected", "kinds"), [
+    ("Fire on: put it out. Else: get key.", ["fireOn", "fireOff", "itemOnRobot(key)"], ["if", "else"]),
+    ("Lamp on? Turn it off. Lamp off? Start the fire.", ["lampOn", "lampOff", "lampOff", "fireOn"], ["if", "if"]),
+    ("lamp off -> turn it on, else -> sit on chair", ["lampOff", "lampOn", "robotSittingOnChair"], ["if", "else"]),
+    ("green cube in hand -> don't step on the door cell", ["itemOnRobot(greenCube)", "robotAt(5,3)"], ["if"]),
+    ("fire off -> lamp on -> purple cube", ["fireOff", "lampOn", "itemOnRobot(purpleCube)"], ["then", "then"]),
+])
+def test_a_state_set_off_before_an_order_is_its_condition(read, sentence, expected, kinds):
+    result = read(sentence)
+    assert atoms(result) == expected and [r[0] for r in relations(result)] == kinds
+
+
+@pytest.mark.parametrize("sentence", [
+    "If fire is burning you turn off it, if not you take the key.",
+    "If the fire is lit it should be extinguished; if not, the key should be picked up.",
+    "if the fire's on, put it out, but if it's not, uh, just go grab the key",
+    "in case the fire is burning, you put it out, in other case you take the key",
+])
+def test_the_order_after_a_condition_and_its_else(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["fireOn", "fireOff", "itemOnRobot(key)"]
+    assert [r[0] for r in relations(result)] == ["if", "else"]
+
+
+@pytest.mark.parametrize(("sentence", "atom", "seconds"), [
+    ("charge, stay connected 5 sec", "chargerPlugged", 5),
+    ("sit down and remain seated for 4 seconds", "robotSittingOnChair", 4),
+    ("wait at the lamp for like 6 seconds", "robotAt(0,0)", 6),
+])
+def test_staying_in_the_state_just_reached(read, sentence, atom, seconds):
+    result = read(sentence)
+    assert atoms(result) == [atom] and result.clauses[0].persists
+    assert [(t.seconds, t.kind) for t in result.times] == [(seconds, "for")]
+
+
+def test_staying_right_where_you_are(read):
+    result = read("Pick up the key and then stay right where you are for 5 seconds")
+    assert atoms(result) == ["itemOnRobot(key)", "robotAt(0,5)"] and result.clauses[1].persists

@@ -34,3 +34,15 @@ def test_canonical_is_idempotent(formula):
 def test_canonical_keeps_meaning(formula, trace):
     signals, _ = trace
     np.testing.assert_array_equal(robustness(canonical(formula), signals), robustness(formula, signals))
+
+
+def test_declared_opposites():
+    opposites = {"on": "off", "off": "on"}
+
+    def complement(atom):
+        name = opposites.get(atom.name)
+        return type(atom)(name, atom.args) if name else parse(f"!{atom}")
+
+    assert canonical(parse("!on U[0,5] b"), complement) == canonical(parse("off U[0,5] b"), complement)
+    assert canonical(parse("G[0,5](!!off & !b)"), complement) == parse("G[0,5](!b & off)")
+    assert canonical(parse("F[0,5](!on)")) != canonical(parse("F[0,5](off)"))  # without the world, not the same

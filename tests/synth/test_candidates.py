@@ -70,3 +70,27 @@ def test_an_order_says_nothing_about_a_constraint():
     assert respects(parse("F[0,5](lampOn) & G[0,5](!robotAtWater)"), [(a, Not(b))])  # held throughout
     assert not respects(parse("F[0,5](F[0,5](lampOn) & !robotAtWater)"), [(a, Not(b))])
     assert not respects(parse("F[0,5](lampOn) & G[0,5](!robotAtWater) & F[0,5](robotAtWater)"), [(a, b)])
+
+
+def test_a_literal_said_twice_precedes_where_any_of_it_does():
+    # "if not on, take the cube; if on, switch it off": the order (on, off) is the second's
+    formula = parse("F((off -> F cube) & (on -> F off))")
+    assert precedes(formula, parse("on"), parse("off")) is True
+    assert respects(formula, [(parse("off"), parse("cube")), (parse("on"), parse("off"))])
+
+
+def test_before_is_also_read_as_only_first():
+    problem = Problem((A, B), ("U",), (Relation("before", 0, 1),), False)
+    shapes = [str(f) for f in _filled(problem)]
+    assert shapes[0] == "F[0,tau1](doorOpen U[0,tau2] chargerPlugged)"  # the paper's reading first
+    assert "F[0,tau1](doorOpen & F[0,tau2](chargerPlugged))" in shapes
+
+
+def test_two_conditionals_joined_by_and_stay_side_by_side():
+    # "turn off the fire when it is on, and take the key when it is off": 'and' joins the
+    # first condition and the second consequent, each inside its own conditional
+    literals = tuple(map(parse, ["fireOff", "fireOn", "itemOnRobot(key)", "fireOff"]))
+    problem = Problem(literals, ("->", "&", "->"), (Relation("if", 1, 0), Relation("and", 1, 2), Relation("if", 3, 2)),
+                      False, conditions=frozenset({1, 3}))
+    best = fill(enumerate_candidates(problem)[0].formula, literals)
+    assert str(best) == "F[0,tau1]((fireOn -> F[0,tau2](fireOff)) & (fireOff -> F[0,tau3](itemOnRobot(key))))"

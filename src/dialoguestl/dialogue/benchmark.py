@@ -33,7 +33,7 @@ def run_benchmark(benchmark: Benchmark) -> dict:
             try:
                 session = Session(benchmark.domain, sentence, task.positives, user, task.negatives, task.overrides, language)
                 result = session.run()
-                row.update(predicted=str(result.formula), correct=canonical(result.formula) == canonical(task.target),
+                row.update(predicted=str(result.formula), correct=_same(result.formula, task.target, benchmark.domain),
                            enumerated=result.enumerated, interactions=result.interactions,
                            questions=[e.question.text for e in result.exchanges])
             except Exception as error:  # a sentence that makes the system fail is recorded, and the run goes on
@@ -88,3 +88,9 @@ def markdown_table(report: dict) -> str:
     out = ["| " + " | ".join(lines[0]) + " |", "|" + "---|" * len(lines[0])]
     out += ["| " + " | ".join(line) + " |" for line in lines[1:]]
     return "\n".join(out) + "\n"
+
+
+def _same(found, target, domain) -> bool:
+    """Exact up to the canonical form and the world's declared opposites (``lampOff`` for
+    ``!lampOn``): the two hold in the same states of that world."""
+    return canonical(found, domain.complement) == canonical(target, domain.complement)

@@ -61,15 +61,18 @@ def _repeats(understanding: Understanding, settled: list[AtomChoice | None], dro
     """Clauses that say again what the clause they are joined to says: "the top right
     corner, (8,0)", "take the key to (3,0) and put it down there", "grab one of the items:
     the key, ...": the same atom, with the same sign, joined by 'and', 'or' or 'then' (a
-    state said twice in a row holds once; later, after another, it is a task again)."""
+    state said twice in a row holds once; later, after another, it is a task again). Of a
+    state reached and one kept ("sit down and stay seated"), the one kept stays."""
     repeated: list[int] = []
     for connective in understanding.connectives:
         pair = (connective.first, connective.second)
         if connective.operator not in ("&", "|") or any(i in dropped or i in repeated for i in pair):
             continue
         (a, b), (first, second) = (settled[i] for i in pair), (understanding.clauses[i] for i in pair)
-        if a.atom is not None and a.atom == b.atom and first.negated == second.negated \
-                and not (first.persists or second.persists):
+        if a.atom is not None and a.atom == b.atom and first.negated == second.negated:
+            if first.persists != second.persists:  # "fetch the box and hold onto it": the one kept
+                repeated.append(first.index if second.persists else second.index)
+                continue
             # the one that said less (its parameters came from the other, or an answer), else the later
             said_less = [c.index for c in (first, second) if c.top.atom is None]
             repeated.append(said_less[0] if len(said_less) == 1 else max(pair))
@@ -98,9 +101,10 @@ def _steps_towards(understanding: Understanding, settled: list[AtomChoice | None
 class _Rejected(Exception):
     """The answers rule out the candidate being filled in; another is tried."""
 
-    def __init__(self, reason: str) -> None:
+    def __init__(self, reason: str, question: str | None = None) -> None:
         super().__init__(reason)
         self.reason = reason
+        self.question = question  # a question answered "does not apply": any candidate asking it is not the task
 
 
 @dataclass
@@ -181,6 +185,8 @@ class Session:
         self.language = language or language_for(domain)
         self.exchanges: list[Exchange] = []
         self.rejected: list[str] = []  # why each candidate the answers ruled out was
+        self.inapplicable: set[str] = set()  # the questions answered "does not apply"
+        self.answered: dict[str, int | float] = {}  # time question -> the answer, for the next reading
         check_demos(domain, positives, negatives, self.overrides)
         self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
         self.positives = [tuple(d) for d in positives]
@@ -220,6 +226,8 @@ class Session:
             if not survivors:
                 survivors, notes = self._survivors_past_done(ordered)
             tried.append((task, ordered))
+            if self.inapplicable:
+                survivors = [c for c in survivors if not self._asks_inapplicable(c)]
             while survivors:
                 chosen = self._disambiguate(survivors)
                 try:
@@ -228,7 +236,9 @@ class Session:
                     self.rejected.append(rejected.reason)
                     if len(self.rejected) == MAX_READINGS:  # enough asking: say what went wrong
                         raise SessionError("; and before that, ".join(reversed(self.rejected))) from None
-                    survivors = [c for c in survivors if c is not chosen]
+                    if rejected.question is not None:
+                        self.inapplicable.add(rejected.question)
+                    survivors = [c for c in survivors if c is not chosen and not self._asks_inapplicable(c)]
                     continue
                 ruled_out = self._ruled_out(candidates, chosen, order)
                 english = to_english(formula, self.domain.phrases(formula))
@@ -524,6 +534,8 @@ class Session:
             question = self._time_question(node, role, context)
             value = self._time_from_sentence(node, role, times, task)
             said, answers = "The sentence says", []
+            if value is None and question.text in self.answered:  # asked for a reading tried before
+                value, said = self.answered[question.text], "You said"
             while value is None or (unfit := self._unfit(formula, values, name, value)) is not None:
                 needs = ""
                 if value is not None and value != INF:
@@ -541,12 +553,19 @@ class Session:
                 answer = self.ask(replace(question, text=text))
                 if answer == NOT_APPLICABLE:
                     raise _Rejected(f"'{question.text}' does not apply, you said, so the task is not "
-                                    f"{_strip_params(chosen.formula)}")
+                                    f"{_strip_params(chosen.formula)}", question.text)
                 value = INF if answer == NO_LIMIT else int(answer)
                 said = "You said"
                 answers.append(value)
+                self.answered[question.text] = value
             values[name] = value
         return simplify(bind(formula, values))
+
+    def _asks_inapplicable(self, candidate: Candidate) -> bool:
+        """Whether filling the candidate in would ask a question already answered "does not apply"."""
+        return any(self._time_question(node, role, context).text in self.inapplicable
+                   for node, role, context in _temporal_nodes(candidate.formula)
+                   if isinstance(node.interval.hi, Param))
 
     def _unfit(self, formula: Formula, values: dict[str, int], name: str, value: int) -> str | None:
         """The first positive demonstration the bound rules out (the bounds not yet filled

@@ -87,7 +87,7 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
           ) -> SplitSentence:
     """The sentence's task clauses, connectives, adverbs and times. ``action_verbs`` and
     ``thing_words`` are the domain's: the verbs of its phrases, the words naming its things."""
-    pieces = _time_pieces(doc) + lexicon.pieces(doc)
+    pieces = [p for p in _time_pieces(doc) + lexicon.pieces(doc) if not _a_things_state(doc, p, thing_words)]
     pieces = _resolve(pieces)
     by_start = {piece.start: piece for piece in pieces}
     segments: list[dict] = []
@@ -96,7 +96,7 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     while i < len(doc):
         piece = by_start.get(i)
         token = doc[i]
-        if piece is None and token.text in _PUNCT:
+        if piece is None and (token.text in _PUNCT and not _inside_word(doc, i) or _arrow_head(doc, i)):
             segments.append(current)
             current = _new_segment()
             i += 1
@@ -149,6 +149,32 @@ def _time_pieces(doc: Doc) -> list[Piece]:
     return pieces
 
 
+def _inside_word(doc: Doc, i: int) -> bool:
+    """"the upper-right corner": a hyphen with no space either side joins, it does not split."""
+    return doc[i].text == "-" and 0 < i < len(doc) - 1 and not doc[i - 1].whitespace_ and not doc[i].whitespace_
+
+
+def _arrow_head(doc: Doc, i: int) -> bool:
+    """The ">" of an arrow ("->", "=>"): punctuation, like the dash before it."""
+    return doc[i].text == ">" and i > 0 and doc[i - 1].text in ("-", "=")
+
+
+def _a_things_state(doc: Doc, piece: Piece, thing_words: frozenset[str]) -> bool:
+    """"The stove stays off": a locative negator whose subject is one of the world's things
+    (not the one who acts, not "the walls, stay away from them") says how the thing is, not
+    where to keep away from."""
+    if piece.kind != "negator" or piece.label != LOCATIVE:
+        return False
+    verb = doc[piece.start]
+    while True:
+        subject = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+        if subject is not None or verb.dep_ not in ("xcomp", "ccomp") or verb.head is verb:
+            break
+        verb = verb.head  # "the stove has to stay off": the subject of the verb it completes
+    return (subject is not None and subject.lower_ in thing_words and subject.lower_ not in _WORDS["actors"]
+            and not any(t.is_punct for t in doc[min(subject.i, verb.i) : max(subject.i, verb.i)]))
+
+
 def _resolve(pieces: list[Piece]) -> list[Piece]:
     from dialoguestl.nl.lexicon import PRIORITY
 
@@ -170,12 +196,20 @@ def _unknown_connective(token, lexicon: Lexicon) -> bool:
 def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], subordinators) -> bool:
     """A new verb phrase begins at ``i`` with no connective before it."""
     content = segment["content"]
+    token = doc[i]
+    condition = segment["connective"] is not None and segment["connective"][0] in subordinators
+    if condition and len(content) >= 2:
+        # "if the box is open you close it", "if it is lit it should be put out": the verb the
+        # condition hangs on, or its subject, begins the order
+        main = token.head if token.dep_ in ("nsubj", "nsubjpass") and token.head.i > i else token
+        if (main is not token or token.pos_ in ("VERB", "AUX")) and any(
+                doc[j].dep_ == "advcl" and doc[j].head == main for j in content):
+            return True
     if len(content) < 2 or content[-1] != i - 1:
         return False
-    token, before = doc[i], doc[i - 1]
+    before = doc[i - 1]
     if token.text not in action_verbs or before.text in _WORDS["no_task_after"]:
         return False
-    condition = segment["connective"] is not None and segment["connective"][0] in subordinators
     if condition and (i + 1 == len(doc) or doc[i + 1].is_punct):
         return False  # "if you find the window open, shut it": the condition's last word, a state
     if condition and (before.pos_ not in ("AUX", "PART", "DET", "PRON") or before.text in _WORDS["state_particles"]):
@@ -276,6 +310,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 kind, seconds = piece.label.split(":")
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
+    _state_conditions(doc, clauses, action_verbs, thing_words)
     _going_to(doc, clauses)
     _share_verbs(doc, clauses, action_verbs)
     _share_negation_in_choices(clauses)
@@ -285,6 +320,53 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"]}
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), "any_order" in kinds, "choice" in kinds)
+
+
+_CONDITION_MARKS = (":", "?", ">")  # "box open: close it", "box shut? open it", "box open -> close it"
+
+
+def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str],
+                      thing_words: frozenset[str]) -> None:
+    """"Box open: close it. Box shut? Open it.", "box open -> close it": how a thing is, set
+    off by a colon, a question mark or an arrow before an order, is the order's condition
+    (not "box open -> desk lit": a list of states, one after another)."""
+    for before, after in zip(clauses, clauses[1:]):
+        if before.marker or before.aside or after.marker or after.joiner or not before.tokens or not after.tokens:
+            continue
+        end = before.tokens[-1] + 1  # the punctuation right after it (then perhaps "do not")
+        while end < after.tokens[0] and (doc[end].is_punct or doc[end].text == ">"):
+            end += 1
+        between = doc[before.tokens[-1] + 1 : end]
+        if not any(t.text in _CONDITION_MARKS for t in between):
+            continue
+        if _says_a_state(doc, before, action_verbs, thing_words) and _is_order(doc, after, action_verbs):
+            before.marker, before.marker_text = "if", between.text
+
+
+def _says_a_state(doc: Doc, clause: RawClause, action_verbs: frozenset[str], thing_words: frozenset[str]) -> bool:
+    """"box open", "the box is open", "green box in hand", "not plugged": a thing (or, negated,
+    nothing) and how it is, with no order in it."""
+    tokens = [doc[i] for i in clause.tokens if doc[i].pos_ != "DET"]
+    if clause.negated and len(tokens) <= 2 and all(t.pos_ in ("VERB", "ADJ", "ADV", "ADP", "PART") for t in tokens):
+        return True  # "not plugged?"
+    named = 0
+    while named < len(tokens) and (tokens[named].pos_ in ("ADJ", "NOUN", "PROPN", "NUM")
+                                   or tokens[named].lower_ in thing_words):
+        named += 1
+    if not any(t.lower_ in thing_words for t in tokens[:named]):
+        return False
+    rest = tokens[named:]
+    if not rest and tokens[named - 1].lower_ in thing_words:
+        return False  # "the box: open it": a thing named, not how it is
+    return not any(t.tag_ == "VB" and (t.lemma_ in action_verbs or t.lower_ in action_verbs) for t in rest)
+
+
+def _is_order(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
+    """A prohibition, or its first word (past "then", "just") is one of the world's verbs."""
+    if clause.negated:
+        return True
+    first = next((doc[i] for i in clause.tokens if doc[i].pos_ not in ("ADV", "INTJ", "PUNCT")), None)
+    return first is not None and (first.lower_ in action_verbs or first.lemma_ in action_verbs)
 
 
 def _only_punct_after(doc: Doc, end: int) -> bool:
@@ -326,6 +408,11 @@ def _places_a_thing(doc: Doc, clause: RawClause) -> bool:
                                if doc[i].idx - doc[clause.tokens[0]].idx < place.start())
 
 
+def _participle(token) -> bool:
+    """"seated", "connected" (tagged a participle or an adjective made of one), not "dry"."""
+    return token.tag_ == "VBN" or (token.tag_ == "JJ" and token.lower_.endswith("ed"))
+
+
 def _has_verb(doc: Doc, tokens: list[int]) -> bool:
     return any(doc[i].pos_ in ("VERB", "AUX") for i in tokens)
 
@@ -349,8 +436,9 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
         if clause.own_verb:
             continue
-        if clause.persists and _STATE_ANAPHOR.fullmatch(clause.text):  # "open the box and keep it that way"
-            clause.text = before.text
+        if clause.persists and (_STATE_ANAPHOR.fullmatch(clause.text) or all(
+                _participle(doc[i]) or doc[i].tag_ == "RP" for i in clause.tokens)):
+            clause.text = before.text  # "open the box and keep it that way", "plug in and stay connected"
             continue
         if clause.persists and _PLACE_PRONOUN.fullmatch(clause.text):  # "stay where you are", "wait there"
             clause.text = "be there"

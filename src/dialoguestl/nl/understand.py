@@ -269,7 +269,7 @@ class DomainLanguage:
         # a condition ("if it is going") is part of the task's structure: if the classifier
         # reads nothing in it, it is asked about, not dropped (unlike "once there")
         tasks = [(r[0].label != NONE or r[0].probability < self.threshold or c.negated or c.marker in CONDITIONS)
-                 and c.aside is None for c, r in zip(raw.clauses, rankings)]
+                 and c.aside is None and not self._names_nothing(doc, c, g) for c, r, g in zip(raw.clauses, rankings, grounded)]
         if not any(tasks):  # nothing but "filler": more likely words it does not know
             tasks = [True] * len(tasks)
         last_place: Location | None = None  # where "there" points: the last place named
@@ -278,6 +278,7 @@ class DomainLanguage:
             if not tasks[index]:
                 filler.append(clause.text)
                 last_place = here or last_place
+                _pass_connective(clause, raw.clauses[index + 1] if index + 1 < len(raw.clauses) else None)
                 continue
             mapping[index] = len(kept)
             # "stay there", "wait" (nowhere said): where the robot was last sent
@@ -377,6 +378,14 @@ class DomainLanguage:
                 after.joiner, after.joiner_text = clause.joiner, clause.joiner_text
                 after.connective_unknown = clause.connective_unknown
                 after.first |= clause.first
+
+    def _names_nothing(self, doc, clause, ground: Grounded) -> bool:
+        """"First thing, ...", "two things: ...": a clause without a verb whose only words for
+        a thing fit every thing of that kind names nothing to do."""
+        verbless = all(doc[i].pos_ in ("DET", "NUM", "NOUN", "PROPN", "PUNCT") for i in clause.tokens)
+        if not verbless or ground.cells or ground.places or not ground.mentions:
+            return False
+        return all(set(m.candidates) == set(self.grounder.order[m.type]) for m in ground.mentions)
 
     def _mark_headers(self, doc, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
         """"Do one of these three things: A, B or C", "get to one of these cells: ...": a
@@ -577,6 +586,16 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
             k = replace(k, kind="before", operator=before, first=k.second, second=k.first, denied=True)
         out.append(k)
     return clauses, tuple(out), freed
+
+
+def _pass_connective(dropped, after) -> None:
+    """"..., but if it is not, uh, grab the key": the coordinator that opened a clause which
+    is no task goes to the clause after it, if that has none of its own (not a subordinator:
+    "once that is done" says when, of the clause it stands for)."""
+    if after is None or dropped.marker or after.marker or after.joiner or after.connective_unknown:
+        return
+    after.joiner, after.joiner_text = dropped.joiner, dropped.joiner_text
+    after.connective_unknown = dropped.connective_unknown
 
 
 def _unless(clauses: list[Clause], connectives: tuple[Connective, ...], if_operator: str):

@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
-from dialoguestl.stl.ast import Always, And, Eventually, Formula, Not, Or, map_children
+from collections.abc import Callable
+
+from dialoguestl.stl.ast import Always, And, Atom, Eventually, Formula, Not, Or, map_children
 
 
-def canonical(formula: Formula) -> Formula:
-    """Flatten and sort n-ary ``&``/``|``, drop double negation, push ``!`` through ``F``/``G``."""
+def canonical(formula: Formula, complement: Callable[[Atom], Formula] | None = None) -> Formula:
+    """Flatten and sort n-ary ``&``/``|``, drop double negation, push ``!`` through ``F``/``G``.
+    With a domain's ``complement``, a negated atom is its declared opposite (``!on`` is ``off``
+    where the world says one holds exactly when the other does not)."""
+    if complement is not None:
+        formula = _opposites(canonical(formula), complement)
     match formula:
         case Not(Not(arg)):
             return canonical(arg)
@@ -19,6 +25,13 @@ def canonical(formula: Formula) -> Formula:
         case Or(args):
             return Or(_flatten(Or, args))
     return map_children(formula, canonical)
+
+
+def _opposites(formula: Formula, complement: Callable[[Atom], Formula]) -> Formula:
+    if isinstance(formula, Not) and isinstance(formula.arg, Atom):
+        opposite = complement(formula.arg)
+        return opposite if isinstance(opposite, Atom) else formula
+    return map_children(formula, lambda child: _opposites(child, complement))
 
 
 def _flatten(kind: type[And] | type[Or], args: tuple[Formula, ...]) -> tuple[Formula, ...]:

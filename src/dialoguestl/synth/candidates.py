@@ -261,18 +261,32 @@ def _goal_formulas(problem: Problem, goals: tuple[int, ...], slots: list[Formula
             yield formula, size(formula) + negations
         return
     conditions = problem.conditions & set(goals)
-    for tree in _trees(goals, tuple(operators), conditions):
-        for formula in grammar.root(tree):
-            m = size(formula) + negations
-            if not low <= m <= high:
-                continue
-            if conditions and not _conditions_lead(formula, conditions):
-                continue
-            yield formula, m
+    for variant in _operator_variants(operators, relations):
+        for tree in _trees(goals, variant, conditions):
+            for formula in grammar.root(tree):
+                m = size(formula) + negations
+                if not low <= m <= high:
+                    continue
+                if conditions and not _conditions_lead(formula, conditions):
+                    continue
+                yield formula, m
     for r in relations:  # "do not B until A": B kept off until A, from the start
         if r.denied and set(goals) == {r.first, r.second}:
             formula = Until(Interval(), Not(slots[r.second]), slots[r.first])
             yield formula, size(formula) + negations
+
+
+def _operator_variants(operators: list[str], relations: list[Relation]) -> Iterator[tuple[str, ...]]:
+    """The operators as predicted, then with each ``U`` a "before" gave read as ``&`` too:
+    "before you open the box, go to (6,3)" may keep the first until the second (the paper's
+    reading) or only put it first (a sequence)."""
+    yield tuple(operators)
+    if not any(r.kind == "before" for r in relations):
+        return
+    untils = [i for i, op in enumerate(operators) if op == "U"]
+    for count in range(1, len(untils) + 1):
+        for chosen in itertools.combinations(untils, count):
+            yield tuple("&" if i in chosen else op for i, op in enumerate(operators))
 
 
 def _operators_among(problem: Problem, goals: set[int]) -> list[str]:
@@ -353,10 +367,13 @@ def precedes(formula: Formula, first: Formula, second: Formula) -> bool | None:
             return True
         if isinstance(node, Until) and node.left == Not(first) and node.right == second:
             return False
-    a_paths, b_paths = temporal_depths(formula, first), temporal_depths(formula, second)
-    if not a_paths or not b_paths:
-        return None
-    a, b = a_paths[0], b_paths[0]
+    # a literal said twice ("if the box is not open, ...; if it is open, close it"): any of
+    # its places may be the one the order is about
+    views = {_before(a, b) for a in temporal_depths(formula, first) for b in temporal_depths(formula, second)}
+    return True if True in views else False if False in views else None
+
+
+def _before(a: list[tuple[int, int]], b: list[tuple[int, int]]) -> bool | None:
     common = 0
     while common < min(len(a), len(b)) and a[common][0] == b[common][0]:
         common += 1
@@ -454,6 +471,9 @@ def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:
                 if any(isinstance(x, Eventually) and _contains(x, a) and not _contains(x, b) for x in args) and any(
                         isinstance(y, Eventually) and _contains(y, b) and not _contains(y, a) for y in args):
                     return "Fa&Fb"
+                if any(isinstance(x, Implies) and _contains(x, a) and not _contains(x, b) for x in args) and any(
+                        isinstance(y, Implies) and _contains(y, b) and not _contains(y, a) for y in args):
+                    return "a&b"  # "do A when B, and C when D": the two conditionals side by side
     return None
 
 
