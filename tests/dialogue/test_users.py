@@ -112,3 +112,11 @@ def test_no_limit_and_does_not_apply_are_answers_to_a_time_question():
         assert parse_answer(time, text) == NO_LIMIT
     for text in ("does not apply", "Doesn't apply", "n/a", "not applicable"):
         assert parse_answer(time, text) == NOT_APPLICABLE
+
+
+def test_the_oracle_knows_the_worlds_opposites():
+    # the target says "not open"; a question about "closed" is about the same thing
+    oracle = OracleUser(parse("F[0,20](chargerPlugged) & G[0,100](!doorOpen)"), load_domain("paper"))
+    asked = Question("time", "?", operator="G", operand=parse("doorClosed"))
+    assert oracle.ask(asked) == 100
+    assert oracle.ask(Question("time", "?", operator="G", operand=parse("lampOff"))) == NOT_APPLICABLE

@@ -613,3 +613,58 @@ def test_staying_in_the_state_just_reached(read, sentence, atom, seconds):
 def test_staying_right_where_you_are(read):
     result = read("Pick up the key and then stay right where you are for 5 seconds")
     assert atoms(result) == ["itemOnRobot(key)", "robotAt(0,5)"] and result.clauses[1].persists
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("first you go at the chair, after you take the purple cube", ["robotAt(0,1)", "itemOnRobot(purpleCube)"]),
+    ("First the door you open, after you charge yourself.", ["doorOpen", "chargerPlugged"]),
+])
+def test_first_a_after_b_is_a_then_b(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == expected and relations(result) == [("then", "&", 0, 1)]
+
+
+def test_after_you_a_do_b_still_comes_after(read):
+    result = read("first open the door, after you take the key pick up the green cube")
+    assert relations(result)[-1] == ("after", "&", 1, 2)
+
+
+def test_a_request_asked_as_a_question_is_no_condition(read):
+    result = read("ok so the fire's out right now, um, could you light it and also grab the violet cube? whichever order")
+    assert atoms(result) == ["fireOn", "itemOnRobot(purpleCube)"] and result.any_order
+
+
+def test_any_one_of_the_following(read):
+    result = read("Do any one of the following: sit on the chair, put out the fire, step into water, or open the door.")
+    assert len(result.clauses) == 4 and {r[0] for r in relations(result)} == {"or"}
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("whenever u have the key stay out of water", ["itemOnRobot(key)", "robotAtWater"]),
+    ("when the lamp is on never touch the water", ["lampOn", "robotAtWater"]),
+])
+def test_a_condition_ends_where_a_prohibition_begins(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == expected and relations(result) == [("if", "->", 0, 1)] and result.clauses[1].negated
+
+
+def test_a_thing_then_a_colon_then_how_it_is_not_to_be(read):
+    result = read("lamp: never on. door: never opened.")
+    assert atoms(result) == ["lampOn", "doorOpen"] and all(c.negated for c in result.clauses)
+
+
+def test_a_subordinate_clause_with_nothing_before_it_belongs_to_the_clause_before(read):
+    result = read("no entering in water before the lamp is turned on, you must turn it on")
+    assert atoms(result) == ["robotAtWater", "lampOn"]
+    assert [(k.kind, k.first, k.second, k.denied) for k in result.connectives] == [("before", 1, 0, True)]
+
+
+def test_what_an_until_waits_for_is_the_task_said_before(read):
+    result = read("Could you pick up the green cube, making sure the door stays shut until you've got it?")
+    assert atoms(result) == ["itemOnRobot(greenCube)", "doorClosed"] and relations(result) == [("until", "U", 1, 0)]
+
+
+def test_unless_in_which_case_is_a_condition_with_an_else(read):
+    result = read("Pick up the key unless the fire is burning, in which case extinguish it.")
+    assert atoms(result) == ["itemOnRobot(key)", "fireOn", "fireOff"] and not result.clauses[1].negated
+    assert sorted(relations(result)) == [("else", "->", 1, 0), ("if", "->", 1, 2)]

@@ -94,3 +94,12 @@ def test_two_conditionals_joined_by_and_stay_side_by_side():
                       False, conditions=frozenset({1, 3}))
     best = fill(enumerate_candidates(problem)[0].formula, literals)
     assert str(best) == "F[0,tau1]((fireOn -> F[0,tau2](fireOff)) & (fireOff -> F[0,tau3](itemOnRobot(key))))"
+
+
+def test_three_in_any_order_are_three_parts_side_by_side():
+    literals = tuple(map(parse, ["a", "b", "c"]))
+    problem = Problem(literals, ("&", "&"), (Relation("and", 0, 1), Relation("and", 1, 2)), False, any_order=True)
+    best = max(c.prior for c in enumerate_candidates(problem))
+    wanted = _shapes([parse("F[0,1] a & F[0,1] b & F[0,1] c")])
+    flat = [c for c in enumerate_candidates(problem) if _shapes([fill(c.formula, literals)]) == wanted]
+    assert flat and flat[0].prior == best

@@ -194,24 +194,29 @@ class OracleUser(User):
     def ask(self, question: Question) -> object:
         return getattr(self, f"_{question.kind}")(question)
 
+    def _same(self, formula: Formula) -> Formula:
+        """In the world's terms: a negated atom is its declared opposite ("not open" is "closed")."""
+        return canonical(formula, self.domain.complement)
+
     def _order(self, question: Question) -> bool:
-        return precedes(self.target, question.first, question.second) is True
+        return precedes(self._same(self.target), self._same(question.first), self._same(question.second)) is True
 
     def _time(self, question: Question) -> int | str:
-        temporal = [node for node in _preorder(self.target) if isinstance(node, (Eventually, Always, Until))]
+        target = self._same(self.target)
+        temporal = [node for node in _preorder(target) if isinstance(node, (Eventually, Always, Until))]
         kind = {"F": Eventually, "G": Always, "U": Until}[question.operator]
         same_kind = [node for node in temporal if isinstance(node, kind)]
-        asked = question.operand  # the whole task's operator, or the operand of an inner one
+        asked = self._same(question.operand)  # the whole task's operator, or the operand of an inner one
         wanted = _unbounded(_operand(asked) if question.role == "task" and isinstance(asked, kind) else asked)
         found = next((node for node in same_kind if _unbounded(_operand(node)) == wanted), None)
         if found is None:
-            wanted_atoms = set(atoms(question.operand))
+            wanted_atoms = set(atoms(asked))
             found = next((node for node in same_kind if set(atoms(_operand(node))) == wanted_atoms), None)
         if found is None and question.role == "task" and temporal and isinstance(temporal[0], kind):
             found = temporal[0]
         if found is not None:
             return _bound(found)
-        if kind is Eventually and wanted in set(_preorder(_unbounded(self.target))):
+        if kind is Eventually and wanted in set(_preorder(_unbounded(target))):
             return 0  # the target has it, but not later: at the same time
         return NOT_APPLICABLE
 

@@ -51,6 +51,7 @@ class Lexicon:
             add("connective", kind_name + NEGATING, phrases)
         for operator, phrases in data["adverbs"].items():
             add("adverb", operator, phrases)
+        add("connective", "consequence", data["consequence_markers"]["phrases"])  # see understand._unless
         add("negator", "!", data["negators"])
         add("negator", LOCATIVE, data["locative_negators"])  # "stay away from the desk": not be at it
         # their verbs in any form ("if you stayed clear of the stove"): matched by lemma too

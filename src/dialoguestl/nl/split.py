@@ -117,6 +117,9 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
             i += 1
             continue
         if piece is not None:
+            if (piece.kind in ("negator", "persist") or piece.label == "G!") and _said_condition(doc, i, current, lexicon.subordinators):
+                segments.append(current)  # "whenever you have the key stay off the rug"
+                current = _new_segment()
             if piece.kind != "ignored":
                 current["pieces"].append(piece)
             i = piece.end
@@ -198,13 +201,8 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
     content = segment["content"]
     token = doc[i]
     condition = segment["connective"] is not None and segment["connective"][0] in subordinators
-    if condition and len(content) >= 2:
-        # "if the box is open you close it", "if it is lit it should be put out": the verb the
-        # condition hangs on, or its subject, begins the order
-        main = token.head if token.dep_ in ("nsubj", "nsubjpass") and token.head.i > i else token
-        if (main is not token or token.pos_ in ("VERB", "AUX")) and any(
-                doc[j].dep_ == "advcl" and doc[j].head == main for j in content):
-            return True
+    if _condition_ends(doc, i, segment, subordinators):
+        return True
     if len(content) < 2 or content[-1] != i - 1:
         return False
     before = doc[i - 1]
@@ -224,6 +222,29 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
         return True
     # A verb the tagger missed ("if the gate is open close it"): only after a finished phrase.
     return token.pos_ in ("ADV", "NOUN", "PROPN", "ADJ") and before.pos_ in ("ADJ", "NUM", "PUNCT") and i + 1 < len(doc)
+
+
+def _condition_ends(doc: Doc, i: int, segment: dict, subordinators) -> bool:
+    """"if the box is open you close it", "if it is lit it should be put out", "whenever you
+    have the key stay off the rug": the verb the condition hangs on, or its subject,
+    begins the order."""
+    content, token = segment["content"], doc[i]
+    if segment["connective"] is None or segment["connective"][0] not in subordinators or len(content) < 2:
+        return False
+    main = token.head if token.dep_ in ("nsubj", "nsubjpass") and token.head.i > i else token
+    return (main is not token or token.pos_ in ("VERB", "AUX")) and any(
+        doc[j].dep_ == "advcl" and doc[j].head == main for j in content)
+
+
+def _said_condition(doc: Doc, i: int, segment: dict, subordinators) -> bool:
+    """A condition with its verb and something after it ("whenever you have the key"): a
+    negator or a persisting verb after it ("never ...", "stay out of ...") begins the order."""
+    content = segment["content"]
+    if segment["connective"] is None or segment["connective"][0] not in subordinators:
+        return False
+    said = sorted(content + [j for piece in segment["pieces"] for j in range(piece.start, piece.end)])
+    verbs = [j for j in said if doc[j].pos_ in ("VERB", "AUX")]  # its verb may be in a filler ("you have")
+    return _condition_ends(doc, i, segment, subordinators) or bool(verbs and content) and verbs[0] < content[-1] < i
 
 
 def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: frozenset[str],
@@ -311,6 +332,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
     _state_conditions(doc, clauses, action_verbs, thing_words)
+    _topic_states(doc, clauses, action_verbs, thing_words)
     _going_to(doc, clauses)
     _share_verbs(doc, clauses, action_verbs)
     _share_negation_in_choices(clauses)
@@ -341,6 +363,22 @@ def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozense
             continue
         if _says_a_state(doc, before, action_verbs, thing_words) and _is_order(doc, after, action_verbs):
             before.marker, before.marker_text = "if", between.text
+
+
+def _topic_states(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str]) -> None:
+    """"Box: never open. Desk: never lit.": a thing named, a colon, and how it is (or is not
+    to be) with no thing of its own: the state is the thing's."""
+    for before, after in zip(clauses, clauses[1:]):
+        if before.marker or before.aside or after.marker or not before.bare or not before.tokens or not after.tokens:
+            continue
+        if not any(doc[i].lower_ in thing_words for i in before.tokens):
+            continue
+        if ":" not in doc[before.tokens[-1] + 1 : after.tokens[0]].text:
+            continue
+        if any(doc[i].lower_ in thing_words or doc[i].tag_ == "VB" and doc[i].lemma_ in action_verbs for i in after.tokens):
+            continue
+        after.text = f"{before.text} {after.text}"
+        before.aside = "mention"
 
 
 def _says_a_state(doc: Doc, clause: RawClause, action_verbs: frozenset[str], thing_words: frozenset[str]) -> bool:

@@ -485,11 +485,17 @@ class DomainLanguage:
             following = raw.clauses[kept[position + 1]] if position + 1 < len(kept) else None
             # A subordinate clause attaches to the next clause when it opens the sentence, or
             # when an unjoined main clause follows it ("X if A, and if B, Y"; "when A, X; when B, Y").
+            # Not when nothing sets it off from the clause before ("do not step on the rug
+            # before the box is open, you must open it": the rug before the box).
+            previous = raw.clauses[kept[position - 1]] if position > 0 else None
+            tight = previous is not None and not re.search(r"[,;:.!?-]", raw.text[previous.span[1]:clause.span[0]])
             forward = bool(clause.marker) and following is not None and (position == 0 or not (
-                following.marker or following.joiner or following.connective_unknown))
+                following.marker or following.joiner or following.connective_unknown or tight))
             kind, text, certain = None, None, True
             coordinated = clause.joiner in ("and", "then") or (clause.marker_text or "").startswith(("and ", "then "))
-            if clause.marker == "after" and coordinated and following is None and position > 0:
+            # "first A, after you B": the adverb, afterwards (not "first A, after you B do C")
+            opened_first = position > 0 and raw.clauses[kept[position - 1]].first and not forward
+            if clause.marker == "after" and position > 0 and (coordinated and following is None or opened_first):
                 # "open the box and after you take the key": nothing follows to come after it
                 kind, text = "then", " ".join(filter(None, (clause.joiner_text, clause.marker_text)))
             elif clause.marker:
@@ -507,7 +513,7 @@ class DomainLanguage:
             if kind is None:
                 continue
             confidence = 1.0 if certain else (confidence if clause.connective_unknown else 0.5)
-            operator = self.model.kind_operator[kind]
+            operator = self.model.kind_operator["if" if kind == "consequence" else kind]
             if clause.marker:
                 if position == 0 and following is None:
                     continue
@@ -599,10 +605,21 @@ def _pass_connective(dropped, after) -> None:
 
 
 def _unless(clauses: list[Clause], connectives: tuple[Connective, ...], if_operator: str):
-    """"Unless A, do B", "do B unless A": if not A, do B (a condition on the opposite of A)."""
+    """"Unless A, do B", "do B unless A": if not A, do B (a condition on the opposite of A).
+    "Do B unless A, in which case C": if A, C, else B."""
     clauses = list(clauses)
+    consequence = {k.first: k for k in connectives if k.kind == "consequence"}  # the clause it follows
+    answered = {k.second for k in connectives if k.kind == "unless" and k.second in consequence}
     out = []
     for k in connectives:
+        if k.kind == "consequence":
+            if k.first not in answered:  # no "unless" before it: the next thing to do
+                out.append(replace(k, kind="then", operator="&"))
+            continue
+        if k.kind == "unless" and k.second in answered:  # if A, C; else B
+            out += [replace(consequence[k.second], kind="if", operator=if_operator),
+                    replace(k, kind="else", operator=if_operator, first=k.second, second=k.first)]
+            continue
         if k.kind == "unless":  # roles: first the main clause B, second A
             condition = clauses[k.second]
             clauses[k.second] = replace(condition, negated=not condition.negated)
@@ -663,7 +680,10 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         repeated = (b.index == a.index + 1 or same_role(a, b)) and a.top.atom is not None and (
             a.top.atom == b.top.atom and a.negated == b.negated)
         lasts = same_state(a, b) and (b.persists or b.negated or b.index in lasting)
-        if not (repeated or lasts):
+        # "take the key, making sure the box stays shut until you have it": what the until waits for
+        awaited = a.top.atom is not None and a.top.atom == b.top.atom and a.negated == b.negated and any(
+            k.kind == "until" and k.second == b.index and k.first != a.index for k in connectives)
+        if not (repeated or lasts or awaited):
             continue
         if a.index in consequents and b.index in conditions:
             continue

@@ -410,6 +410,7 @@ def _held_throughout(formula: Formula) -> set[Formula]:
 
 def prior(formula: Formula, problem: Problem) -> float:
     """How well the formula's shape (over placeholders) fits what the connectives say."""
+    formula = _flattened(formula)  # "A, B and C in any order": F a & (F b & F c) is three parts side by side
     score = 0.0
     for relation in problem.relations:
         a, b = placeholder(relation.first), placeholder(relation.second)
@@ -442,6 +443,15 @@ _PRIORS = {
     "or": {"a|b": 2},
     "unless": {"a|b": 2},
 }
+
+
+def _flattened(formula: Formula) -> Formula:
+    """Nested conjunctions and disjunctions as one, in their order."""
+    formula = map_children(formula, _flattened)
+    for kind in (And, Or):
+        if isinstance(formula, kind):
+            return kind(tuple(x for arg in formula.args for x in (arg.args if isinstance(arg, kind) else (arg,))))
+    return formula
 
 
 def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:

@@ -11,8 +11,10 @@ from dialoguestl.domain import Domain, strict_prefixes
 from dialoguestl.domain.benchmark import is_invariant
 from dialoguestl.stl import (
     Always,
+    And,
     Eventually,
     Formula,
+    Or,
     atoms,
     bind,
     finite_reading,
@@ -176,10 +178,15 @@ def _kept_parameters(formula: Formula, inside: bool = False) -> list[str]:
 
 
 def simplify(formula: Formula) -> Formula:
-    """``F[0,0] x`` and ``G[0,0] x`` are ``x``: an answer of 0 seconds means "at once"."""
+    """``F[0,0] x`` and ``G[0,0] x`` are ``x``: an answer of 0 seconds means "at once"; and
+    ``a & (b & c)`` is ``a & b & c``."""
     if isinstance(formula, (Eventually, Always)) and formula.interval.lo == 0 and formula.interval.hi == 0:
         return simplify(formula.arg)
-    return map_children(formula, simplify)
+    formula = map_children(formula, simplify)
+    for kind in (And, Or):
+        if isinstance(formula, kind) and any(isinstance(arg, kind) for arg in formula.args):
+            return kind(tuple(x for arg in formula.args for x in (arg.args if isinstance(arg, kind) else (arg,))))
+    return formula
 
 
 __all__ = ["Example", "Examples", "simplify"]
