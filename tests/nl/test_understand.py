@@ -557,9 +557,9 @@ def test_the_walls_stay_away_from_them_is_still_a_place_to_avoid(read):
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated
 
 
-def test_a_hyphen_inside_a_word_does_not_split(read):
+def test_a_hyphen_inside_a_word_does_not_split_and_corners_are_places(read):
     result = read("Move to the upper-right corner cell, then wade into some water")
-    assert len(result.clauses) == 2 and "upper - right" in result.clauses[0].text
+    assert atoms(result) == ["robotAt(8,0)", "robotAtWater"]
 
 
 @pytest.mark.parametrize("sentence", [
@@ -668,3 +668,35 @@ def test_unless_in_which_case_is_a_condition_with_an_else(read):
     result = read("Pick up the key unless the fire is burning, in which case extinguish it.")
     assert atoms(result) == ["itemOnRobot(key)", "fireOn", "fireOff"] and not result.clauses[1].negated
     assert sorted(relations(result)) == [("else", "->", 1, 0), ("if", "->", 1, 2)]
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("Okay, charge yourself — no wait, I mean, first open the door, and then go plug into the charger.",
+     ["doorOpen", "chargerPlugged"]),
+    ("Okay, get the green — no wait, sorry, open the gate first, and then, yeah, go snag the green cube.",
+     ["doorOpen", "itemOnRobot(greenCube)"]),
+    ("The fire: if it's burning, put it out. Otherwise — no wait, let me say it right — if it's already out, grab "
+     "the key.", ["fireOn", "fireOff", "fireOff", "itemOnRobot(key)"]),
+])
+def test_what_the_speaker_takes_back_is_no_task(read, sentence, expected):
+    assert atoms(read(sentence)) == expected
+
+
+def test_informal_spellings_with_digits(read):
+    result = read("turn fire off b4 grabbing key")
+    assert atoms(result) == ["fireOff", "itemOnRobot(key)"] and relations(result) == [("before", "U", 0, 1)]
+
+
+@pytest.mark.parametrize(("sentence", "denied"), [
+    ("put out the fire, dont pick up the key until its out", True),
+    ("Extinguish the fire, and before it is done you don't take the key.", True),
+    ("Okay so, get the green cube — but make sure the door gets opened before you grab it.", False),
+])
+def test_what_a_before_waits_for_is_the_task_said_before(read, sentence, denied):
+    result = read(sentence)
+    assert len(result.clauses) == 2
+    assert [(k.kind, k.denied) for k in result.connectives] == [("before", denied)]
+
+
+def test_when_that_is_done_is_a_time_not_a_condition(read):
+    assert relations(read("Open the door, and when that is done plug in the charger")) == [("once", "&", 0, 1)]

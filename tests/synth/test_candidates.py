@@ -103,3 +103,12 @@ def test_three_in_any_order_are_three_parts_side_by_side():
     wanted = _shapes([parse("F[0,1] a & F[0,1] b & F[0,1] c")])
     flat = [c for c in enumerate_candidates(problem) if _shapes([fill(c.formula, literals)]) == wanted]
     assert flat and flat[0].prior == best
+
+
+def test_one_guard_for_constraints_said_together():
+    # "while you hold the key never step on walls or in water"
+    literals = tuple(map(parse, ["itemOnRobot(key)", "!robotAtWall", "!robotAtWater"]))
+    problem = Problem(literals, ("&", "|"), (Relation("while", 1, 0), Relation("or", 1, 2)), True,
+                      negations=2, adverbs=1, constraints=frozenset({1, 2}))
+    best = fill(enumerate_candidates(problem)[0].formula, literals)
+    assert str(best) == "G[0,tau1](itemOnRobot(key) -> !robotAtWall & !robotAtWater)"

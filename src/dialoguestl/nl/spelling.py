@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 
-WORD = re.compile(r"[a-z]+")
+WORD = re.compile(r"[a-z][a-z0-9]*")  # "b4" is a word (an informal one), "x3" is left alone
 # Inflections a dictionary may leave out: (suffix, a letter the stem may have lost with it).
 SUFFIXES = (("ing", "e"), ("ed", "e"), ("es", ""), ("s", ""), ("ly", ""))
 RARE = 1000  # an English word this many times rarer than a known word one edit away is taken for a slip
@@ -90,6 +90,8 @@ class Speller:
                 after = meant[i + 1] if i + 1 < len(meant) else None
                 if word in self.informal:
                     meant[i] = self.informal[word]
+                elif not word.isalpha():
+                    continue
                 elif word not in self.known and not self._english(word):
                     meant[i] = self._nearest(word, before, after) or word
                 elif word not in self.known and word in self.english:

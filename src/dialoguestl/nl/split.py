@@ -27,7 +27,7 @@ _TIME = re.compile(
 )
 _FOR = set(_TIME_WORDS["for"])
 _WORDS = lexicon()
-_PUNCT = {",", ";", ":", ".", "!", "?", "-", "--"}
+_PUNCT = {",", ";", ":", ".", "!", "?", "-", "--", "\u2014", "\u2013"}
 _NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
 SAID_ASIDE = ("filler", "any_order", "choice")  # pieces that are not part of any task's words
 
@@ -96,10 +96,16 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     while i < len(doc):
         piece = by_start.get(i)
         token = doc[i]
-        if piece is None and (token.text in _PUNCT and not _inside_word(doc, i) or _arrow_head(doc, i)):
+        if piece is None and (token.text in _PUNCT or _arrow_head(doc, i)):
             segments.append(current)
             current = _new_segment()
             i += 1
+            continue
+        if piece is not None and piece.kind == "repair":  # "pick up the box - no wait, open the desk first"
+            handed = _take_back(segments, current)
+            current = _new_segment()
+            current["connective"], current["repaired"] = handed, True
+            i = piece.end
             continue
         if piece is not None and piece.kind == "connective":
             segments.append(current)
@@ -133,6 +139,24 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     return _assemble(doc, segments, lexicon, action_verbs, thing_words)
 
 
+def _take_back(segments: list[dict], current: dict) -> tuple[str, str] | None:
+    """What a repair takes back: the words just before it (the clause, or only a connective
+    with no words of its own, "otherwise - no wait, ..."). Returns the connective of the
+    clause taken back, for what follows."""
+    segments.append(current)
+    for segment in reversed(segments):
+        if segment.get("repaired") and not segment["content"]:
+            return segment["connective"]  # "no wait, let me say it right": nothing said since the last one
+        if segment["content"]:
+            segment["retracted"] = True
+            handed, segment["connective"] = segment["connective"], None
+            return handed
+        if segment["connective"] is not None:
+            segment["connective"] = None
+            return None
+    return None
+
+
 def _new_segment() -> dict:
     return {"connective": None, "pieces": [], "content": []}
 
@@ -150,11 +174,6 @@ def _time_pieces(doc: Doc) -> list[Piece]:
         kind = "for" if lead in _FOR else "within" if lead else "bare"  # "wait there 4 seconds": the clause says
         pieces.append(Piece("time", f"{kind}:{match.group('n')}", span.start, span.end))
     return pieces
-
-
-def _inside_word(doc: Doc, i: int) -> bool:
-    """"the upper-right corner": a hyphen with no space either side joins, it does not split."""
-    return doc[i].text == "-" and 0 < i < len(doc) - 1 and not doc[i - 1].whitespace_ and not doc[i].whitespace_
 
 
 def _arrow_head(doc: Doc, i: int) -> bool:
@@ -270,6 +289,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
         pending = {"pieces": [], "connective": None}
         clause = RawClause(content, _text(doc, content), _span(doc, content))
         clause.bare = all(doc[i].pos_ in ("DET", "NOUN", "PROPN", "PUNCT") for i in content)
+        if segment.get("retracted"):
+            clause.aside = "retracted"  # taken back by the speaker: reported, not a task
         if connective is not None:
             kind, words = connective
             if kind.endswith(NEGATING):  # "..., without touching the stove": a clause negated
@@ -366,14 +387,17 @@ def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozense
 
 
 def _topic_states(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str]) -> None:
-    """"Box: never open. Desk: never lit.": a thing named, a colon, and how it is (or is not
-    to be) with no thing of its own: the state is the thing's."""
+    """"Box: never open. Desk: never lit.", "the box, like, has to stay shut": a thing named,
+    then how it is (or is not to be) with no thing of its own, after a colon or as a
+    predicate with no subject: the state is the thing's."""
     for before, after in zip(clauses, clauses[1:]):
         if before.marker or before.aside or after.marker or not before.bare or not before.tokens or not after.tokens:
             continue
         if not any(doc[i].lower_ in thing_words for i in before.tokens):
             continue
-        if ":" not in doc[before.tokens[-1] + 1 : after.tokens[0]].text:
+        predicate = doc[after.tokens[0]].tag_ in ("VBZ", "VBP", "VBD", "MD") and not any(
+            doc[i].dep_ in ("nsubj", "nsubjpass", "expl") for i in after.tokens)
+        if ":" not in doc[before.tokens[-1] + 1 : after.tokens[0]].text and not predicate:
             continue
         if any(doc[i].lower_ in thing_words or doc[i].tag_ == "VB" and doc[i].lemma_ in action_verbs for i in after.tokens):
             continue
@@ -457,6 +481,7 @@ def _has_verb(doc: Doc, tokens: list[int]) -> bool:
 
 _STATE_ANAPHOR = re.compile(rf"(?:(?:{_alternatives(_WORDS['pronouns'])}) )?"
                             rf"(?:{_alternatives(_WORDS['state_anaphors']['phrases'])})")
+_DONE = re.compile(rf"(?:{_alternatives(_WORDS['done_anaphors']['phrases'])})")
 _PLACE_PRONOUN_WORDS = re.compile(rf"\b(?:{_alternatives(_WORDS['place_pronouns'])})\b")
 _PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{_alternatives(_WORDS['place_pronouns'])})")
 _CELL_TEXT = re.compile(r"\( \d+,\d+ \)|\( \d+ , \d+ \)")
@@ -469,10 +494,17 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
     (2,5), (3,5) or (4,5)": "put the key down at (3,5)")."""
     heads: dict[int, str] = {}  # clause -> the verb phrase it opens with, its own or borrowed
     for number, (before, clause) in enumerate(zip(clauses, clauses[1:]), start=1):
+        if before.aside == "retracted":  # "grab the key - no wait, the stove first": nothing to borrow
+            continue
         head = heads.get(number - 1) or _head(doc, before, action_verbs)
         # "A, B, or C" (not "if A, B": the comma after a condition ends it)
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
         if clause.own_verb:
+            continue
+        if clause.marker and _DONE.fullmatch(doc[clause.tokens[0]:clause.tokens[-1] + 1].text):
+            clause.text = before.text  # "put out the stove, and before it is done ...": the stove out
+            if clause.marker == "if":  # "... and when that is done, ...": not a condition, a time
+                clause.marker = "once"
             continue
         if clause.persists and (_STATE_ANAPHOR.fullmatch(clause.text) or all(
                 _participle(doc[i]) or doc[i].tag_ == "RP" for i in clause.tokens)):

@@ -309,10 +309,12 @@ class DomainLanguage:
             return t.kind if t.kind != "bare" else "for" if persists else "within"
 
         times = tuple(TimeBound(t.seconds, kind(t), t.text, final(t.clause), t.edge) for t in raw.times)
-        return Understanding(
+        understanding = Understanding(
             sentence, normalized.text, tuple(kept), connectives, adverbs, times, order, known, tuple(filler),
             any_order=raw.any_order, corrections=normalized.corrections,
         )
+        restated = _restated_conditionals(understanding)
+        return understanding.without(restated) if restated else understanding
 
     def _settle_pronouns(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
         """A pronoun stands for the nearest thing named before it, unless another reading of
@@ -680,9 +682,10 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         repeated = (b.index == a.index + 1 or same_role(a, b)) and a.top.atom is not None and (
             a.top.atom == b.top.atom and a.negated == b.negated)
         lasts = same_state(a, b) and (b.persists or b.negated or b.index in lasting)
-        # "take the key, making sure the box stays shut until you have it": what the until waits for
+        # "take the key, making sure the box stays shut until you have it", "put out the stove,
+        # and do not take the key until it is out": what an until (or a before) waits for
         awaited = a.top.atom is not None and a.top.atom == b.top.atom and a.negated == b.negated and any(
-            k.kind == "until" and k.second == b.index and k.first != a.index for k in connectives)
+            _waits_for(k) == b.index and a.index not in (k.first, k.second) for k in connectives)
         if not (repeated or lasts or awaited):
             continue
         if a.index in consequents and b.index in conditions:
@@ -708,6 +711,34 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         rest = _one_relation_a_pair(rest)
         return _merge_repeats(kept, rest, opposite, {old: renumber[new] for old, new in merged.items()}, until_operator)
     return clauses, connectives, merged
+
+
+def _restated_conditionals(understanding: Understanding) -> list[int]:
+    """"If it is on, turn it off. If it is burning, I mean, put it out.": a conditional said
+    again, the same condition and the same consequence, is one; the later one's clauses go."""
+    def state(index: int):
+        clause = understanding.clauses[index]
+        return clause.top.atom, clause.negated
+
+    said, again = set(), []
+    for k in understanding.connectives:
+        if k.kind != "if":
+            continue
+        pair = (state(k.first), state(k.second))
+        if pair in said and pair[0][0] is not None and pair[1][0] is not None:
+            again += [k.first, k.second]
+        said.add(pair)
+    return sorted(set(again))
+
+
+def _waits_for(k: Connective) -> int | None:
+    """The clause an until or a before waits for: "A until B", "A before B" (kept till B),
+    "not B until A" (read as "A before B", denied)."""
+    if k.kind == "until":
+        return k.second
+    if k.kind == "before":
+        return k.first if k.denied else k.second
+    return None
 
 
 def _one_relation_a_pair(connectives: tuple[Connective, ...]) -> tuple[Connective, ...]:

@@ -231,8 +231,25 @@ def _readings(problem: Problem, constraints: frozenset[int]) -> Iterator[tuple[F
             guards.setdefault(r.second if guard == r.first else r.first, guard)
         else:
             expressed += max(_PRIORS.get(r.kind, {}).values(), default=0.0)
+    for _ in constraints:  # "while you hold the key, never touch the stove or the sink": one guard for both
+        for r in problem.relations:
+            if r.kind in ("or", "and") and r.first in constraints and r.second in constraints:
+                for a, b in ((r.first, r.second), (r.second, r.first)):
+                    if a in guards and b not in guards:
+                        guards[b] = guards[a]
     goals = tuple(i for i in range(len(problem.literals)) if i not in constraints and i not in guards.values())
-    bodies = [Implies(slots[guards[c]], slots[c]) if c in guards else slots[c] for c in sorted(constraints)]
+    bodies, guarded = [], {}
+    for c in sorted(constraints):
+        if c not in guards:
+            bodies.append(slots[c])
+        elif guards[c] not in guarded:
+            guarded[guards[c]] = len(bodies)
+            bodies.append([slots[c]])
+        else:
+            bodies[guarded[guards[c]]].append(slots[c])
+    for guard, position in guarded.items():
+        kept = bodies[position]
+        bodies[position] = Implies(slots[guard], kept[0] if len(kept) == 1 else And(tuple(kept)))
     constraint = Always(Interval(), bodies[0] if len(bodies) == 1 else And(tuple(bodies))) if bodies else None
     if not goals:
         if constraint is not None:

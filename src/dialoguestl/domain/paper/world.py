@@ -235,12 +235,17 @@ class GridWorld(Domain):
 
     @cached_property
     def _places(self) -> tuple[Place, ...]:
-        """The objects on their cells, and each item on the cell it starts on."""
+        """The objects on their cells, the grid's corners, and each item on the cell it starts on."""
         found = []
         for thing, entry in self._vocabulary["places"]["objects"].items():
             if thing in self.layout.objects:
                 x, y = self.layout.objects[thing]
                 found.append(Place(entry["english"], tuple(entry["words"]), {"column": x, "row": y}))
+        sides = {"left": ("column", 0), "right": ("column", self.layout.width - 1),
+                 "top": ("row", 0), "bottom": ("row", self.layout.height - 1)}
+        for name, entry in self._vocabulary["places"]["corners"].items():
+            if name != "about":
+                found.append(Place(entry["english"], tuple(entry["words"]), dict(sides[s] for s in entry["sides"])))
         items = self._vocabulary["items"]
         for item, cell in self._initial.items:
             if cell is not None:
