@@ -187,3 +187,11 @@ def test_a_condition_and_the_opposite_state_as_a_consequence():
     result = Session(domain, "If the lamp isn't on, pick up the purple cube; if it is on, turn it off.", demo,
                      OracleUser(parse(target), domain)).run()
     assert canonical(result.formula) == canonical(parse(target))
+
+
+def test_a_bare_name_said_before_its_act_is_that_act(paper_tasks):
+    # "fire first" (the fire named, its state brought about by the demonstration) then
+    # "put out the fire": one act
+    task = next(t for t in paper_tasks.tasks if t.id == "task_16")
+    result = _learn(paper_tasks, task, "Okay, grab the key — no wait, fire first. Put out the fire, and then get the key.")
+    assert canonical(result.formula) == canonical(task.target)

@@ -700,3 +700,34 @@ def test_what_a_before_waits_for_is_the_task_said_before(read, sentence, denied)
 
 def test_when_that_is_done_is_a_time_not_a_condition(read):
     assert relations(read("Open the door, and when that is done plug in the charger")) == [("once", "&", 0, 1)]
+
+
+def test_an_until_clause_that_ends_in_got_it(read):
+    result = read("Go get the green block, and, like, until you've actually got it, don't step on any walls, okay?")
+    assert atoms(result) == ["itemOnRobot(greenCube)", "robotAtWall"]
+    assert [(k.kind, k.first, k.second, k.denied) for k in result.connectives] == [("before", 0, 1, True)]
+
+
+@pytest.mark.parametrize("sentence", [
+    "Lamp switch on and door open, both of them, any order you like.",
+    "switch the lamp on and open the door, i do not mind which you do first",
+])
+def test_more_ways_to_leave_the_order_open(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["lampOn", "doorOpen"] and result.any_order
+
+
+def test_staying_off_with_no_place_after_it_is_a_state(read):
+    result = read("Extinguish the fire and it must stay off during 30 seconds.")
+    assert atoms(result) == ["fireOff"] and [(t.seconds, t.kind) for t in result.times] == [(30, "for")]
+    assert read("lamp on. stay off (2,2).").clauses[1].negated
+
+
+def test_a_filler_inside_a_condition_does_not_end_it(read):
+    result = read("Um, so if the gate is, like, open, go ahead and close it, yeah.")
+    assert atoms(result) == ["doorOpen", "doorClosed"] and relations(result) == [("if", "->", 0, 1)]
+
+
+def test_the_else_phrase_ends_before_the_consequents_then(read):
+    result = read("So, um, if the fire's on, snuff it out — but if it's not on, then, uh, just go pick up the key instead.")
+    assert [r[0] for r in relations(result)] == ["if", "else"]

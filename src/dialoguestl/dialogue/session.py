@@ -204,6 +204,9 @@ class Session:
         if not understanding.clauses:
             raise SessionError("the sentence names no task")
         settled = [self._settle_atom(clause, understanding) for clause in understanding.clauses]
+        # "the stove first - put it out, then ...": what a bare name stands for, before repeats are found
+        settled = [choice if choice is None else self._brought_about(clause, choice)
+                   for clause, choice in zip(understanding.clauses, settled)]
         dropped = [clause.index for clause, choice in zip(understanding.clauses, settled) if choice is None]
         dropped += _repeats(understanding, settled, dropped)
         dropped += _steps_towards(understanding, settled, dropped)
@@ -213,7 +216,7 @@ class Session:
             settled = [choice for index, choice in enumerate(settled) if index not in dropped]
             if not understanding.clauses:
                 raise SessionError("the sentence names no task")
-        clauses = [self._brought_about(clause, choice) for clause, choice in zip(understanding.clauses, settled)]
+        clauses = settled
         enumerated = 0
         tried = []
         for choice in self._beam(understanding, clauses):

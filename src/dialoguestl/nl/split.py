@@ -96,6 +96,9 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     while i < len(doc):
         piece = by_start.get(i)
         token = doc[i]
+        if piece is None and token.text == "," and _unfinished(doc, current["content"]):
+            i += 1  # "if the gate is, like, open": the predicate is still to come
+            continue
         if piece is None and (token.text in _PUNCT or _arrow_head(doc, i)):
             segments.append(current)
             current = _new_segment()
@@ -176,17 +179,26 @@ def _time_pieces(doc: Doc) -> list[Piece]:
     return pieces
 
 
+def _unfinished(doc: Doc, content: list[int]) -> bool:
+    """A thing and "is", and nothing yet of how it is."""
+    return len(content) >= 2 and doc[content[-1]].lemma_ == "be" and any(
+        doc[j].pos_ in ("NOUN", "PROPN") and doc[j].dep_.startswith("nsubj") for j in content)
+
+
 def _arrow_head(doc: Doc, i: int) -> bool:
     """The ">" of an arrow ("->", "=>"): punctuation, like the dash before it."""
     return doc[i].text == ">" and i > 0 and doc[i - 1].text in ("-", "=")
 
 
 def _a_things_state(doc: Doc, piece: Piece, thing_words: frozenset[str]) -> bool:
-    """"The stove stays off": a locative negator whose subject is one of the world's things
-    (not the one who acts, not "the walls, stay away from them") says how the thing is, not
-    where to keep away from."""
+    """"The stove stays off": a locative negator with no place after it, or whose subject is
+    one of the world's things (not the one who acts, not "the walls, stay away from them"),
+    says how the thing is, not where to keep away from."""
     if piece.kind != "negator" or piece.label != LOCATIVE:
         return False
+    after = doc[piece.end] if piece.end < len(doc) else None
+    if after is None or after.is_punct and after.text != "(" or after.pos_ in ("ADP", "SCONJ", "AUX", "VERB"):
+        return True  # "put out the stove, and it must stay off during 30 seconds": no place to keep off
     verb = doc[piece.start]
     while True:
         subject = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
@@ -705,8 +717,8 @@ def _end_else_phrases(doc: Doc, clauses: list[RawClause]) -> None:
     """"..., if it is not hot, open it": "hot" only ends the "else" phrase "if it is not";
     the clause after it is what to do otherwise."""
     for clause, after in zip(clauses, clauses[1:]):
-        if clause.joiner != "else" or after.joiner or after.marker:
-            continue
+        if clause.joiner != "else" or after.joiner not in (None, "then") or after.marker:
+            continue  # ("..., if it is not on, then grab the key": the consequent's 'then')
         if all(doc[i].pos_ in ("ADJ", "VERB", "ADV", "ADP", "PART", "PUNCT") for i in clause.tokens):
             clause.aside = "else"
             after.joiner, after.joiner_text = clause.joiner, f"{clause.joiner_text} {clause.text}"
