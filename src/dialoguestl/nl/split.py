@@ -373,8 +373,18 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _set_aside_statements(doc, clauses, thing_words)
     _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
-    kinds = {p.kind for segment in segments for p in segment["pieces"]}
+    kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), "any_order" in kinds, "choice" in kinds)
+
+
+def _names_some(doc: Doc, piece: Piece) -> bool:
+    """"step in one of the puddles": a choice word after a verb or a preposition, with no
+    list announced after it, picks among things, not among tasks."""
+    if piece.kind != "choice" or piece.start == 0:
+        return False
+    before = doc[piece.start - 1]
+    announced = any(t.text in (":", "(") or t.like_num for t in doc[piece.end : piece.end + 4])  # ": A, B", "(2,3), ..."
+    return before.pos_ in ("VERB", "ADP") and not announced
 
 
 _CONDITION_MARKS = (":", "?", ">")  # "box open: close it", "box shut? open it", "box open -> close it"
