@@ -195,3 +195,14 @@ def test_a_bare_name_said_before_its_act_is_that_act(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_16")
     result = _learn(paper_tasks, task, "Okay, grab the key — no wait, fire first. Put out the fire, and then get the key.")
     assert canonical(result.formula) == canonical(task.target)
+
+
+@pytest.mark.parametrize("sentence", ["pick up any cube", "grab either cube", "pick up one of the cubes"])
+def test_any_of_several_things_is_a_choice_among_them(sentence):
+    domain = load_domain("paper")
+    target = parse("F[0,15](itemOnRobot(purpleCube) | itemOnRobot(greenCube))")
+    demos = [["up", "up", "up", "up", "up", "right", "pick:purpleCube"],
+             ["up", "up", "right", "right", "right", "right", "down", "pick:greenCube"]]
+    result = Session(domain, sentence, demos, OracleUser(target, domain)).run()
+    assert canonical(result.formula) == canonical(target)
+    assert [e.question.kind for e in result.exchanges] == ["time"]  # which cube: not asked

@@ -33,6 +33,7 @@ from dialoguestl.stl import (
     Formula,
     Implies,
     Not,
+    Or,
     Param,
     Until,
     bind,
@@ -274,8 +275,12 @@ class Session:
                 return beside
             args = list(choice.args)
             taken = tuple(c.top.args for c in understanding.clauses if c.top.name == choice.name and c is not clause)
+            whichever = None  # "pick up any box": the position of the parameter any value of which will do
             for position, slot in enumerate(slots):
                 if slot.value is not None:
+                    continue
+                if slot.source == "any" and whichever is None:
+                    whichever, args[position] = position, slot.choices[0]
                     continue
                 names = tuple(self.domain.english(slot.type, v) for v in slot.choices)
                 answer = self.ask(Question(
@@ -286,7 +291,9 @@ class Session:
                 if answer == NOT_APPLICABLE:  # not this atom at all: the likeliest one that is complete
                     return next((a for a in clause.atoms[1:] if a.atom is not None), choice)
                 args[position] = answer
-            choice = AtomChoice(choice.name, choice.probability, tuple(args))
+            alternatives = () if whichever is None else tuple(
+                (*args[:whichever], value, *args[whichever + 1:]) for value in slots[whichever].choices)
+            choice = AtomChoice(choice.name, choice.probability, tuple(args), alternatives)
         return choice
 
     def _said_beside(self, clause: Clause, understanding: Understanding, choice: AtomChoice,
@@ -358,6 +365,8 @@ class Session:
             opposite = self.domain.complement(atom) if negated[index] and index in conditions else None
             if isinstance(opposite, Atom):
                 atom, negated[index] = opposite, False  # "if the oven is not off": it is on
+            if len(atom_choice.alternatives) > 1:  # "any box": whichever of them
+                atom = Or(tuple(Atom(atom_choice.name, args) for args in atom_choice.alternatives))
             literals.append(Not(atom) if negated[index] else atom)
             owners.append(clause.index)
         task = _Task(literals, owners, [], [])

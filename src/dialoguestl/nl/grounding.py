@@ -15,7 +15,7 @@ from dialoguestl.nl.lexicon import lexicon
 _WORDS = "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True))
 _CELL = re.compile(rf"(?:\b(?:the |a )?(?:{_WORDS}) )?\(\s*(\d+)\s*,\s*(\d+)\s*\)")
 _DETERMINERS = lexicon()["determiners"]
-_ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"]}
+_ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"], "any", "either"}
 
 
 @dataclass(frozen=True)
@@ -25,7 +25,7 @@ class Mention:
     type: str
     words: str
     candidates: tuple
-    reference: str = "definite"  # "the box"; "indefinite": "a box"; "other": "the other box"
+    reference: str = "definite"  # "the box"; "indefinite": "a box"; "other": "the other box"; "any": "any box"
 
 
 @dataclass(frozen=True)
@@ -84,6 +84,8 @@ class Grounder:
             end, mention = found
             before = out[-1] if out else None
             reference = next((kind for kind in ("indefinite", "other") if before in _DETERMINERS[kind]), "definite")
+            if any(" ".join(out[len(out) - len(d.split()):]) == d for d in _DETERMINERS["any"] if out):
+                reference = "any"  # "any box", "one of the boxes": whichever of them
             mention = replace(mention, reference=reference)
             mentions.append(mention)
             spans.append((i, end))

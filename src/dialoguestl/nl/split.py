@@ -87,7 +87,8 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
           ) -> SplitSentence:
     """The sentence's task clauses, connectives, adverbs and times. ``action_verbs`` and
     ``thing_words`` are the domain's: the verbs of its phrases, the words naming its things."""
-    pieces = [p for p in _time_pieces(doc) + lexicon.pieces(doc) if not _a_things_state(doc, p, thing_words)]
+    pieces = [p for p in _time_pieces(doc) + lexicon.pieces(doc)
+              if not _a_things_state(doc, p, thing_words) and not _a_determiner(doc, p)]
     pieces = _resolve(pieces)
     by_start = {piece.start: piece for piece in pieces}
     segments: list[dict] = []
@@ -183,6 +184,12 @@ def _unfinished(doc: Doc, content: list[int]) -> bool:
     """A thing and "is", and nothing yet of how it is."""
     return len(content) >= 2 and doc[content[-1]].lemma_ == "be" and any(
         doc[j].pos_ in ("NOUN", "PROPN") and doc[j].dep_.startswith("nsubj") for j in content)
+
+
+def _a_determiner(doc: Doc, piece: Piece) -> bool:
+    """"Grab either cube": a structure word the parse reads as a thing's determiner stays
+    with the thing (it says which: any of them)."""
+    return piece.end - piece.start == 1 and piece.kind in ("connective", "ignored", "choice") and doc[piece.start].dep_ == "det"
 
 
 def _arrow_head(doc: Doc, i: int) -> bool:

@@ -37,7 +37,7 @@ class Slot:
     param: str
     type: str
     value: object | None
-    source: str  # "sentence", "only value", or "missing"
+    source: str  # "sentence", "only value", "missing", or "any" (whichever of ``choices``: "any box")
     choices: tuple = ()
     question: str | None = None
 
@@ -47,6 +47,7 @@ class AtomChoice:
     name: str
     probability: float
     args: tuple = ()  # None where a parameter is missing
+    alternatives: tuple = ()  # "any box": the args of each atom it may be (args holds the first)
 
     @property
     def atom(self) -> Atom | None:
@@ -453,6 +454,9 @@ class DomainLanguage:
             if param.type in self.grounder.word_values:
                 mention = next((m for m in ground.mentions if m.type == param.type), None)
                 candidates = mention.candidates if mention else tuple(values)
+                if mention and len(candidates) > 1 and mention.reference == "any":
+                    slots.append(Slot(param.name, param.type, None, "any", candidates))  # a choice among them
+                    continue
                 if mention and len(candidates) > 1 and mention.reference != "indefinite":
                     # "the box" after "the red box" is that one; "the other box" is not
                     other = mention.reference == "other"
