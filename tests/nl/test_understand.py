@@ -731,3 +731,12 @@ def test_a_filler_inside_a_condition_does_not_end_it(read):
 def test_the_else_phrase_ends_before_the_consequents_then(read):
     result = read("So, um, if the fire's on, snuff it out — but if it's not on, then, uh, just go pick up the key instead.")
     assert [r[0] for r in relations(result)] == ["if", "else"]
+
+
+@pytest.mark.parametrize("sentence", [
+    "Sit on the chair and remain sit, no standing up.",
+    "Could you go sit down on the chair and, um, just stay seated there, don't get back up.",
+])
+def test_a_kept_state_said_again_is_kept_not_kept_until(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["robotSittingOnChair"] and result.clauses[0].persists and not result.connectives

@@ -112,3 +112,14 @@ def test_one_guard_for_constraints_said_together():
                       negations=2, adverbs=1, constraints=frozenset({1, 2}))
     best = fill(enumerate_candidates(problem)[0].formula, literals)
     assert str(best) == "G[0,tau1](itemOnRobot(key) -> !robotAtWall & !robotAtWater)"
+
+
+def test_in_any_order_no_two_are_put_in_an_order():
+    # relations only between neighbours (0-1, 1-2); "in any order" still leaves 0 and 2 free
+    literals = tuple(map(parse, ["a", "b", "c"]))
+    problem = Problem(literals, ("&", "&"), (Relation("and", 0, 1), Relation("and", 1, 2)), False, any_order=True)
+    ordered = [c for c in enumerate_candidates(problem)
+               if precedes(fill(c.formula, literals), parse("a"), parse("c")) is not None]
+    flat = next(c for c in enumerate_candidates(problem)
+                if _shapes([fill(c.formula, literals)]) == _shapes([parse("F[0,1] a & F[0,1] b & F[0,1] c")]))
+    assert ordered and all(c.prior < flat.prior for c in ordered)

@@ -696,7 +696,10 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
             continue
         keep, drop = a.index, b.index
         # "light on and keep it on, then take the key": kept until the next task, an until
-        kept_until = lasts and b.persists and not neighbours_only(a, b)
+        # (not "sit down and stay seated, no standing up": that says again that it lasts)
+        by_index = {c.index: c for c in clauses}
+        kept_until = lasts and b.persists and not neighbours_only(a, b) and not any(
+            k.first == drop and k.second > drop and same_state(a, by_index[k.second]) for k in connectives)
         connectives = tuple(
             replace(k, kind="until", operator=until_operator) if kept_until and k.first == drop and k.second > drop
             and k.kind in ("then", "and") else k for k in connectives)

@@ -434,6 +434,10 @@ def prior(formula: Formula, problem: Problem) -> float:
         shape = _shape(formula, a, b)
         kind = "any order" if relation.kind == "and" and problem.any_order else relation.kind
         score += _PRIORS.get(kind, {}).get(shape, 0.0)
+    if problem.any_order:  # "in any order": a shape that puts any two of them in an order says more than was said
+        present = [placeholder(i) for i in range(len(problem.literals))]
+        score -= UNSAID_ORDER * sum(precedes(formula, a, b) is not None
+                                    for n, a in enumerate(present) for b in present[n + 1:])
     kept = {node.arg for node in _nodes(formula) if isinstance(node, Always)}
     score += STAY * len(kept & {placeholder(i) for i in problem.stays})
     if problem.allow_always:
@@ -445,6 +449,7 @@ def prior(formula: Formula, problem: Problem) -> float:
 
 
 STAY = 0.8  # a goal the sentence says to keep ("for 5 seconds"), kept
+UNSAID_ORDER = 0.5  # "in any order", and yet two of them ordered
 # relation kind -> the shape the words mean -> score
 _PRIORS = {
     "then": {"a&Fb": 2, "a&Gb": 2.2, "a&b": 1},
