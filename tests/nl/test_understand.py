@@ -740,3 +740,15 @@ def test_the_else_phrase_ends_before_the_consequents_then(read):
 def test_a_kept_state_said_again_is_kept_not_kept_until(read, sentence):
     result = read(sentence)
     assert atoms(result) == ["robotSittingOnChair"] and result.clauses[0].persists and not result.connectives
+
+
+def test_a_condition_of_only_its_verb_says_the_last_state_again(read):
+    result = read("When you are not on charger, connect to it; when you already are, take the green cube.")
+    assert atoms(result) == ["chargerPlugged", "chargerPlugged", "chargerPlugged", "itemOnRobot(greenCube)"]
+    assert [c.negated for c in result.clauses] == [True, False, False, False]
+    assert atoms(read("If the fire's on, turn it off; if it's off, pick up the key"))[2] == "fireOff"
+
+
+def test_what_need_not_be_done_is_no_task(read):
+    result = read("Go over to the green block's spot, you don't need to pick it up, then move to (2,2)")
+    assert atoms(result) == ["robotAt(7,4)", "robotAt(2,2)"]

@@ -344,6 +344,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 clause.stays_at |= piece.label == "at"
             elif piece.kind == "beforehand":
                 clause.beforehand = True
+            elif piece.kind == "not_required":  # "..., you do not need to pick it up": no task
+                clause.aside = "not required"
             elif piece.kind == "reason" and clauses and piece.end <= content[0]:
                 clauses[-1].aside = "reason"
             elif piece.kind == "time":
@@ -372,6 +374,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
     _state_conditions(doc, clauses, action_verbs, thing_words)
+    _elliptical_conditions(doc, clauses)
     _topic_states(doc, clauses, action_verbs, thing_words)
     _going_to(doc, clauses)
     _share_verbs(doc, clauses, action_verbs)
@@ -413,6 +416,20 @@ def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozense
             continue
         if _says_a_state(doc, before, action_verbs, thing_words) and _is_order(doc, after, action_verbs):
             before.marker, before.marker_text = "if", between.text
+
+
+def _elliptical_conditions(doc: Doc, clauses: list[RawClause]) -> None:
+    """"When you are not at the desk, go there; when you already are, ...": a condition with
+    nothing but its verb says the last condition's state again, with its own sign."""
+    last = None
+    for clause in clauses:
+        if clause.marker != "if":
+            continue
+        words = [doc[i] for i in clause.tokens]
+        if last is not None and any(t.lemma_ == "be" for t in words) and all(
+                t.pos_ in ("PRON", "AUX", "PART") or t.lower_ in _WORDS["elliptical_adverbs"]["words"] for t in words):
+            clause.text = last.text
+        last = clause
 
 
 def _topic_states(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str]) -> None:
@@ -717,7 +734,7 @@ def _mark_approaches(doc: Doc, clauses: list[RawClause]) -> None:
     a cell is a task of its own."""
     for number, (clause, after) in enumerate(zip(clauses, clauses[1:])):
         match = _APPROACH.match(clause.text)
-        if match is None or doc[clause.tokens[-1]].pos_ not in ("NOUN", "PROPN", "ADV", "PRON") or clause.negated or clause.marker or after.marker or after.joiner not in (None, "and", "then"):
+        if match is None or doc[clause.tokens[-1]].pos_ not in ("NOUN", "PROPN", "ADV", "PRON") or clause.negated or clause.marker or after.marker or after.joiner not in (None, "and", "then") or after.aside:
             continue
         if match["place"].split() == ["there"] and any(_CELL_TEXT.search(c.text) for c in clauses[number - 1: number]):
             continue

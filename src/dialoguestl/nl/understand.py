@@ -364,7 +364,7 @@ class DomainLanguage:
         its own (the next clause's atom, in the domain's words, names the place). The next
         clause takes over how the approach was joined to what came before."""
         for i, (clause, after) in enumerate(zip(raw.clauses, raw.clauses[1:])):
-            if clause.aside or clause.negated or after.negated or clause.marker or after.marker:
+            if clause.aside or after.aside or clause.negated or after.negated or clause.marker or after.marker:
                 continue
             if after.joiner not in (None, "and", "then"):
                 continue
