@@ -1,7 +1,7 @@
 import numpy as np
 from hypothesis import given, settings
 
-from dialoguestl.stl import canonical, equivalent_syntax, parse, robustness
+from dialoguestl.stl import canonical, equivalent_syntax, flattened, parse, robustness
 from tests.stl.strategies import formulas, traces
 
 
@@ -46,3 +46,8 @@ def test_declared_opposites():
     assert canonical(parse("!on U[0,5] b"), complement) == canonical(parse("off U[0,5] b"), complement)
     assert canonical(parse("G[0,5](!!off & !b)"), complement) == parse("G[0,5](!b & off)")
     assert canonical(parse("F[0,5](!on)")) != canonical(parse("F[0,5](off)"))  # without the world, not the same
+
+
+def test_flattened_keeps_the_order():
+    assert flattened(parse("c & (b & a)")) == parse("c & b & a")
+    assert flattened(parse("F[0,5](a | (b | c)) & d")) == parse("F[0,5](a | b | c) & d")

@@ -217,10 +217,9 @@ class Session:
             settled = [choice for index, choice in enumerate(settled) if index not in dropped]
             if not understanding.clauses:
                 raise SessionError("the sentence names no task")
-        clauses = settled
         enumerated = 0
         tried = []
-        for choice in self._beam(understanding, clauses):
+        for choice in self._beam(understanding, settled):
             task = self._task(understanding, choice)
             candidates = self._candidates(task)
             enumerated += len(candidates)

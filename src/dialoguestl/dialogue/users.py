@@ -189,6 +189,7 @@ class OracleUser(User):
     def __init__(self, target: Formula, domain: Domain, overrides: dict | None = None) -> None:
         self.target = target
         self.domain = domain
+        self._world_target = self._same(target)
         self.overrides = dict(overrides or {})
 
     def ask(self, question: Question) -> object:
@@ -199,10 +200,10 @@ class OracleUser(User):
         return canonical(formula, self.domain.complement)
 
     def _order(self, question: Question) -> bool:
-        return precedes(self._same(self.target), self._same(question.first), self._same(question.second)) is True
+        return precedes(self._world_target, self._same(question.first), self._same(question.second)) is True
 
     def _time(self, question: Question) -> int | str:
-        target = self._same(self.target)
+        target = self._world_target
         temporal = [node for node in _preorder(target) if isinstance(node, (Eventually, Always, Until))]
         kind = {"F": Eventually, "G": Always, "U": Until}[question.operator]
         same_kind = [node for node in temporal if isinstance(node, kind)]

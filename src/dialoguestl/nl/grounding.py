@@ -15,7 +15,7 @@ from dialoguestl.nl.lexicon import lexicon
 _WORDS = "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True))
 _CELL = re.compile(rf"(?:\b(?:the |a )?(?:{_WORDS}) )?\(\s*(\d+)\s*,\s*(\d+)\s*\)")
 _DETERMINERS = lexicon()["determiners"]
-_ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"], "any", "either"}
+_ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"], *(d for d in _DETERMINERS["any"] if " " not in d)}
 
 
 @dataclass(frozen=True)

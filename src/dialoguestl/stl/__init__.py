@@ -19,7 +19,7 @@ from dialoguestl.stl.ast import (
     Until,
     atoms,
 )
-from dialoguestl.stl.canonical import canonical, equivalent_syntax
+from dialoguestl.stl.canonical import canonical, equivalent_syntax, flattened
 from dialoguestl.stl.english import Phrase, to_english
 from dialoguestl.stl.finite import finite_reading
 from dialoguestl.stl.parametric import bind, parameters
@@ -29,6 +29,6 @@ from dialoguestl.stl.syntax import ParseError, format_formula, parse
 __all__ = [
     "FALSE", "INF", "TRUE", "Always", "And", "Atom", "Bottom", "Eventually", "Formula",
     "Implies", "Interval", "Not", "Or", "Param", "Phrase", "ParseError", "SignalError",
-    "Top", "Until", "atoms", "bind", "canonical", "equivalent_syntax", "finite_reading", "format_formula",
+    "Top", "Until", "atoms", "bind", "canonical", "equivalent_syntax", "flattened", "finite_reading", "format_formula",
     "parameters", "parse", "robustness", "satisfies", "satisfies_each", "to_english",
 ]

@@ -27,6 +27,16 @@ def canonical(formula: Formula, complement: Callable[[Atom], Formula] | None = N
     return map_children(formula, canonical)
 
 
+def flattened(formula: Formula) -> Formula:
+    """Nested conjunctions and disjunctions as one, in their order (``a & (b & c)`` is
+    ``a & b & c``)."""
+    formula = map_children(formula, flattened)
+    for kind in (And, Or):
+        if isinstance(formula, kind) and any(isinstance(arg, kind) for arg in formula.args):
+            return kind(tuple(x for arg in formula.args for x in (arg.args if isinstance(arg, kind) else (arg,))))
+    return formula
+
+
 def _opposites(formula: Formula, complement: Callable[[Atom], Formula]) -> Formula:
     if isinstance(formula, Not) and isinstance(formula.arg, Atom):
         opposite = complement(formula.arg)

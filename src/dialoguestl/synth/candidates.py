@@ -26,7 +26,9 @@ import itertools
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
-from dialoguestl.stl import Always, And, Atom, Eventually, Formula, Implies, Interval, Not, Or, Param, Until, canonical
+from dialoguestl.stl import (
+    Always, And, Atom, Eventually, Formula, Implies, Interval, Not, Or, Param, Until, canonical, flattened,
+)
 from dialoguestl.stl.ast import map_children
 
 COMMUTATIVE = {"&", "|"}
@@ -231,12 +233,14 @@ def _readings(problem: Problem, constraints: frozenset[int]) -> Iterator[tuple[F
             guards.setdefault(r.second if guard == r.first else r.first, guard)
         else:
             expressed += max(_PRIORS.get(r.kind, {}).values(), default=0.0)
-    for _ in constraints:  # "while you hold the key, never touch the stove or the sink": one guard for both
+    shared = True  # "while you hold the key, never touch the stove or the sink": one guard for both
+    while shared:
+        shared = False
         for r in problem.relations:
             if r.kind in ("or", "and") and r.first in constraints and r.second in constraints:
                 for a, b in ((r.first, r.second), (r.second, r.first)):
                     if a in guards and b not in guards:
-                        guards[b] = guards[a]
+                        guards[b], shared = guards[a], True
     goals = tuple(i for i in range(len(problem.literals)) if i not in constraints and i not in guards.values())
     bodies, guarded = [], {}
     for c in sorted(constraints):
@@ -427,7 +431,7 @@ def _held_throughout(formula: Formula) -> set[Formula]:
 
 def prior(formula: Formula, problem: Problem) -> float:
     """How well the formula's shape (over placeholders) fits what the connectives say."""
-    formula = _flattened(formula)  # "A, B and C in any order": F a & (F b & F c) is three parts side by side
+    formula = flattened(formula)  # "A, B and C in any order": F a & (F b & F c) is three parts side by side
     score = 0.0
     for relation in problem.relations:
         a, b = placeholder(relation.first), placeholder(relation.second)
@@ -465,15 +469,6 @@ _PRIORS = {
     "or": {"a|b": 2},
     "unless": {"a|b": 2},
 }
-
-
-def _flattened(formula: Formula) -> Formula:
-    """Nested conjunctions and disjunctions as one, in their order."""
-    formula = map_children(formula, _flattened)
-    for kind in (And, Or):
-        if isinstance(formula, kind):
-            return kind(tuple(x for arg in formula.args for x in (arg.args if isinstance(arg, kind) else (arg,))))
-    return formula
 
 
 def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:

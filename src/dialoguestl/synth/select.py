@@ -11,13 +11,12 @@ from dialoguestl.domain import Domain, strict_prefixes
 from dialoguestl.domain.benchmark import is_invariant
 from dialoguestl.stl import (
     Always,
-    And,
     Eventually,
     Formula,
-    Or,
     atoms,
     bind,
     finite_reading,
+    flattened,
     parameters,
     satisfies,
     satisfies_each,
@@ -182,11 +181,7 @@ def simplify(formula: Formula) -> Formula:
     ``a & (b & c)`` is ``a & b & c``."""
     if isinstance(formula, (Eventually, Always)) and formula.interval.lo == 0 and formula.interval.hi == 0:
         return simplify(formula.arg)
-    formula = map_children(formula, simplify)
-    for kind in (And, Or):
-        if isinstance(formula, kind) and any(isinstance(arg, kind) for arg in formula.args):
-            return kind(tuple(x for arg in formula.args for x in (arg.args if isinstance(arg, kind) else (arg,))))
-    return formula
+    return flattened(map_children(formula, simplify))
 
 
 __all__ = ["Example", "Examples", "simplify"]
