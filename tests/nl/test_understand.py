@@ -752,3 +752,59 @@ def test_a_condition_of_only_its_verb_says_the_last_state_again(read):
 def test_what_need_not_be_done_is_no_task(read):
     result = read("Go over to the green block's spot, you don't need to pick it up, then move to (2,2)")
     assert atoms(result) == ["robotAt(7,4)", "robotAt(2,2)"]
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("Flick the light on first, then go get the purple block, it's dark over there.", ["lampOn", "itemOnRobot(purpleCube)"]),
+    ("For forty seconds, stay off the walls and don't let the light come on, the baby's asleep.", ["robotAtWall", "lampOn"]),
+    ("Could you drop the key off at the light in the corner? I always look for it there.", ["itemAt(key,0,0)"]),
+    ("Keep the light on till you've sat down in the armchair, so you don't trip.", ["lampOn", "robotSittingOnChair"]),
+    ("Turn on the lamp because it is getting dark", ["lampOn"]),
+    ("Stay away from those puddles the whole time, you'll short circuit if you get wet.", ["robotAtWater"]),
+])
+def test_a_remark_beside_the_orders_is_no_task(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == expected
+    assert result.filler  # said, and reported as set aside
+
+
+def test_a_remark_takes_its_adverbs_with_it(read):
+    result = read("Could you drop the key off at the light in the corner? I always look for it there.")
+    assert not result.adverbs
+
+
+@pytest.mark.parametrize("sentence", ["If the lamp is on, you will turn it off", "pick up the key, then you will open the door",
+                                      "so you gotta do two things, sit in the chair and kill the fire"])
+def test_an_order_said_with_a_subject_is_no_remark(read, sentence):
+    assert len(read(sentence).clauses) == 2
+
+
+def test_not_touching_both_of_them_is_touching_neither(read):
+    result = read("Leave both blocks alone")
+    assert result.clauses[0].negated
+    assert result.clauses[0].slots[0].source == "any"
+    assert set(result.clauses[0].slots[0].choices) == {"purpleCube", "greenCube"}
+
+
+def test_a_pronoun_in_a_second_condition_is_the_first_conditions_thing(read):
+    result = read("Check the light: if it's on, go have a seat, and if it's off, turn it on for me.")
+    assert atoms(result) == ["lampOn", "robotSittingOnChair", "lampOff", "lampOn"]
+    assert atoms(read("if the lamp is on sit in the chair, if not turn it on"))[2] == "lampOn"
+
+
+def test_a_second_condition_on_the_same_thing_is_its_opposite(read):
+    result = read("If the fireplace is burning, put it out, and if it's already out just grab the key instead.")
+    assert atoms(result) == ["fireOn", "fireOff", "fireOff", "itemOnRobot(key)"]
+    assert relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]
+
+
+def test_a_condition_of_you_are_then_an_order(read):
+    result = read("if ur not plugged in go charge, if you are go to the top left corner")
+    assert atoms(result) == ["chargerPlugged", "chargerPlugged", "chargerPlugged", "robotAt(0,0)"]
+    assert [c.negated for c in result.clauses] == [True, False, False, False]
+
+
+def test_checking_a_thing_and_if_is_the_condition(read):
+    result = read("Take a look at the door, and if it's standing open, close it up.")
+    assert atoms(result) == ["doorOpen", "doorClosed"]
+    assert atoms(read("if the doors open get the green cube, otherwise get the purple one"))[0] == "doorOpen"

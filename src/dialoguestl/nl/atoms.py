@@ -27,7 +27,7 @@ from sklearn.linear_model import LogisticRegression
 from dialoguestl.nl.embedding import Embedder
 
 NONE = "none"
-MODEL_VERSION = "atoms-2"
+MODEL_VERSION = "atoms-3"
 EMBEDDING_WEIGHT = 2.0
 C = 20.0
 SEED = 0

@@ -15,7 +15,8 @@ from dialoguestl.nl.lexicon import lexicon
 _WORDS = "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True))
 _CELL = re.compile(rf"(?:\b(?:the |a )?(?:{_WORDS}) )?\(\s*(\d+)\s*,\s*(\d+)\s*\)")
 _DETERMINERS = lexicon()["determiners"]
-_ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"], *(d for d in _DETERMINERS["any"] if " " not in d)}
+_ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"],
+             *(d for kind in ("any", "every") for d in _DETERMINERS[kind] if " " not in d)}
 
 
 @dataclass(frozen=True)
@@ -25,7 +26,8 @@ class Mention:
     type: str
     words: str
     candidates: tuple
-    reference: str = "definite"  # "the box"; "indefinite": "a box"; "other": "the other box"; "any": "any box"
+    reference: str = "definite"  # "the box"; "indefinite": "a box"; "other": "the other box"; "any": "any box";
+    # "every": "both boxes"
 
 
 @dataclass(frozen=True)
@@ -84,8 +86,9 @@ class Grounder:
             end, mention = found
             before = out[-1] if out else None
             reference = next((kind for kind in ("indefinite", "other") if before in _DETERMINERS[kind]), "definite")
-            if any(" ".join(out[len(out) - len(d.split()):]) == d for d in _DETERMINERS["any"] if out):
-                reference = "any"  # "any box", "one of the boxes": whichever of them
+            for kind in ("any", "every"):  # "any box", "one of the boxes": whichever; "both boxes": each
+                if any(" ".join(out[len(out) - len(d.split()):]) == d for d in _DETERMINERS[kind] if out):
+                    reference = kind
             mention = replace(mention, reference=reference)
             mentions.append(mention)
             spans.append((i, end))

@@ -83,10 +83,11 @@ class SplitSentence:
     choice: bool = False  # "one of these: ...": the listed tasks are alternatives
 
 
-def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words: frozenset[str] = frozenset()
-          ) -> SplitSentence:
-    """The sentence's task clauses, connectives, adverbs and times. ``action_verbs`` and
-    ``thing_words`` are the domain's: the verbs of its phrases, the words naming its things."""
+def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words: frozenset[str] = frozenset(),
+          world_words: frozenset[str] = frozenset()) -> SplitSentence:
+    """The sentence's task clauses, connectives, adverbs and times. ``action_verbs``,
+    ``thing_words`` and ``world_words`` are the domain's: the verbs of its phrases, the words
+    naming its things, and the other nouns its phrases use (of what is not a thing: a rug)."""
     pieces = [p for p in _time_pieces(doc) + lexicon.pieces(doc)
               if not _a_things_state(doc, p, thing_words) and not _a_determiner(doc, p)]
     pieces = _resolve(pieces)
@@ -109,6 +110,12 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
             handed = _take_back(segments, current)
             current = _new_segment()
             current["connective"], current["repaired"] = handed, True
+            i = piece.end
+            continue
+        if piece is not None and (piece.kind == "remark" or _opens_purpose(doc, piece)):
+            segments.append(current)  # "..., because it is dark", "..., so you do not trip"
+            current = _new_segment()
+            current["remark"] = True
             i = piece.end
             continue
         if piece is not None and piece.kind == "connective":
@@ -140,7 +147,7 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
         current["content"].append(i)
         i += 1
     segments.append(current)
-    return _assemble(doc, segments, lexicon, action_verbs, thing_words)
+    return _assemble(doc, segments, lexicon, action_verbs, thing_words, world_words)
 
 
 def _take_back(segments: list[dict], current: dict) -> tuple[str, str] | None:
@@ -241,9 +248,14 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
     condition = segment["connective"] is not None and segment["connective"][0] in subordinators
     if _condition_ends(doc, i, segment, subordinators):
         return True
-    if len(content) < 2 or content[-1] != i - 1:
+    if condition and i >= 2 and doc[i - 1].lemma_ == "be" and doc[i - 2].lower_ == "you" and token.text in action_verbs:
+        return True  # "if you are go to the desk": the condition said by its verb alone, then the order
+    # in a condition, only filler may come between ("if it is already out just grab the key")
+    said_aside = {j for piece in segment["pieces"] if condition and piece.kind in ("filler", "ignored")
+                  for j in range(piece.start, piece.end)}
+    if len(content) < 2 or any(j not in said_aside for j in range(content[-1] + 1, i)):
         return False
-    before = doc[i - 1]
+    before = doc[content[-1]]
     if token.text not in action_verbs or before.text in _WORDS["no_task_after"]:
         return False
     if condition and (i + 1 == len(doc) or doc[i + 1].is_punct):
@@ -286,7 +298,7 @@ def _said_condition(doc: Doc, i: int, segment: dict, subordinators) -> bool:
 
 
 def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: frozenset[str],
-              thing_words: frozenset[str]) -> SplitSentence:
+              thing_words: frozenset[str], world_words: frozenset[str]) -> SplitSentence:
     clauses: list[RawClause] = []
     times: list[TimeBound] = []
     adverbs: list[tuple[str, str, int | None]] = []
@@ -310,6 +322,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
         clause.bare = all(doc[i].pos_ in ("DET", "NOUN", "PROPN", "PUNCT") for i in content)
         if segment.get("retracted"):
             clause.aside = "retracted"  # taken back by the speaker: reported, not a task
+        if segment.get("remark") and not _obliges(doc, content):
+            clause.aside = "remark"
         if connective is not None:
             kind, words = connective
             if kind.endswith(NEGATING):  # "..., without touching the stove": a clause negated
@@ -381,6 +395,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words)
     _set_aside_statements(doc, clauses, thing_words)
+    _set_aside_remarks(doc, clauses, thing_words | world_words)
     _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
@@ -397,6 +412,7 @@ def _names_some(doc: Doc, piece: Piece) -> bool:
     return before.pos_ in ("VERB", "ADP") and not announced
 
 
+_CONDITIONAL = ("if", "unless")
 _CONDITION_MARKS = (":", "?", ">")  # "box open: close it", "box shut? open it", "box open -> close it"
 
 
@@ -661,6 +677,11 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         if not _PRONOUNS.search(clause.text) or _acts(doc, clause, action_verbs):
             continue
         nearest = next((j for j in range(index - 1, -1, -1) if mentions[j]), None)
+        if clause.marker in _CONDITIONAL or clause.joiner == "else":
+            # "if the box is open shut it, and if it is shut ...", "..., if not, open it": the
+            # thing the conditions are about (not the last one named in the order between)
+            nearest = next((j for j in range(index - 1, -1, -1) if mentions[j] and clauses[j].marker in _CONDITIONAL),
+                           nearest)
         later = [m for m in mentions[index + 1 :] if m]
         antecedent = mentions[nearest] if nearest is not None else (later[0] if later else None)
         if antecedent:
@@ -668,6 +689,7 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
                       if m != antecedent]
             clause.readings = tuple(_PRONOUNS.sub(m, clause.text, count=1) for m in others)
             clause.text = _PRONOUNS.sub(antecedent, clause.text, count=1)
+            mentions[index] = mentions[index] or antecedent  # "if it is off, turn it on": the same thing
         if nearest is None:
             continue
         named = clauses[nearest]
@@ -711,6 +733,68 @@ def _set_aside_statements(doc: Doc, clauses: list[RawClause], thing_words: froze
         first = next((doc[i] for i in after.tokens if doc[i].pos_ not in ("ADV", "INTJ", "PUNCT")), None)
         if first is not None and first.tag_ == "VB":  # an order: its verb first ("just turn on ...")
             clause.aside = "statement"
+
+
+def _opens_purpose(doc: Doc, piece: Piece) -> bool:
+    """"Open the desk first so you do not get stuck": a reason word with a subject after it
+    opens what the order is for (not "the stove is hot, so turn it off": an order after it)."""
+    return piece.kind == "reason" and piece.end < len(doc) and doc[piece.end].dep_ in ("nsubj", "nsubjpass")
+
+
+def _obliges(doc: Doc, tokens: list[int]) -> bool:
+    """"..., so you must shut it": a modal or "has to" makes a clause an order, whatever opens it."""
+    future = _WORDS["remarks"]["future"]
+    return any(doc[i].tag_ == "MD" and doc[i].lower_ not in future or doc[i].lemma_ in _WORDS["obligation_verbs"]
+               and i + 1 < len(doc) and doc[i + 1].lower_ == "to" for i in tokens)
+
+
+def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> None:
+    """"..., the cat is behind it", "..., you will drop it", "..., it is right there": said
+    beside the orders, joined to them by nothing but punctuation, a clause with a subject of
+    its own (and no modal of obligation) that tells of someone the world does not have, of
+    what will happen to the one who acts, or where or how a thing just named is. The clauses
+    after it go with it ("you will short circuit if you get wet")."""
+    remarks = [number for number, clause in enumerate(clauses) if _is_remark(doc, clauses, number, world_words)]
+    if len(remarks) == sum(clause.aside is None for clause in clauses):
+        return  # nothing left to do: more likely an order said in a way not foreseen
+    for number in remarks:
+        clause = clauses[number]
+        clause.aside = "remark"
+        after = clauses[number + 1] if number + 1 < len(clauses) else None
+        if after is not None and after.marker and after.joiner is None and after.aside is None and (
+                number + 2 == len(clauses) or clauses[number + 2].joiner is not None):
+            after.aside = "remark"  # its condition ("if you get wet"), with no order of its own
+
+
+def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: frozenset[str]) -> bool:
+    clause = clauses[number]
+    if clause.aside or clause.marker or clause.joiner or clause.connective_unknown or not any(
+            other.aside is None for other in clauses[:number]):
+        return False
+    # its subject may be in words set aside as filler before it ("you will ...")
+    start = clauses[number - 1].tokens[-1] + 1
+    while any(doc[i].is_punct for i in range(start, clause.tokens[0])):  # in its own words, after the last comma
+        start += 1
+    subject = next((doc[i] for i in range(start, clause.tokens[-1] + 1) if doc[i].dep_ in ("nsubj", "nsubjpass", "expl")
+                    and doc[i].head.i in clause.tokens and i < doc[i].head.i), None)
+    if subject is None:
+        return False
+    tokens = list(doc[min(subject.i, clause.tokens[0]) : clause.tokens[-1] + 1])
+    first = next((t for t in tokens if t.pos_ not in ("ADV", "INTJ", "CCONJ", "PUNCT")), None)
+    if first.i < subject.i and first.tag_ in ("VB", "MD") or _obliges(doc, [t.i for t in tokens]):
+        return False  # an order, or a question that asks for one ("could you ...")
+    word = subject.lower_
+    if word in ("you", "u"):  # what will happen: "you will drop it" (not "if it is on, you will shut it":
+        # an order after a condition that opens the sentence)
+        return (clauses[number - 1].marker is None or number > 1) and any(t.tag_ == "MD" and t.lower_ in _WORDS["remarks"]["future"] and t.i > subject.i for t in tokens)
+    if word in ("it", "that", "this", "there"):  # where or how a thing is: "it is right there"
+        return _is_statement(doc, clause)
+    if subject.pos_ == "PRON":  # "i always look for it there", "we are having guests"
+        if word in ("i", "we"):  # not what the speaker wants: "i want the box open", "we need the stove lit"
+            return subject.head.lemma_ not in _WORDS["remarks"]["wish_verbs"]
+        return not any(t.lower_ in world_words for t in tokens)
+    return subject.pos_ in ("NOUN", "PROPN") and not any(  # "the cat is behind it"
+        t.lower_ in world_words or t.lemma_ in world_words or t.lower_ in _WORDS["actors"] or t.like_num for t in tokens)
 
 
 def _is_statement(doc: Doc, clause: RawClause) -> bool:

@@ -232,8 +232,9 @@ class DomainLanguage:
         for label, texts in phrases.items():
             examples[label] = [self._prepare(text) for text in texts]
         examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [self._prepare(t) for t in filler if len(t) > 3]))
-        self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: {"verbs": self._verbs(phrases)})
+        self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: self._words(phrases))
         self.action_verbs = self.predictor.extras["verbs"]
+        self.world_words = self.predictor.extras["nouns"]
         # the nouns that name its things: the last word of each name ("box" of "red box")
         self.thing_words = frozenset(
             name.split()[-1] for place in domain.places() for name in (place.english, *place.words) if name
@@ -244,20 +245,22 @@ class DomainLanguage:
     def _prepare(self, text: str) -> str:
         return self.grounder.ground(self.model.tokens(normalize(text).text)).masked
 
-    def _verbs(self, phrases: Mapping[str, Sequence[str]]) -> frozenset[str]:
-        """Words that open the domain's imperative phrases: where a new task can start."""
-        firsts = [text for label, texts in phrases.items() if label != NONE for text in texts]
-        verbs = set()
-        for doc in self.model.nlp.pipe([normalize(t).text for t in firsts]):
+    def _words(self, phrases: Mapping[str, Sequence[str]]) -> dict[str, frozenset[str]]:
+        """"verbs": words that open the domain's imperative phrases (where a new task can
+        start); "nouns": the nouns its phrases use (what a sentence about the world names)."""
+        texts = [text for label, texts in phrases.items() if label != NONE for text in texts]
+        verbs, nouns = set(), set()
+        for doc in self.model.nlp.pipe([normalize(t).text for t in texts]):
             # Two-word state phrases ("light on") may tag a noun as a verb: skip them.
             if len(doc) > 2 and doc[0].tag_ == "VB" and doc[0].text not in lexicon()["not_action_verbs"]:
                 verbs.add(doc[0].text)
-        return frozenset(verbs)
+            nouns.update(t.lemma_ for t in doc if t.pos_ in ("NOUN", "PROPN"))
+        return {"verbs": frozenset(verbs), "nouns": frozenset(nouns)}
 
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)
         doc = self.model.nlp(normalized.text)
-        raw = split(doc, self.model.lexicon, self.action_verbs, self.thing_words)
+        raw = split(doc, self.model.lexicon, self.action_verbs, self.thing_words, self.world_words)
         # "stay away from the desk": the classifier reads what is not to be: being at the desk
         grounded = [self.grounder.ground(("be at " if clause.locative else "") + clause.text) for clause in raw.clauses]
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
@@ -292,6 +295,7 @@ class DomainLanguage:
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"], self._opposite)
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
         kept, connectives = _unless(kept, connectives, self.model.kind_operator["if"])
+        kept = _parallel_conditions(kept, connectives, self._opposite)
         kept, connectives, merged = _merge_repeats(kept, connectives, self._opposite,
                                                    until_operator=self.model.kind_operator["until"])
 
@@ -300,16 +304,19 @@ class DomainLanguage:
 
         order, known = _order(kept, connectives)
         known = known or raw.any_order  # "in any order": no order to ask for
+        remarks = {i for i, clause in enumerate(raw.clauses) if clause.aside == "remark"}  # its words are its own
         adverbs = tuple(
             Adverb(text, operator.rstrip("!"), operator.endswith("!"), final(clause))
             for text, operator, clause in raw.adverbs
             if not (operator == "G!" and mapping.get(clause) in freed)  # "never A before B" is "B before A"
+            and clause not in remarks
         )
         def kind(t: TimeBound) -> str:  # a bare "4 seconds": how long in a clause that says to stay, else how soon
             persists = t.clause is not None and raw.clauses[t.clause].persists
             return t.kind if t.kind != "bare" else "for" if persists else "within"
 
-        times = tuple(TimeBound(t.seconds, kind(t), t.text, final(t.clause), t.edge) for t in raw.times)
+        times = tuple(TimeBound(t.seconds, kind(t), t.text, final(t.clause), t.edge) for t in raw.times
+                      if t.clause not in remarks)
         understanding = Understanding(
             sentence, normalized.text, tuple(kept), connectives, adverbs, times, order, known, tuple(filler),
             any_order=raw.any_order, corrections=normalized.corrections,
@@ -415,6 +422,9 @@ class DomainLanguage:
 
     def _clause(self, index: int, clause: RawClause, ground: Grounded, ranking: list[Ranked],
                 there: Location | None = None, named: frozenset = frozenset()) -> Clause:
+        if clause.negated:  # "do not touch both boxes": neither of them, whichever one
+            ground = replace(ground, mentions=tuple(replace(m, reference="any") if m.reference == "every" else m
+                                                    for m in ground.mentions))
         choices = []
         top_slots: tuple[Slot, ...] = ()
         for rank, guess in enumerate(ranking[:TOP_ATOMS]):
@@ -598,6 +608,26 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
             k = replace(k, kind="before", operator=before, first=k.second, second=k.first, denied=True)
         out.append(k)
     return clauses, tuple(out), freed
+
+
+def _parallel_conditions(clauses: list[Clause], connectives: tuple[Connective, ...], opposite) -> list[Clause]:
+    """"If the stove is burning put it out, and if it is out grab the key": a second
+    condition that reads as the first one's state, with another thing to do, is more likely
+    its opposite, when that is among its readings (the same condition twice would leave the
+    second order never done)."""
+    conditions = [k for k in connectives if k.kind == "if"]
+    clauses = list(clauses)
+    for before, k in zip(conditions, conditions[1:]):
+        first, second = clauses[before.first], clauses[k.first]
+        if before.second == k.second or first.negated != second.negated or first.top.atom is None:
+            continue
+        other = opposite(first.top.atom)
+        if second.top.atom != first.top.atom or other is None:
+            continue
+        flipped = [choice for choice in second.atoms if choice.atom == other]
+        if flipped:
+            clauses[k.first] = replace(second, atoms=(*flipped, *(c for c in second.atoms if c.atom != other)))
+    return clauses
 
 
 def _pass_connective(dropped, after) -> None:
