@@ -808,3 +808,44 @@ def test_checking_a_thing_and_if_is_the_condition(read):
     result = read("Take a look at the door, and if it's standing open, close it up.")
     assert atoms(result) == ["doorOpen", "doorClosed"]
     assert atoms(read("if the doors open get the green cube, otherwise get the purple one"))[0] == "doorOpen"
+
+
+@pytest.mark.parametrize("sentence", ["go to any corner", "The robot should reach one of the four corners",
+                                      "Just go stand in a corner, any corner's fine"])
+def test_any_of_the_places_a_word_names(read, sentence):
+    result = read(sentence)
+    assert len(result.clauses) == 1
+    assert set(result.clauses[0].top.alternatives) == {(0, 0), (8, 0), (0, 6), (8, 6)}
+
+
+def test_the_corner_alone_still_asks_which(read):
+    clause = read("go to the corner").clauses[0]
+    assert not clause.top.alternatives and clause.top.atom is None
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("pick up green cube dont go in the water at all", ["itemOnRobot(greenCube)", "robotAtWater"]),
+    ("grab the key never sit on the chair", ["itemOnRobot(key)", "robotSittingOnChair"]),
+])
+def test_a_negator_after_a_whole_order_begins_another(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == expected
+    assert [c.negated for c in result.clauses] == [False, True]
+
+
+@pytest.mark.parametrize("sentence", ["Grab the purple block and hang on to it for half a minute",
+                                      "pick up purple cube and hold it dont drop it for 30s",
+                                      "The purple cube should end up in the robot's hand and stay there for 30 seconds"])
+def test_holding_on_to_it_keeps_it(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["itemOnRobot(purpleCube)"] and result.clauses[0].persists
+    assert [t.seconds for t in result.times] == [30]
+
+
+def test_staying_there_after_picking_up_is_staying_at_the_place(read):
+    assert atoms(read("Pick up the key and then stay right where you are for 5 seconds")) == ["itemOnRobot(key)", "robotAt(0,5)"]
+
+
+def test_or_so_after_a_number_is_filler(read):
+    result = read("Open the gate and leave it open for fifteen seconds or so")
+    assert atoms(result) == ["doorOpen"] and [t.seconds for t in result.times] == [15]

@@ -51,3 +51,9 @@ def test_declared_opposites():
 def test_flattened_keeps_the_order():
     assert flattened(parse("c & (b & a)")) == parse("c & b & a")
     assert flattened(parse("F[0,5](a | (b | c)) & d")) == parse("F[0,5](a | b | c) & d")
+
+
+def test_a_part_said_twice_is_one():
+    assert flattened(parse("a | (b | a) | c")) == parse("a | b | c")
+    assert flattened(parse("F[0,5](a & a)")) == parse("F[0,5](a)")
+    assert canonical(parse("b | a | (a | b)")) == canonical(parse("a | b"))

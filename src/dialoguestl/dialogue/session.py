@@ -287,8 +287,8 @@ class Session:
                     about=(clause.text,), choices=slot.choices, choice_names=names, atom=choice.name,
                     position=position, taken=tuple(a[position] for a in taken if a[position] is not None),
                 ))
-                if answer == NOT_APPLICABLE:  # not this atom at all: the likeliest one that is complete
-                    return next((a for a in clause.atoms[1:] if a.atom is not None), choice)
+                if answer == NOT_APPLICABLE:  # not this atom at all: the likeliest one that is complete, if any
+                    return next((a for a in clause.atoms[1:] if a.atom is not None), None)
                 args[position] = answer
             alternatives = () if whichever is None else tuple(
                 (*args[:whichever], value, *args[whichever + 1:]) for value in slots[whichever].choices)

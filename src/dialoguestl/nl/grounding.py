@@ -39,6 +39,7 @@ class PlaceMention:
     start: int
     end: int
     names: tuple[str, ...] = ()  # every word the place goes by
+    alternatives: tuple[Mapping[str, object], ...] = ()  # "any corner": where each place it may be is
 
 
 @dataclass(frozen=True)
@@ -114,6 +115,10 @@ class Grounder:
                 place = self.places[next(iter(candidates))]
                 names = tuple(w for phrase in place.words for w in phrase.split())
                 found.append(PlaceMention(" ".join(tokens[i:end]), place.values, i, end, names))
+            elif candidates and _whichever(tokens[:i]):  # "any corner", "one of the 4 corners", "a corner"
+                places = [self.places[n] for n in sorted(candidates)]
+                found.append(PlaceMention(" ".join(tokens[i:end]), places[0].values, i, end,
+                                          alternatives=tuple(place.values for place in places)))
             i = max(end, i + 1)
         return tuple(found)
 
@@ -129,6 +134,15 @@ class Grounder:
                 ordered = tuple(s for s in self.order[type_name] if s in candidates)
                 return end, Mention(type_name, " ".join(tokens[start:end]), ordered)
         return None
+
+
+def _whichever(before: Sequence[str]) -> bool:
+    """The words before a place's name say any of those it may be will do: "any", "one of the
+    (four)", or "a" (a place, unlike a thing to pick up, is anywhere that fits)."""
+    words = [w for w in before[-5:] if not w.isdigit()]
+    said = " ".join(words)
+    return bool(words) and (words[-1] in _DETERMINERS["indefinite"] or any(
+        said == d or said.endswith(" " + d) for d in _DETERMINERS["any"]))
 
 
 def _stem(word: str, index: Mapping[str, set]) -> str | None:

@@ -87,8 +87,8 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     if correct is not None:
         text, corrections = correct(text)
     text = _NUMBER_RUN.sub(_number_words, text)
+    text = re.sub(r"\b(?:half a minute|half minute|half of a minute)\b", "30 seconds", text)
     text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
-    text = re.sub(r"\b(?:half a minute|half minute)\b", "30 seconds", text)
     text = _DURATION.sub(_duration, text)
     text = _coordinates(text)
     for pattern, replacement in _PHRASINGS:

@@ -134,8 +134,9 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
             i += 1
             continue
         if piece is not None:
-            if (piece.kind in ("negator", "persist") or piece.label == "G!") and _said_condition(doc, i, current, lexicon.subordinators):
-                segments.append(current)  # "whenever you have the key stay off the rug"
+            if (piece.kind in ("negator", "persist") or piece.label == "G!") and (
+                    _said_condition(doc, i, current, lexicon.subordinators) or _said_order(doc, i, current, action_verbs)):
+                segments.append(current)  # "whenever you have the key stay off the rug", "take the box do not drop it"
                 current = _new_segment()
             if piece.kind != "ignored":
                 current["pieces"].append(piece)
@@ -284,6 +285,19 @@ def _condition_ends(doc: Doc, i: int, segment: dict, subordinators) -> bool:
     main = token.head if token.dep_ in ("nsubj", "nsubjpass") and token.head.i > i else token
     return (main is not token or token.pos_ in ("VERB", "AUX")) and any(
         doc[j].dep_ == "advcl" and doc[j].head == main for j in content)
+
+
+def _said_order(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str]) -> bool:
+    """An order said in full, its verb and what it acts on, right before ``i`` ("pick up the
+    box do not drop it", "grab the key never go in the rug"): a negator or a persisting verb
+    there begins another."""
+    content = segment["content"]
+    if not content or content[-1] != i - 1 or segment["pieces"] and segment["pieces"][-1].end > content[0]:
+        return False
+    last = doc[content[-1]]
+    verb = doc[content[0]]
+    return verb.text in action_verbs and verb.tag_ == "VB" and (
+        last.dep_ in ("dobj", "pobj") and last.pos_ in ("NOUN", "PROPN") or last.pos_ == "PRON" or last.dep_ == "prt")
 
 
 def _said_condition(doc: Doc, i: int, segment: dict, subordinators) -> bool:
@@ -609,8 +623,8 @@ def _going_to(doc: Doc, clauses: list[RawClause]) -> None:
     inside = {i for clause in clauses for i in clause.tokens}
     for clause in clauses:
         start = clause.tokens[0]
-        if start == 0 or _has_verb(doc, clause.tokens) or start - 1 in inside:
-            continue
+        if start == 0 or _has_verb(doc, clause.tokens) or start - 1 in inside or clause.persists:
+            continue  # (not "hang on to it": the preposition of a persisting verb)
         before = doc[start - 1]
         if before.lower_ in _WORDS["motion_prepositions"] and (start == 1 or start - 2 not in inside
                                                                 or doc[start - 2].is_punct):
@@ -784,9 +798,14 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     if first.i < subject.i and first.tag_ in ("VB", "MD") or _obliges(doc, [t.i for t in tokens]):
         return False  # an order, or a question that asks for one ("could you ...")
     word = subject.lower_
+    if _is_statement(doc, clause) and any(t.lower_ in _WORDS["remarks"]["approvals"] for t in tokens):
+        return True  # "any corner is fine": the choice is free
     if word in ("you", "u"):  # what will happen: "you will drop it" (not "if it is on, you will shut it":
-        # an order after a condition that opens the sentence)
-        return (clauses[number - 1].marker is None or number > 1) and any(t.tag_ == "MD" and t.lower_ in _WORDS["remarks"]["future"] and t.i > subject.i for t in tokens)
+        # an order after a condition that opens the sentence); how you are: "you are in timeout"
+        future = any(t.tag_ == "MD" and t.lower_ in _WORDS["remarks"]["future"] and t.i > subject.i for t in tokens)
+        unworldly = subject.head.lemma_ == "be" and not any(t.lower_ in world_words or t.lemma_ in world_words
+                                                             for t in tokens)
+        return (clauses[number - 1].marker is None or number > 1) and (future or unworldly)
     if word in ("it", "that", "this", "there"):  # where or how a thing is: "it is right there"
         return _is_statement(doc, clause)
     if subject.pos_ == "PRON":  # "i always look for it there", "we are having guests"

@@ -37,7 +37,8 @@ class Slot:
     param: str
     type: str
     value: object | None
-    source: str  # "sentence", "only value", "missing", or "any" (whichever of ``choices``: "any box")
+    source: str  # "sentence", "only value", "missing", "any" (whichever of ``choices``: "any box"), or
+    # "any place" (``value`` at the first of the places, ``choices`` its value at each: "any corner")
     choices: tuple = ()
     question: str | None = None
 
@@ -289,7 +290,8 @@ class DomainLanguage:
             there = last_place if _PLACE_PRONOUNS.search(clause.text) or clause.persists else None
             named = {(m.type, m.candidates[0]) for other in grounded if other is not ground
                      for m in other.mentions if len(m.candidates) == 1}
-            kept.append(self._clause(len(kept), clause, ground, ranking, there, frozenset(named)))
+            made = self._clause(len(kept), clause, ground, ranking, there, frozenset(named))
+            kept.append(self._kept_as_it_is(doc, made, clause, ground, kept[-1] if kept else None))
             last_place = here or last_place
         connectives = self._connectives(raw, mapping)
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"], self._opposite)
@@ -361,6 +363,28 @@ class DomainLanguage:
                 rankings[i] = [top] + [Ranked(r.label, located[0].probability) if r is rankings[i][0] else r
                                        for r in rankings[i] if r is not located[0]]
 
+    def _kept_as_it_is(self, doc, made: Clause, clause: RawClause, ground: Grounded, before: Clause | None) -> Clause:
+        """"The box should end up in your hand and stay there": a thing that stays, naming
+        nowhere, after a state that is not a place (held), stays as it is, not at the place
+        where it got so (the one who acts staying there, "pick up the box and stay there",
+        stays at the place)."""
+        if not clause.persists or before is None or before.negated or ground.mentions or ground.cells or ground.places:
+            return made
+        verb = doc[clause.tokens[0] - 1] if clause.tokens[0] else doc[0]  # the persisting verb, before its words
+        while not any(c.dep_ in ("nsubj", "nsubjpass") for c in verb.children) and verb.dep_ in ("conj", "xcomp"):
+            verb = verb.head  # "... should end up in your hand and stay there": the subject of the first verb
+        subject = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+        if subject is None or subject.lower_ not in self.thing_words or subject.lower_ in lexicon()["actors"]:
+            return made
+        if made.top.name == NONE or not self._located(made.top.name) or before.top.atom is None or self._located(before.top.name):
+            return made
+        return replace(made, atoms=before.atoms, slots=before.slots, masked=before.masked, unclear=False)
+
+    def _located(self, atom_name: str) -> bool:
+        """The atom takes a location (a cell), not only things named by words."""
+        return atom_name != NONE and any(param.type not in self.grounder.word_values
+                                         for param in self.domain.atom_specs[atom_name].params)
+
     def _opposite(self, atom: Atom) -> Atom | None:
         other = self.domain.complement(atom)
         return other if isinstance(other, Atom) else None
@@ -431,7 +455,11 @@ class DomainLanguage:
             slots = self._slots(guess.label, ground, there, named)
             if rank == 0:
                 top_slots = slots
-            choices.append(AtomChoice(guess.label, guess.probability, tuple(slot.value for slot in slots)))
+            spread = [slot.choices if slot.source == "any place" else None for slot in slots]
+            count = max((len(c) for c in spread if c is not None), default=0)
+            alternatives = tuple(tuple(slot.value if c is None else c[n] for slot, c in zip(slots, spread))
+                                 for n in range(count))
+            choices.append(AtomChoice(guess.label, guess.probability, tuple(slot.value for slot in slots), alternatives))
         unclear = ranking[0].probability < self.threshold or ranking[0].label == NONE
         return Clause(
             index, clause.text, clause.span, ground.masked, clause.negated,
@@ -475,7 +503,10 @@ class DomainLanguage:
                 continue
             value = location.values.get(param.type) if location is not None and location.values else (
                 cells.pop(0) if cells else None)
-            if value is not None and value in values:
+            if value is not None and value in values and location.alternatives:  # "any corner": whichever
+                slots.append(Slot(param.name, param.type, value, "any place",
+                                  tuple(place.get(param.type) for place in location.alternatives)))
+            elif value is not None and value in values:
                 slots.append(Slot(param.name, param.type, value, "sentence"))
             else:
                 slots.append(Slot(param.name, param.type, None, "missing", tuple(values),
@@ -560,6 +591,7 @@ class Location:
 
     cells: tuple = ()
     values: Mapping[str, object] | None = None
+    alternatives: tuple[Mapping[str, object], ...] = ()  # "any corner": where each of them is
 
 
 _PLACE_PRONOUNS = re.compile(r"\b(?:" + "|".join(re.escape(p) for p in sorted(
@@ -580,7 +612,7 @@ def _location(ground: Grounded, exclude: Sequence[tuple[int, int]] = (), last: b
         return Location(tuple(value for cell in ground.cells for value in cell))
     for place in reversed(ground.places) if last else ground.places:
         if not any(start <= place.start < end for start, end in exclude):
-            return Location(values=place.values)
+            return Location(values=place.values, alternatives=place.alternatives)
     return None
 
 
@@ -800,6 +832,7 @@ def _known_phrases(domain: Domain, phrases: Mapping[str, Sequence[str]]) -> list
     known = [text for texts in phrases.values() for text in texts]
     known += [" ".join((value.english, *value.words)) for values in domain.values.values() for value in values
               if isinstance(value.symbol, str)]
+    known += [" ".join((place.english, *place.words)) for place in domain.places()]
 
     def strings(data) -> list[str]:
         if isinstance(data, str):

@@ -20,20 +20,21 @@ def canonical(formula: Formula, complement: Callable[[Atom], Formula] | None = N
             return Always(interval, canonical(Not(arg)))
         case Not(Always(interval, arg)):
             return Eventually(interval, canonical(Not(arg)))
-        case And(args):
-            return And(_flatten(And, args))
-        case Or(args):
-            return Or(_flatten(Or, args))
+        case And(args) | Or(args):
+            parts = _flatten(type(formula), args)
+            return parts[0] if len(parts) == 1 else type(formula)(parts)
     return map_children(formula, canonical)
 
 
 def flattened(formula: Formula) -> Formula:
-    """Nested conjunctions and disjunctions as one, in their order (``a & (b & c)`` is
-    ``a & b & c``)."""
+    """Nested conjunctions and disjunctions as one, in their order, each part once (``a &
+    (b & c)`` is ``a & b & c``, ``a | (b | a)`` is ``a | b``)."""
     formula = map_children(formula, flattened)
     for kind in (And, Or):
-        if isinstance(formula, kind) and any(isinstance(arg, kind) for arg in formula.args):
-            return kind(tuple(x for arg in formula.args for x in (arg.args if isinstance(arg, kind) else (arg,))))
+        if isinstance(formula, kind):
+            args = tuple(dict.fromkeys(x for arg in formula.args for x in (arg.args if isinstance(arg, kind) else (arg,))))
+            if args != formula.args:
+                return args[0] if len(args) == 1 else kind(args)
     return formula
 
 
@@ -48,7 +49,7 @@ def _flatten(kind: type[And] | type[Or], args: tuple[Formula, ...]) -> tuple[For
     flat: list[Formula] = []
     for arg in map(canonical, args):
         flat.extend(arg.args if isinstance(arg, kind) else (arg,))
-    return tuple(sorted(flat, key=str))
+    return tuple(sorted(dict.fromkeys(flat), key=str))
 
 
 def equivalent_syntax(first: Formula, second: Formula) -> bool:
