@@ -849,3 +849,34 @@ def test_staying_there_after_picking_up_is_staying_at_the_place(read):
 def test_or_so_after_a_number_is_filler(read):
     result = read("Open the gate and leave it open for fifteen seconds or so")
     assert atoms(result) == ["doorOpen"] and [t.seconds for t in result.times] == [15]
+
+
+@pytest.mark.parametrize("sentence", [
+    "Switch the light on and also pop over to the bottom right corner, whichever you get to first.",
+    "sit down and turn off the fire, you decide which comes first",
+    "open the door and grab the key, i really do not care about which one is first",
+])
+def test_indifference_and_order_leave_the_order_open(read, sentence):
+    result = read(sentence)
+    assert len(result.clauses) == 2 and result.any_order and result.order_known
+
+
+def test_a_cell_said_with_any_order_is_still_a_task(read):
+    result = read("go to 2,2 and to 6,4, order up to you")
+    assert atoms(result) == ["robotAt(2,2)", "robotAt(6,4)"] and result.any_order
+
+
+def test_next_to_says_where_not_when(read):
+    result = read("Go over to the square at four, three and then open the door next to it.")
+    assert atoms(result) == ["robotAt(4,3)", "doorOpen"]
+
+
+def test_it_plugged_in_is_the_one_who_acts(read):
+    result = read("The robot should not step into any puddle until it is plugged into the charger.")
+    assert sorted(atoms(result)) == ["chargerPlugged", "robotAtWater"]
+
+
+def test_what_the_speaker_needs_a_thing_for_is_a_remark(read):
+    result = read("Leave the fire going until you've got the key in hand, I need the light to find it.")
+    assert atoms(result) == ["fireOn", "itemOnRobot(key)"]
+    assert atoms(read("I need the lamp on")) == ["lampOn"]

@@ -89,7 +89,7 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     ``thing_words`` and ``world_words`` are the domain's: the verbs of its phrases, the words
     naming its things, and the other nouns its phrases use (of what is not a thing: a rug)."""
     pieces = [p for p in _time_pieces(doc) + lexicon.pieces(doc)
-              if not _a_things_state(doc, p, thing_words) and not _a_determiner(doc, p)]
+              if not _a_things_state(doc, p, thing_words) and not _a_determiner(doc, p) and not _a_preposition(doc, p)]
     pieces = _resolve(pieces)
     by_start = {piece.start: piece for piece in pieces}
     segments: list[dict] = []
@@ -198,6 +198,13 @@ def _a_determiner(doc: Doc, piece: Piece) -> bool:
     """"Grab either cube": a structure word the parse reads as a thing's determiner stays
     with the thing (it says which: any of them)."""
     return piece.end - piece.start == 1 and piece.kind in ("connective", "ignored", "choice") and doc[piece.start].dep_ == "det"
+
+
+def _a_preposition(doc: Doc, piece: Piece) -> bool:
+    """"Open the desk next to it": a connective word the parse reads as the head of a
+    preposition after it ("next to") says where, not when."""
+    return piece.kind == "connective" and piece.end < len(doc) and doc[piece.end].dep_ == "prep" and \
+        doc[piece.end].head.i in range(piece.start, piece.end)
 
 
 def _arrow_head(doc: Doc, i: int) -> bool:
@@ -413,7 +420,29 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
-    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), "any_order" in kinds, "choice" in kinds)
+    any_order = _leaves_the_order_open(doc, clauses, thing_words | world_words) or "any_order" in kinds
+    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order, "choice" in kinds)
+
+
+def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> bool:
+    """"..., whichever you get to first", "you decide which comes first": a part of the
+    sentence that names nothing of the world and has a word of indifference and one of
+    order (lexicon 'any_order_cues') leaves the order open; it is no task."""
+    cues, said = _WORDS["any_order_cues"], False
+    for number, clause in enumerate(clauses):
+        if clause.marker or clause.aside not in (None, "remark"):
+            continue
+        start = clauses[number - 1].tokens[-1] + 1 if number else 0  # with the filler before it ("you decide")
+        while any(doc[i].is_punct for i in range(start, clause.tokens[0])):
+            start += 1
+        end = clauses[number + 1].tokens[0] if number + 1 < len(clauses) else len(doc)
+        words = doc[start:end]
+        if any(t.lower_ in world_words or t.lemma_ in world_words or any(c.isdigit() for c in t.text) for t in words):
+            continue
+        text = f" {' '.join(t.lower_ for t in words)} "
+        if any(f" {c} " in text for c in cues["indifference"]) and any(f" {c} " in text for c in cues["order"]):
+            clause.aside, said = "any order", True
+    return said
 
 
 def _names_some(doc: Doc, piece: Piece) -> bool:
@@ -717,8 +746,8 @@ def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
     box", "whenever it has the key"), or of an action verb done somewhere ("it arrives at
     the desk"); not "it is going": a thing can go."""
     pronoun = next((doc[i] for i in clause.tokens if _PRONOUNS.fullmatch(doc[i].lower_)), None)
-    if pronoun is None or pronoun.dep_ != "nsubj" or pronoun.head.pos_ != "VERB":
-        return False
+    if pronoun is None or pronoun.dep_ not in ("nsubj", "nsubjpass") or pronoun.head.pos_ != "VERB":
+        return False  # ("until it is plugged into the socket": it, the one who acts, is)
     verb = pronoun.head
     if any(child.dep_ == "dobj" for child in verb.children):  # "whenever it has the box": things do not
         return True
@@ -809,8 +838,11 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     if word in ("it", "that", "this", "there"):  # where or how a thing is: "it is right there"
         return _is_statement(doc, clause)
     if subject.pos_ == "PRON":  # "i always look for it there", "we are having guests"
-        if word in ("i", "we"):  # not what the speaker wants: "i want the box open", "we need the stove lit"
-            return subject.head.lemma_ not in _WORDS["remarks"]["wish_verbs"]
+        if word in ("i", "we"):  # not what the speaker wants: "i want the box open", "we need the stove lit";
+            # but why: "i need the lamp to find it" (a thing wanted for what the speaker will do)
+            wish = subject.head
+            return wish.lemma_ not in _WORDS["remarks"]["wish_verbs"] or any(
+                c.dep_ == "advcl" and any(a.lower_ == "to" for a in c.children) for c in wish.children)
         return not any(t.lower_ in world_words for t in tokens)
     return subject.pos_ in ("NOUN", "PROPN") and not any(  # "the cat is behind it"
         t.lower_ in world_words or t.lemma_ in world_words or t.lower_ in _WORDS["actors"] or t.like_num for t in tokens)
