@@ -2,7 +2,7 @@
 oracle: a sequence of three, "do A but never B", "never A and never B", "do A and keep it
 so", "keep A until B", "don't A until B", "one of three", "both in any order", a
 conditional on another device, "never A while B", "go to a place, then ...", "bring X to
-P". The sentences and demonstrations are in ``tests/data/shapes.json`` (ours)."""
+P", "keep A and B until C", "any of the places a word names". The sentences and demonstrations are in ``tests/data/shapes.json`` (ours)."""
 
 import json
 from pathlib import Path

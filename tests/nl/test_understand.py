@@ -705,7 +705,9 @@ def test_when_that_is_done_is_a_time_not_a_condition(read):
 def test_an_until_clause_that_ends_in_got_it(read):
     result = read("Go get the green block, and, like, until you've actually got it, don't step on any walls, okay?")
     assert atoms(result) == ["itemOnRobot(greenCube)", "robotAtWall"]
-    assert [(k.kind, k.first, k.second, k.denied) for k in result.connectives] == [("before", 0, 1, True)]
+    # kept off the walls until then (a place to keep away from stays negated: not "walls after")
+    assert [(k.kind, k.first, k.second) for k in result.connectives] == [("until", 1, 0)]
+    assert result.clauses[1].negated
 
 
 @pytest.mark.parametrize("sentence", [
@@ -880,3 +882,24 @@ def test_what_the_speaker_needs_a_thing_for_is_a_remark(read):
     result = read("Leave the fire going until you've got the key in hand, I need the light to find it.")
     assert atoms(result) == ["fireOn", "itemOnRobot(key)"]
     assert atoms(read("I need the lamp on")) == ["lampOn"]
+
+
+def test_a_kept_state_said_again_as_never_keeps_its_always(read):
+    result = read("Grab the purple block, then go switch the lamp on, and, uh, the door, leave it shut, don't open it at any point.")
+    assert atoms(result)[-1] == "doorClosed" and "G" in result.clauses[-1].adverbs
+
+
+def test_kept_away_until_is_not_read_as_b_before_a(read):
+    result = read("stay out of the water until you are sitting")
+    assert result.clauses[0].negated and relations(result)[0][0] == "until"
+    assert not read("do not pick up the key until the fire is out").clauses[0].negated  # the paper's: fire before key
+
+
+def test_a_locative_negator_before_a_preposition_and_a_place(read):
+    result = read("Sit down on chair, and never enter to the water during this.")
+    assert atoms(result) == ["robotSittingOnChair", "robotAtWater"] and result.clauses[1].negated
+
+
+def test_after_then_an_order_is_afterwards(read):
+    assert relations(read("You take violet cube and after switch on the lamp"))[0][0] == "then"
+    assert relations(read("after you pick up the key, open the door"))[0][0] == "after"

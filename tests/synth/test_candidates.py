@@ -1,6 +1,7 @@
 import pytest
 
-from dialoguestl.stl import Not, bind, canonical, parameters, parse
+from dialoguestl.stl import Atom, Not, Until, bind, canonical, parameters, parse
+from dialoguestl.stl.ast import children
 from dialoguestl.synth import Problem, Relation, enumerate_candidates, fill, precedes, respects
 
 A, B = parse("doorOpen"), parse("chargerPlugged")
@@ -123,3 +124,19 @@ def test_in_any_order_no_two_are_put_in_an_order():
     flat = next(c for c in enumerate_candidates(problem)
                 if _shapes([fill(c.formula, literals)]) == _shapes([parse("F[0,1] a & F[0,1] b & F[0,1] c")]))
     assert ordered and all(c.prior < flat.prior for c in ordered)
+
+
+def test_what_is_kept_until_may_be_a_conjunction():
+    problem = Problem(tuple(map(parse, ["doorClosed", "lampOff", "itemOnRobot(key)"])), ("&", "U"),
+                      (Relation("and", 0, 1), Relation("until", 1, 2)), False)
+    candidates = enumerate_candidates(problem)
+    shapes = _shapes(fill(c.formula, problem.literals) for c in candidates)
+    assert str(canonical(parse("(doorClosed & lampOff) U[0,1] itemOnRobot(key)"))) in shapes
+    untils = [node for c in candidates for node in _nodes(c.formula) if isinstance(node, Until)]
+    assert untils and all(isinstance(u.right, Atom) for u in untils)  # what it waits for stays one literal
+
+
+def _nodes(formula):
+    yield formula
+    for child in children(formula):
+        yield from _nodes(child)

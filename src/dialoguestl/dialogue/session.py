@@ -404,8 +404,10 @@ class Session:
         always = {i for i in free if "G" in clauses[i].adverbs}
         task.constraints = {i for i in always if negated[i]}  # "never A": throughout, whatever else
         task.optional_constraints = always - task.constraints  # "always A": a constraint, or a response
-        others = [i for i in free if i not in always]
-        if any(not negated[i] for i in others):
+        # "stay out of the rug until you sit": what is kept off until something is no constraint
+        kept_off = {r.first for r in task.relations if r.kind == "until"}
+        others = [i for i in free if i not in always and i not in kept_off]
+        if any(not negated[i] for i in others) or kept_off & set(free):
             # "get the key without touching the stove": a negated task beside a goal is most
             # likely a constraint; the demonstrations and the answers may still say otherwise
             task.optional_constraints |= {i for i in others if negated[i]}
@@ -607,7 +609,7 @@ class Session:
 
     def _time_question(self, node, role: str, context: Formula | None) -> Question:
         phrases = self.domain.phrases(_strip_params(And((node, context)) if context is not None else node))
-        if role == "task":
+        if role == "task" and not isinstance(node, Until):  # (a top-level until is asked as one: what it keeps)
             if isinstance(node, Always):
                 text = "For how many seconds must the constraint hold?"
             else:
@@ -618,7 +620,7 @@ class Session:
             left = to_english(_strip_params(node.left), phrases).rstrip(".")
             right = to_english(_strip_params(node.right), phrases).rstrip(".").lower()
             text = f"How many seconds at most may pass, with '{left.lower()}' holding, until '{right}'?"
-            return Question("time", text, slot=str(node.interval.hi), operand=node, operator="U")
+            return Question("time", text, slot=str(node.interval.hi), operand=node, operator="U", role=role)
         operand = to_english(_strip_params(node.arg), phrases).rstrip(".").lower()
         if isinstance(node, Always):
             text = f"For how many seconds must '{operand}' hold?"

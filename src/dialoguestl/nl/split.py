@@ -122,8 +122,10 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
             segments.append(current)
             current = _new_segment()
             label = piece.label
-            if label == "after" and piece.end < len(doc) and doc[piece.end].tag_ == "VB":
-                label = "then"  # "and after go to the desk": the adverb, afterwards
+            if label == "after" and piece.end < len(doc) and (doc[piece.end].tag_ == "VB" or (
+                    doc[piece.end - 1].lower_ == "after" and doc[piece.end].text in action_verbs
+                    and doc[piece.end].tag_ not in ("VBG", "VBN", "VBD"))):
+                label = "then"  # "and after go to the desk", "and after switch on": the adverb, afterwards
             current["connective"] = (label, doc[piece.start : piece.end].text)
             i = piece.end
             continue
@@ -219,7 +221,8 @@ def _a_things_state(doc: Doc, piece: Piece, thing_words: frozenset[str]) -> bool
     if piece.kind != "negator" or piece.label != LOCATIVE:
         return False
     after = doc[piece.end] if piece.end < len(doc) else None
-    if after is None or after.is_punct and after.text != "(" or after.pos_ in ("ADP", "SCONJ", "AUX", "VERB"):
+    if after is None or after.is_punct and after.text != "(" or after.pos_ in ("SCONJ", "AUX", "VERB") or (
+            after.pos_ == "ADP" and after.lower_ not in _WORDS["place_prepositions"]["words"]):
         return True  # "put out the stove, and it must stay off during 30 seconds": no place to keep off
     verb = doc[piece.start]
     while True:

@@ -80,6 +80,7 @@ class Clause:
     unclear: bool  # below the confidence threshold: ask for a paraphrase
     bare: bool = False  # names a thing without a verb ("the window first"): which state, the demonstrations say
     persists: bool = False  # "stay there", "don't let go of it": kept a while once reached
+    locative: bool = False  # negated as a place to keep away from ("stay out of the rug")
 
     @property
     def top(self) -> AtomChoice:
@@ -464,7 +465,7 @@ class DomainLanguage:
         return Clause(
             index, clause.text, clause.span, ground.masked, clause.negated,
             tuple(a.rstrip("!") for a in clause.adverbs), clause.first,
-            tuple(choices), top_slots, unclear, clause.bare, clause.persists,
+            tuple(choices), top_slots, unclear, clause.bare, clause.persists, clause.locative,
         )
 
     def _slots(self, atom_name: str, ground: Grounded, there: Location | None = None,
@@ -633,7 +634,8 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
             for c in clauses)
 
     for k in connectives:
-        if k.kind in ("until", "before") and clauses[k.first].negated and not undoes_earlier(k.first):
+        if k.kind in ("until", "before") and clauses[k.first].negated and not undoes_earlier(k.first) and not (
+                clauses[k.first].locative):  # "stay out of the rug until you sit": kept away until then
             clauses[k.first] = replace(clauses[k.first], negated=False, adverbs=tuple(
                 a for a in clauses[k.first].adverbs if a != "G"))
             freed.add(k.first)
@@ -768,7 +770,9 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         lasting = {k.first for k in connectives if k.kind in ("until", "while")}
         # a state said to last until something: the until says so, it is not kept a while
         persists = a.persists or (b.persists and b.index not in lasting)
-        kept = [replace(c, persists=persists) if c.index == keep else c for c in clauses if c.index != drop]
+        adverbs = tuple(dict.fromkeys(a.adverbs + b.adverbs))  # "leave it shut, never open it": always
+        kept = [replace(c, persists=persists, adverbs=adverbs) if c.index == keep else c
+                for c in clauses if c.index != drop]
         renumber = {c.index: i for i, c in enumerate(kept)}
         renumber[drop] = renumber[keep]
         kept = [replace(c, index=renumber[c.index]) for c in kept]

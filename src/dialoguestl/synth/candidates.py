@@ -5,7 +5,8 @@ A candidate uses every literal exactly once. Literals have roles:
 
 - *goals*, combined by the predicted binary operators in the paper's templates: a
   temporal operator wraps the whole, the right side of ``->`` and either side of ``&``;
-  ``U`` and the left side of ``->`` take literals. Widened for what people ask beyond the
+  the left side of ``->`` and the right of ``U`` take literals, the left of ``U`` a
+  conjunction of them. Widened for what people ask beyond the
   paper's tasks: a top-level ``&`` may split into parts each with its own ``F`` ("A and
   B, in any order": ``F a & F b``), a top-level ``U`` needs no ``F`` ("keep A until B":
   ``a U b``), and a goal to be kept a while once reached is ``G[0,k]`` of it ("sit down
@@ -102,7 +103,7 @@ def _trees(indices: tuple[int, ...], operators: tuple[str, ...], conditions: fro
                     for o in left_ops:
                         right_ops.remove(o)
                     for lt in _trees(left, left_ops, conditions):
-                        if op in ("->", "U") and lt[0] != "lit":
+                        if op == "->" and lt[0] != "lit" or op == "U" and not _literals_and(lt):
                             continue
                         if op == "->" and conditions and lt[1] not in conditions:
                             continue
@@ -113,6 +114,12 @@ def _trees(indices: tuple[int, ...], operators: tuple[str, ...], conditions: fro
                             if key not in seen:
                                 seen.add(key)
                                 yield key
+
+
+def _literals_and(tree: tuple) -> bool:
+    """A literal, or literals joined by ``&``: what may be kept until something ("leave the
+    box shut and stay off the rug until you sit": ``(a & b) U c``)."""
+    return tree[0] == "lit" or tree[0] == "&" and _literals_and(tree[1]) and _literals_and(tree[2])
 
 
 class _Grammar:
@@ -170,7 +177,12 @@ class _Grammar:
             for b in self.wrapped(right, True):
                 yield Implies(self.slots[left[1]], b)
         elif op == "U":
-            yield Until(Interval(), self.slots[left[1]], self.slots[right[1]])
+            yield Until(Interval(), self._conjunction(left), self.slots[right[1]])
+
+    def _conjunction(self, tree: tuple) -> Formula:
+        if tree[0] == "lit":
+            return self.slots[tree[1]]
+        return And((self._conjunction(tree[1]), self._conjunction(tree[2])))
 
 
 def _parametrise(formula: Formula, counter: list[int]) -> Formula:
@@ -471,15 +483,20 @@ _PRIORS = {
 }
 
 
+def _kept_parts(formula: Formula) -> tuple[Formula, ...]:
+    """What the left of an until keeps: itself, or each part of its conjunction."""
+    return formula.args if isinstance(formula, And) else (formula,)
+
+
 def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:
     """How ``a`` and ``b`` are combined where they meet."""
-    if isinstance(formula, Until) and formula.left == a and formula.right == b:
+    if isinstance(formula, Until) and a in _kept_parts(formula.left) and formula.right == b:
         return "aUb@top"  # from the start
-    if isinstance(formula, Until) and formula.left == Not(b) and formula.right == a:
+    if isinstance(formula, Until) and Not(b) in _kept_parts(formula.left) and formula.right == a:
         return "!bUa"  # b kept off until a
     for node in _nodes(formula):
         match node:
-            case Until(_, left, right) if left == a and right == b:
+            case Until(_, left, right) if a in _kept_parts(left) and right == b:
                 return "aUb"
             case Implies(left, right) if left == a and (right == b or right == Eventually(right.interval, b)
                                                            if isinstance(right, Eventually) else right == b):
