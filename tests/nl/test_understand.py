@@ -903,3 +903,29 @@ def test_a_locative_negator_before_a_preposition_and_a_place(read):
 def test_after_then_an_order_is_afterwards(read):
     assert relations(read("You take violet cube and after switch on the lamp"))[0][0] == "then"
     assert relations(read("after you pick up the key, open the door"))[0][0] == "after"
+
+
+def test_a_time_bound_after_a_comma_at_the_end_of_a_sentence_is_its_clauses(read):
+    result = read("First go to square (3, 0), within 8 seconds. Then put out the fire, within 20 seconds.")
+    assert [(t.seconds, t.clause) for t in result.times] == [(8, 0), (20, 1)]
+
+
+@pytest.mark.parametrize("sentence", ["1. Go to the fire. 2. Switch it off.", "Step one: go to the fire. Step two: switch it off."])
+def test_the_numbers_of_a_list_of_steps_are_no_part_of_it(read, sentence):
+    assert atoms(read(sentence))[-1] == "fireOff" and not any(c.text[0].isdigit() for c in read(sentence).clauses)
+
+
+def test_a_state_with_a_word_of_when_is_no_statement(read):
+    result = read("At some point the fire is off, and after that it's always off for twenty seconds.")
+    assert atoms(result) == ["fireOff"] and set(result.clauses[0].adverbs) == {"F", "G"}
+
+
+def test_only_after_that_is_then(read):
+    result = read("Eventually the lamp should be on, after that at some point you sit in the chair, and only after that do you get up again.")
+    assert atoms(result) == ["lampOn", "robotSittingOnChair", "robotStandingUp"]
+    assert [k.kind for k in result.connectives] == ["then", "then"]
+
+
+def test_as_long_as_not_yet_is_until(read):
+    result = read("Eventually turn the fire off, and keep it off as long as you haven't got the key yet.")
+    assert ("until" in [k.kind for k in result.connectives])

@@ -401,7 +401,9 @@ class Session:
         while once reached, and whether the order is free."""
         clauses = understanding.clauses
         free = [i for i, c in enumerate(clauses) if i not in task.conditions]
-        always = {i for i in free if "G" in clauses[i].adverbs}
+        # "eventually A, and from then on always A": reached, then kept (not a constraint)
+        reached_kept = {i for i in free if {"F", "G"} <= set(clauses[i].adverbs) and not negated[i]}
+        always = {i for i in free if "G" in clauses[i].adverbs} - reached_kept
         task.constraints = {i for i in always if negated[i]}  # "never A": throughout, whatever else
         task.optional_constraints = always - task.constraints  # "always A": a constraint, or a response
         # "stay out of the rug until you sit": what is kept off until something is no constraint
@@ -416,7 +418,7 @@ class Session:
         held = {t.clause for t in understanding.times if t.kind == "for" and t.clause is not None}
         lasting = {r.first for r in task.relations if r.kind in ("until", "while")}  # kept until: the until says
         held |= {c.index for c in clauses if c.persists and c.index not in lasting}
-        task.stays = {i for i in free if i in held and i not in always and not negated[i]}
+        task.stays = {i for i in free if i in held and i not in always and not negated[i]} | reached_kept
         task.any_order = understanding.any_order
 
     def _candidates(self, task: _Task) -> list[Candidate]:

@@ -338,6 +338,13 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
         # "..., and if it is off, ...": the coordinator before a subordinator is kept as its joiner
         coordinator = pending["connective"] if segment["connective"] else None
         pieces = pending["pieces"] + segment["pieces"]
+        if not content and clauses and segment["pieces"] and all(p.kind == "time" for p in segment["pieces"]) \
+                and segment["connective"] is None and _ends_a_sentence(doc, segment["pieces"][-1].end):
+            for piece in segment["pieces"]:  # "go to (3,0), within 8 seconds. then ...": the bound of the clause before
+                kind, seconds = piece.label.split(":")
+                edge = piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
+                times.append(TimeBound(int(seconds), kind, doc[piece.start : piece.end].text, len(clauses) - 1, edge))
+            continue
         if not content:
             pending = {"pieces": pieces, "connective": connective}
             continue
@@ -537,6 +544,11 @@ def _is_order(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool
         return True
     first = next((doc[i] for i in clause.tokens if doc[i].pos_ not in ("ADV", "INTJ", "PUNCT")), None)
     return first is not None and (first.lower_ in action_verbs or first.lemma_ in action_verbs)
+
+
+def _ends_a_sentence(doc: Doc, end: int) -> bool:
+    """Nothing follows but the end, or a full stop (or "!", "?", ";") before what comes next."""
+    return end >= len(doc) or doc[end].text in (".", "!", "?", ";")
 
 
 def _only_punct_after(doc: Doc, end: int) -> bool:
@@ -853,8 +865,11 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
 
 def _is_statement(doc: Doc, clause: RawClause) -> bool:
     """"There is a fire", "the fire is burning": says how things are, in the present, with
-    no modal or "has to" that would make it an order."""
+    no modal or "has to" that would make it an order, and no word of when ("at some point
+    the fire is off": a state to reach)."""
     tokens = [doc[i] for i in clause.tokens]
+    if clause.adverbs:
+        return False
     if tokens[0].pos_ in ("VERB", "AUX") or any(t.tag_ == "MD" or t.lemma_ in _WORDS["obligation_verbs"] for t in tokens):
         return False
     return any(t.lemma_ == "be" and t.tag_ in ("VBZ", "VBP") for t in tokens) and not any(t.tag_ == "VBN" for t in tokens)
