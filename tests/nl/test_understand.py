@@ -929,3 +929,14 @@ def test_only_after_that_is_then(read):
 def test_as_long_as_not_yet_is_until(read):
     result = read("Eventually turn the fire off, and keep it off as long as you haven't got the key yet.")
     assert ("until" in [k.kind for k in result.connectives])
+
+
+def test_a_permission_only_after_may_only_forbid_until(read):
+    result = read("You may sit on the chair only after the lamp is on")
+    assert [(k.kind, k.denied) for k in result.connectives] == [("before", True)]
+    assert [(k.kind, k.denied) for k in read("Sit on the chair only after the lamp is on").connectives] == [("before", False)]
+
+
+def test_a_thing_said_with_a_is_any_of_them(read):
+    slot = read("pick up a cube").clauses[0].slots[0]
+    assert slot.source == "any" and set(slot.choices) == {"purpleCube", "greenCube"}

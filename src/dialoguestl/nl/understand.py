@@ -493,7 +493,7 @@ class DomainLanguage:
             if param.type in self.grounder.word_values:
                 mention = next((m for m in ground.mentions if m.type == param.type), None)
                 candidates = mention.candidates if mention else tuple(values)
-                if mention and len(candidates) > 1 and mention.reference == "any":
+                if mention and len(candidates) > 1 and mention.reference in ("any", "indefinite"):  # "a box": any
                     slots.append(Slot(param.name, param.type, None, "any", candidates))  # a choice among them
                     continue
                 if mention and len(candidates) > 1 and mention.reference != "indefinite":
@@ -699,13 +699,15 @@ def _unless(clauses: list[Clause], connectives: tuple[Connective, ...], if_opera
 
 
 def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], before: str):
-    """"Pick up the cube only once the lamp is on", "the cube may only be picked up after
-    the lamp is on", "pick up the cube, having first turned on the lamp": not before it,
-    so "the lamp on before the cube"."""
+    """"Pick up the cube only once the lamp is on", "pick up the cube, having first turned on
+    the lamp": not before it, so "the lamp on before the cube". Said as a permission ("you
+    may pick up the cube only after the lamp is on"), it may also only forbid the cube until
+    then, "not the cube until the lamp" (denied): the demonstrations say which."""
     out = []
     for k in connectives:
         if k.kind in ("after", "once") and set(lexicon()["only_markers"]) & {*k.text.split(), *clauses[k.second].text.split()}:
-            k = replace(k, kind="before", operator=before)
+            allowed = set(lexicon()["permission"]["words"]) & set(clauses[k.second].text.split())
+            k = replace(k, kind="before", operator=before, denied=bool(allowed) or k.denied)
         out.append(k)
     return tuple(out)
 
