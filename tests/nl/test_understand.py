@@ -940,3 +940,11 @@ def test_a_permission_only_after_may_only_forbid_until(read):
 def test_a_thing_said_with_a_is_any_of_them(read):
     slot = read("pick up a cube").clauses[0].slots[0]
     assert slot.source == "any" and set(slot.choices) == {"purpleCube", "greenCube"}
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("fire on? put out. else grab key", ["fireOn", "fireOff", "itemOnRobot(key)"]),
+    ("if the lamp is on, switch off", ["lampOn", "lampOff"]),
+])
+def test_an_order_with_no_object_after_a_condition_acts_on_its_thing(read, sentence, expected):
+    assert atoms(read(sentence)) == expected

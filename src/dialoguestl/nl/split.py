@@ -732,6 +732,11 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         whole = all(doc[i].pos_ in ("DET", "ADJ", "NUM") for i in modifiers)
         mentions.append(_text(doc, [*modifiers, named[-1]]) if whole else doc[named[-1]].lower_)
     for index, clause in enumerate(clauses):
+        if index and clauses[index - 1].marker in _CONDITIONAL and mentions[index - 1] and clause.tokens[0] > 0 \
+                and doc[clause.tokens[0]].text in action_verbs and doc[clause.tokens[0]].lower_ not in _WORDS["motion_verbs"] \
+                and all(doc[i].pos_ in ("VERB", "ADP", "PART", "ADV") for i in clause.tokens):
+            clause.text = f"{clause.text} {mentions[index - 1]}"  # "fire on? put out": the thing of the condition
+            continue
         if not _PRONOUNS.search(clause.text) or _acts(doc, clause, action_verbs):
             continue
         nearest = next((j for j in range(index - 1, -1, -1) if mentions[j]), None)
