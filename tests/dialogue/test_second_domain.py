@@ -87,9 +87,17 @@ def test_learns_a_sequence_in_the_kitchen(kitchen):
 def test_asks_which_cup(kitchen):
     target = parse("F[0,6](cupFull(blueCup))")
     demo = ["switchOn", "idle", "idle", "idle", "pour:blueCup"]
-    result = Session(kitchen, "fill a cup", [demo], OracleUser(target, kitchen)).run()
+    result = Session(kitchen, "fill the cup", [demo], OracleUser(target, kitchen)).run()
     assert result.exchanges[0].question.text == "Which cup do you mean: red cup or blue cup?"
     assert str(result.formula) == "F[0,6](cupFull(blueCup))"
+
+
+def test_a_cup_is_any_cup(kitchen):
+    target = parse("F[0,6](cupFull(redCup) | cupFull(blueCup))")
+    demo = ["switchOn", "idle", "idle", "idle", "pour:blueCup"]
+    result = Session(kitchen, "fill a cup", [demo], OracleUser(target, kitchen)).run()
+    assert all(e.question.kind != "argument" for e in result.exchanges)
+    assert canonical(result.formula) == canonical(target)
 
 
 def test_language_layer_reads_the_kitchen(kitchen):

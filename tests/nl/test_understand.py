@@ -948,3 +948,19 @@ def test_a_thing_said_with_a_is_any_of_them(read):
 ])
 def test_an_order_with_no_object_after_a_condition_acts_on_its_thing(read, sentence, expected):
     assert atoms(read(sentence)) == expected
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("I'd be ever so grateful if you would put out the fire and then fetch the key, please.", ["fireOff", "itemOnRobot(key)"]),
+    ("I'd be ever so grateful if, should the fire be burning, you would kindly turn it off.", ["fireOn", "fireOff"]),
+    ("Would you be so kind as to close the gate, should you find it open?", ["doorClosed", "doorOpen"]),
+])
+def test_a_wordy_polite_request_is_no_condition(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == expected
+    assert [k.kind for k in result.connectives] == (["then"] if "fetch" in sentence else ["if"])
+
+
+def test_within_the_next_is_a_deadline(read):
+    result = read("put out that fire, dear, within the next five seconds if you can manage it")
+    assert atoms(result) == ["fireOff"] and [(t.seconds, t.kind) for t in result.times] == [(5, "within")]

@@ -92,7 +92,7 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     text = _DURATION.sub(_duration, text)
     text = _coordinates(text)
     for pattern, replacement in _PHRASINGS:
-        text = pattern.sub(replacement, text).strip()
+        text = pattern.sub(replacement, text).strip().lstrip(",;: ")  # (nothing before a comma left: ", should ...")
     text = re.sub(r"\s+([,;.!?])", r"\1", text)
     text = re.sub(r"([!?.;,])\1+", r"\1", text)
     text = re.sub(r"\s+", " ", text).strip(" .!?,;")

@@ -19,7 +19,7 @@ from dialoguestl.nl.atoms import NONE, AtomPredictor, Ranked
 from dialoguestl.nl.embedding import Embedder, shared_embedder
 from dialoguestl.nl.grounding import Grounded, Grounder, PlaceMention
 from dialoguestl.nl.lexicon import Lexicon, lexicon
-from dialoguestl.nl.normalize import normalize
+from dialoguestl.nl.normalize import InputError, normalize
 from dialoguestl.nl.spelling import Correction, Speller
 from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, split
 from dialoguestl.stl import Atom
@@ -233,7 +233,8 @@ class DomainLanguage:
         examples: dict[str, list[str]] = {}
         for label, texts in phrases.items():
             examples[label] = [self._prepare(text) for text in texts]
-        examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [self._prepare(t) for t in filler if len(t) > 3]))
+        examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [
+            self._prepare(t) for t in filler if len(t) > 3 and _has_words(t)]))  # (not "would you please": nothing left)
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: self._words(phrases))
         self.action_verbs = self.predictor.extras["verbs"]
         self.world_words = self.predictor.extras["nouns"]
@@ -662,6 +663,14 @@ def _parallel_conditions(clauses: list[Clause], connectives: tuple[Connective, .
         if flipped:
             clauses[k.first] = replace(second, atoms=(*flipped, *(c for c in second.atoms if c.atom != other)))
     return clauses
+
+
+def _has_words(text: str) -> bool:
+    try:
+        normalize(text)
+    except InputError:
+        return False
+    return True
 
 
 def _pass_connective(dropped, after) -> None:
