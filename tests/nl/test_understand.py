@@ -964,3 +964,16 @@ def test_a_wordy_polite_request_is_no_condition(read, sentence, expected):
 def test_within_the_next_is_a_deadline(read):
     result = read("put out that fire, dear, within the next five seconds if you can manage it")
     assert atoms(result) == ["fireOff"] and [(t.seconds, t.kind) for t in result.times] == [(5, "within")]
+
+
+def test_more_informal_and_non_native_spellings(read):
+    result = read("stay outta the water at all times k? thx")
+    assert atoms(result) == ["robotAtWater"] and result.clauses[0].negated
+    result = read("You open gate before of picking green cube.")
+    assert atoms(result) == ["doorOpen", "itemOnRobot(greenCube)"] and relations(result)[0][0] == "before"
+
+
+def test_any_one_of_them_will_do_is_a_remark(read):
+    result = read("Would you be so good as to go over to the lamp, or to the chair, or perhaps to the door, dear? Any one of them will do.")
+    assert atoms(result) == ["robotAt(0,0)", "robotAt(0,1)", "robotAt(5,3)"]
+    assert [k.kind for k in result.connectives] == ["or", "or"]

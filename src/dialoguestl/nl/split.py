@@ -735,7 +735,7 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         if index and clauses[index - 1].marker in _CONDITIONAL and mentions[index - 1] and clause.tokens[0] > 0 \
                 and doc[clause.tokens[0]].text in action_verbs and doc[clause.tokens[0]].lower_ not in _WORDS["motion_verbs"] \
                 and all(doc[i].pos_ in ("VERB", "ADP", "PART", "ADV") for i in clause.tokens):
-            clause.text = f"{clause.text} {mentions[index - 1]}"  # "fire on? put out": the thing of the condition
+            clause.text = f"{clause.text} {mentions[index - 1]}"  # "stove on? put out": the thing of the condition
             continue
         if not _PRONOUNS.search(clause.text) or _acts(doc, clause, action_verbs):
             continue
@@ -838,6 +838,12 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     start = clauses[number - 1].tokens[-1] + 1
     while any(doc[i].is_punct for i in range(start, clause.tokens[0])):  # in its own words, after the last comma
         start += 1
+    end = clauses[number + 1].tokens[0] if number + 1 < len(clauses) else len(doc)
+    span = doc[start:end]  # with the filler after it ("any one of them will do")
+    said = f" {' '.join(t.lower_ for t in span)} "
+    if any(f" {phrase} " in said for phrase in _WORDS["remarks"]["will_do"]) and not any(
+            t.lower_ in world_words or t.lemma_ in world_words for t in span):
+        return True  # "any one of them will do"
     subject = next((doc[i] for i in range(start, clause.tokens[-1] + 1) if doc[i].dep_ in ("nsubj", "nsubjpass", "expl")
                     and doc[i].head.i in clause.tokens and i < doc[i].head.i), None)
     if subject is None:
@@ -859,7 +865,7 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
         return _is_statement(doc, clause)
     if subject.pos_ == "PRON":  # "i always look for it there", "we are having guests"
         if word in ("i", "we"):  # not what the speaker wants: "i want the box open", "we need the stove lit";
-            # but why: "i need the lamp to find it" (a thing wanted for what the speaker will do)
+            # but why: "i need the desk lit to find it" (a thing wanted for what the speaker will do)
             wish = subject.head
             return wish.lemma_ not in _WORDS["remarks"]["wish_verbs"] or any(
                 c.dep_ == "advcl" and any(a.lower_ == "to" for a in c.children) for c in wish.children)

@@ -23,7 +23,9 @@ def canonical(formula: Formula, complement: Callable[[Atom], Formula] | None = N
         case And(args) | Or(args):
             parts = _flatten(type(formula), args)
             return parts[0] if len(parts) == 1 else type(formula)(parts)
-    return map_children(formula, canonical)
+    mapped = map_children(formula, canonical)
+    # a part that became one of its own ("!(F a & F a)" is "!F a"): the rules above may apply now
+    return canonical(mapped) if mapped != formula and type(mapped) is Not else mapped
 
 
 def flattened(formula: Formula) -> Formula:
