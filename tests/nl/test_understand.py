@@ -132,8 +132,13 @@ def test_a_condition_after_and_belongs_to_the_order_after_it(read):
     assert relations(result) == [("if", "->", 1, 0), ("if", "->", 2, 3)]
 
 
-def test_conditions_in_two_sentences_stay_two_conditionals(read):
-    result = read("When the fire is on, put it out; when it is off, take the key")
+@pytest.mark.parametrize("sentence", [
+    "When the fire is on, put it out; when it is off, take the key",
+    # a second condition read as the first one's state is its opposite
+    "If the fireplace is burning, put it out, and if it's already out just grab the key instead.",
+])
+def test_conditions_in_two_sentences_stay_two_conditionals(read, sentence):
+    result = read(sentence)
     assert atoms(result) == ["fireOn", "fireOff", "fireOff", "itemOnRobot(key)"]
     assert relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]
 
@@ -792,12 +797,6 @@ def test_a_pronoun_in_a_second_condition_is_the_first_conditions_thing(read):
     result = read("Check the light: if it's on, go have a seat, and if it's off, turn it on for me.")
     assert atoms(result) == ["lampOn", "robotSittingOnChair", "lampOff", "lampOn"]
     assert atoms(read("if the lamp is on sit in the chair, if not turn it on"))[2] == "lampOn"
-
-
-def test_a_second_condition_on_the_same_thing_is_its_opposite(read):
-    result = read("If the fireplace is burning, put it out, and if it's already out just grab the key instead.")
-    assert atoms(result) == ["fireOn", "fireOff", "fireOff", "itemOnRobot(key)"]
-    assert relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]
 
 
 def test_a_condition_of_you_are_then_an_order(read):
