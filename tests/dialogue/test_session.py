@@ -78,6 +78,16 @@ def test_a_bare_noun_is_the_state_the_demonstration_brings_about(paper_tasks):
     assert canonical(result.formula) == canonical(condition.target)
 
 
+def test_a_bare_noun_nothing_changes_is_going_to_it():
+    from dialoguestl.rl.planner import plan
+
+    world = load_domain("paper")
+    target = parse("F[0,20](robotAt(5,3) & F[0,20](robotAt(8,1)))")  # the door stays closed all the way
+    demo = list(plan(world, target, {}).actions)
+    result = Session(world, "door, then 8,1", [demo], OracleUser(target, world)).run()
+    assert canonical(result.formula) == canonical(target)
+
+
 def test_a_negated_condition_is_the_opposite_state(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_13")
     result = _learn(paper_tasks, task, "If the door is not closed, close it")

@@ -976,3 +976,9 @@ def test_any_one_of_them_will_do_is_a_remark(read):
     result = read("Would you be so good as to go over to the lamp, or to the chair, or perhaps to the door, dear? Any one of them will do.")
     assert atoms(result) == ["robotAt(0,0)", "robotAt(0,1)", "robotAt(5,3)"]
     assert [k.kind for k in result.connectives] == ["or", "or"]
+
+
+def test_leaving_a_thing_where_it_is_is_not_touching_it(read):
+    result = read("Until the fire has been extinguished, leave the key where it is.")
+    assert atoms(result) == ["fireOff", "itemOnRobot(key)"]  # not the key until then: the fire out before the key
+    assert [(k.kind, k.first, k.second, k.denied) for k in result.connectives] == [("before", 0, 1, True)]

@@ -336,6 +336,13 @@ class Session:
         traces = [t for example, t in zip(self.examples.items, self.examples.traces) if example.accept]
         if all(holds(atom, t[0]) and not holds(other, t[0]) and any(holds(other, s) for s in t) for t in traces):
             return AtomChoice(other.name, choice.probability, other.args)
+        if traces and all(all(holds(atom, s) for s in t) for t in traces):
+            # "the desk, then (8,1)": nothing changes the desk, so its name means something the
+            # demonstrations do bring about (going to it), the likeliest other reading that does
+            for alternative in clause.atoms[1:]:
+                if alternative.atom is not None and all(
+                        not holds(alternative.atom, t[0]) and any(holds(alternative.atom, s) for s in t) for t in traces):
+                    return alternative
         return choice
 
     def _beam(self, understanding: Understanding, settled: list[AtomChoice]):
