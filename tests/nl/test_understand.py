@@ -902,6 +902,8 @@ def test_a_locative_negator_before_a_preposition_and_a_place(read):
 def test_after_then_an_order_is_afterwards(read):
     assert relations(read("You take violet cube and after switch on the lamp"))[0][0] == "then"
     assert relations(read("after you pick up the key, open the door"))[0][0] == "after"
+    assert [k.kind for k in read("please you take green cube, after go to the (2,3), after make lamp on").connectives] == [
+        "then", "then"]
 
 
 def test_a_time_bound_after_a_comma_at_the_end_of_a_sentence_is_its_clauses(read):

@@ -123,7 +123,8 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
             current = _new_segment()
             label = piece.label
             if label == "after" and piece.end < len(doc) and (doc[piece.end].tag_ == "VB" or (
-                    doc[piece.end - 1].lower_ == "after" and doc[piece.end].text in action_verbs
+                    doc[piece.end - 1].lower_ == "after" and (doc[piece.end].text in action_verbs
+                                                              or doc[piece.end].lower_ in _WORDS["causatives"])
                     and doc[piece.end].tag_ not in ("VBG", "VBN", "VBD"))):
                 label = "then"  # "and after go to the desk", "and after switch on": the adverb, afterwards
             current["connective"] = (label, doc[piece.start : piece.end].text)
