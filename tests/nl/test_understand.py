@@ -921,10 +921,16 @@ def test_a_state_with_a_word_of_when_is_no_statement(read):
     assert atoms(result) == ["fireOff"] and set(result.clauses[0].adverbs) == {"F", "G"}
 
 
-def test_only_after_that_is_then(read):
-    result = read("Eventually the lamp should be on, after that at some point you sit in the chair, and only after that do you get up again.")
-    assert atoms(result) == ["lampOn", "robotSittingOnChair", "robotStandingUp"]
-    assert [k.kind for k in result.connectives] == ["then", "then"]
+@pytest.mark.parametrize(("sentence", "expected", "kinds"), [
+    ("Eventually the lamp should be on, after that at some point you sit in the chair, and only after that do you get up "
+     "again.", ["lampOn", "robotSittingOnChair", "robotStandingUp"], ["then", "then"]),  # "only after that": then
+    ("Would you be so good as to go over to the lamp, or to the chair, or perhaps to the door, dear? Any one of them will "
+     "do.", ["robotAt(0,0)", "robotAt(0,1)", "robotAt(5,3)"], ["or", "or"]),  # "any one of them will do": a remark
+])
+def test_structure_words_of_loose_and_wordy_speakers(read, sentence, expected, kinds):
+    result = read(sentence)
+    assert atoms(result) == expected
+    assert [k.kind for k in result.connectives] == kinds
 
 
 def test_as_long_as_not_yet_is_until(read):
@@ -972,12 +978,6 @@ def test_more_informal_and_non_native_spellings(read):
     assert atoms(result) == ["robotAtWater"] and result.clauses[0].negated
     result = read("You open gate before of picking green cube.")
     assert atoms(result) == ["doorOpen", "itemOnRobot(greenCube)"] and relations(result)[0][0] == "before"
-
-
-def test_any_one_of_them_will_do_is_a_remark(read):
-    result = read("Would you be so good as to go over to the lamp, or to the chair, or perhaps to the door, dear? Any one of them will do.")
-    assert atoms(result) == ["robotAt(0,0)", "robotAt(0,1)", "robotAt(5,3)"]
-    assert [k.kind for k in result.connectives] == ["or", "or"]
 
 
 def test_leaving_a_thing_where_it_is_is_not_touching_it(read):
