@@ -8,6 +8,7 @@ from tests.stl.strategies import formulas, traces
 def test_flatten_and_sort():
     assert canonical(parse("c & (b & a)")) == parse("a & b & c")
     assert canonical(parse("(b | a) | (c & (e & d))")) == parse("a | b | c & d & e")
+    assert canonical(parse("b | a | (a | b)")) == canonical(parse("a | b"))  # a part said twice is one
 
 
 def test_negations():
@@ -15,6 +16,7 @@ def test_negations():
     assert canonical(parse("!F[0,5] a")) == parse("G[0,5] !a")
     assert canonical(parse("!G[1,5] !a")) == parse("F[1,5] a")
     assert canonical(parse("!F[0,5] G b")) == parse("G[0,5] F !b")
+    assert canonical(parse("!(F[0,5] a & F[0,5] a)")) == parse("G[0,5] !a")  # its part first
 
 
 def test_paper_equivalences():
@@ -51,9 +53,6 @@ def test_declared_opposites():
 def test_flattened_keeps_the_order():
     assert flattened(parse("c & (b & a)")) == parse("c & b & a")
     assert flattened(parse("F[0,5](a | (b | c)) & d")) == parse("F[0,5](a | b | c) & d")
-
-
-def test_a_part_said_twice_is_one():
-    assert flattened(parse("a | (b | a) | c")) == parse("a | b | c")
+    assert flattened(parse("a | (b | a) | c")) == parse("a | b | c")  # a part said twice is one
     assert flattened(parse("F[0,5](a & a)")) == parse("F[0,5](a)")
-    assert canonical(parse("b | a | (a | b)")) == canonical(parse("a | b"))
+

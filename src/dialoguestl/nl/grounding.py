@@ -88,7 +88,7 @@ class Grounder:
             before = out[-1] if out else None
             reference = next((kind for kind in ("indefinite", "other") if before in _DETERMINERS[kind]), "definite")
             for kind in ("any", "every"):  # "any box", "one of the boxes": whichever; "both boxes": each
-                if any(" ".join(out[len(out) - len(d.split()):]) == d for d in _DETERMINERS[kind] if out):
+                if _said_last(out, _DETERMINERS[kind]):
                     reference = kind
             mention = replace(mention, reference=reference)
             mentions.append(mention)
@@ -139,10 +139,13 @@ class Grounder:
 def _whichever(before: Sequence[str]) -> bool:
     """The words before a place's name say any of those it may be will do: "any", "one of the
     (four)", or "a" (a place, unlike a thing to pick up, is anywhere that fits)."""
-    words = [w for w in before[-5:] if not w.isdigit()]
-    said = " ".join(words)
-    return bool(words) and (words[-1] in _DETERMINERS["indefinite"] or any(
-        said == d or said.endswith(" " + d) for d in _DETERMINERS["any"]))
+    words = [w for w in before if not w.isdigit()]
+    return bool(words) and (words[-1] in _DETERMINERS["indefinite"] or _said_last(words, _DETERMINERS["any"]))
+
+
+def _said_last(words: Sequence[str], phrases: Sequence[str]) -> bool:
+    """The words end with one of the phrases."""
+    return any(list(words[len(words) - len(p.split()):]) == p.split() for p in phrases if len(words) >= len(p.split()))
 
 
 def _stem(word: str, index: Mapping[str, set]) -> str | None:

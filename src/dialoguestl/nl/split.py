@@ -87,7 +87,7 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
           world_words: frozenset[str] = frozenset()) -> SplitSentence:
     """The sentence's task clauses, connectives, adverbs and times. ``action_verbs``,
     ``thing_words`` and ``world_words`` are the domain's: the verbs of its phrases, the words
-    naming its things, and the other nouns its phrases use (of what is not a thing: a rug)."""
+    naming its things, and those with every other noun its phrases use (a rug, not a thing)."""
     pieces = [p for p in _time_pieces(doc) + lexicon.pieces(doc)
               if not _a_things_state(doc, p, thing_words) and not _a_determiner(doc, p) and not _a_preposition(doc, p)]
     pieces = _resolve(pieces)
@@ -342,9 +342,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
         if not content and clauses and segment["pieces"] and all(p.kind == "time" for p in segment["pieces"]) \
                 and segment["connective"] is None and _ends_a_sentence(doc, segment["pieces"][-1].end):
             for piece in segment["pieces"]:  # "go to (3,0), within 8 seconds. then ...": the bound of the clause before
-                kind, seconds = piece.label.split(":")
-                edge = piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
-                times.append(TimeBound(int(seconds), kind, doc[piece.start : piece.end].text, len(clauses) - 1, edge))
+                times.append(_time_bound(doc, piece, len(clauses) - 1, piece.end - 1 >= last_index
+                                         or _only_punct_after(doc, piece.end)))
             continue
         if not content:
             pending = {"pieces": pieces, "connective": connective}
@@ -395,9 +394,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
             elif piece.kind == "reason" and clauses and piece.end <= content[0]:
                 clauses[-1].aside = "reason"
             elif piece.kind == "time":
-                kind, seconds = piece.label.split(":")
                 edge = piece.start <= opening or piece.end - 1 >= last_index or _only_punct_after(doc, piece.end)
-                times.append(TimeBound(int(seconds), kind, words, index, edge))
+                times.append(_time_bound(doc, piece, index, edge))
         clauses.append(clause)
     # Structure words after the last clause ("..., please", "..., always") belong to it.
     if clauses and pending["pieces"]:
@@ -416,8 +414,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
             elif piece.kind == "persist":  # "go to (6,4) and don't move for 10 seconds"
                 last.persists = True
             elif piece.kind == "time":
-                kind, seconds = piece.label.split(":")
-                times.append(TimeBound(int(seconds), kind, words, len(clauses) - 1, True))
+                times.append(_time_bound(doc, piece, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
     _state_conditions(doc, clauses, action_verbs, thing_words)
     _elliptical_conditions(doc, clauses)
@@ -427,11 +424,11 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words)
     _set_aside_statements(doc, clauses, thing_words)
-    _set_aside_remarks(doc, clauses, thing_words | world_words)
+    _set_aside_remarks(doc, clauses, world_words)
     _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
-    any_order = _leaves_the_order_open(doc, clauses, thing_words | world_words) or "any_order" in kinds
+    any_order = _leaves_the_order_open(doc, clauses, world_words) or "any_order" in kinds
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order, "choice" in kinds)
 
 
@@ -443,12 +440,8 @@ def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: froz
     for number, clause in enumerate(clauses):
         if clause.marker or clause.aside not in (None, "remark"):
             continue
-        start = clauses[number - 1].tokens[-1] + 1 if number else 0  # with the filler before it ("you decide")
-        while any(doc[i].is_punct for i in range(start, clause.tokens[0])):
-            start += 1
-        end = clauses[number + 1].tokens[0] if number + 1 < len(clauses) else len(doc)
-        words = doc[start:end]
-        if any(t.lower_ in world_words or t.lemma_ in world_words or any(c.isdigit() for c in t.text) for t in words):
+        words = _said_around(doc, clauses, number)  # with the filler before it ("you decide")
+        if _names_the_world(words, world_words) or any(c.isdigit() for t in words for c in t.text):
             continue
         text = f" {' '.join(t.lower_ for t in words)} "
         if any(f" {c} " in text for c in cues["indifference"]) and any(f" {c} " in text for c in cues["order"]):
@@ -545,6 +538,11 @@ def _is_order(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool
         return True
     first = next((doc[i] for i in clause.tokens if doc[i].pos_ not in ("ADV", "INTJ", "PUNCT")), None)
     return first is not None and (first.lower_ in action_verbs or first.lemma_ in action_verbs)
+
+
+def _time_bound(doc: Doc, piece: Piece, clause: int, edge: bool) -> TimeBound:
+    kind, seconds = piece.label.split(":")
+    return TimeBound(int(seconds), kind, doc[piece.start : piece.end].text, clause, edge)
 
 
 def _ends_a_sentence(doc: Doc, end: int) -> bool:
@@ -835,22 +833,18 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     if clause.aside or clause.marker or clause.joiner or clause.connective_unknown or not any(
             other.aside is None for other in clauses[:number]):
         return False
-    # its subject may be in words set aside as filler before it ("you will ...")
-    start = clauses[number - 1].tokens[-1] + 1
-    while any(doc[i].is_punct for i in range(start, clause.tokens[0])):  # in its own words, after the last comma
-        start += 1
-    end = clauses[number + 1].tokens[0] if number + 1 < len(clauses) else len(doc)
-    span = doc[start:end]  # with the filler after it ("any one of them will do")
+    # its subject may be in words set aside as filler before it ("you will ..."), what it says
+    # of a choice in filler after it ("any one of them will do")
+    span = _said_around(doc, clauses, number)
     said = f" {' '.join(t.lower_ for t in span)} "
-    if any(f" {phrase} " in said for phrase in _WORDS["remarks"]["will_do"]) and not any(
-            t.lower_ in world_words or t.lemma_ in world_words for t in span):
+    if any(f" {phrase} " in said for phrase in _WORDS["remarks"]["will_do"]) and not _names_the_world(span, world_words):
         return True  # "any one of them will do"
-    subject = next((doc[i] for i in range(start, clause.tokens[-1] + 1) if doc[i].dep_ in ("nsubj", "nsubjpass", "expl")
-                    and doc[i].head.i in clause.tokens and i < doc[i].head.i), None)
+    subject = next((t for t in span if t.i <= clause.tokens[-1] and t.dep_ in ("nsubj", "nsubjpass", "expl")
+                    and t.head.i in clause.tokens and t.i < t.head.i), None)
     if subject is None:
         return False
     tokens = list(doc[min(subject.i, clause.tokens[0]) : clause.tokens[-1] + 1])
-    first = next((t for t in tokens if t.pos_ not in ("ADV", "INTJ", "CCONJ", "PUNCT")), None)
+    first = next((t for t in tokens if t.pos_ not in ("ADV", "INTJ", "CCONJ", "PUNCT")), subject)
     if first.i < subject.i and first.tag_ in ("VB", "MD") or _obliges(doc, [t.i for t in tokens]):
         return False  # an order, or a question that asks for one ("could you ...")
     word = subject.lower_
@@ -859,8 +853,7 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     if word in ("you", "u"):  # what will happen: "you will drop it" (not "if it is on, you will shut it":
         # an order after a condition that opens the sentence); how you are: "you are in timeout"
         future = any(t.tag_ == "MD" and t.lower_ in _WORDS["remarks"]["future"] and t.i > subject.i for t in tokens)
-        unworldly = subject.head.lemma_ == "be" and not any(t.lower_ in world_words or t.lemma_ in world_words
-                                                             for t in tokens)
+        unworldly = subject.head.lemma_ == "be" and not _names_the_world(tokens, world_words)
         return (clauses[number - 1].marker is None or number > 1) and (future or unworldly)
     if word in ("it", "that", "this", "there"):  # where or how a thing is: "it is right there"
         return _is_statement(doc, clause)
@@ -870,9 +863,24 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
             wish = subject.head
             return wish.lemma_ not in _WORDS["remarks"]["wish_verbs"] or any(
                 c.dep_ == "advcl" and any(a.lower_ == "to" for a in c.children) for c in wish.children)
-        return not any(t.lower_ in world_words for t in tokens)
-    return subject.pos_ in ("NOUN", "PROPN") and not any(  # "the cat is behind it"
-        t.lower_ in world_words or t.lemma_ in world_words or t.lower_ in _WORDS["actors"] or t.like_num for t in tokens)
+        return not _names_the_world(tokens, world_words)
+    return subject.pos_ in ("NOUN", "PROPN") and not _names_the_world(tokens, world_words) and not any(
+        t.lower_ in _WORDS["actors"] or t.like_num for t in tokens)  # "the cat is behind it"
+
+
+def _said_around(doc: Doc, clauses: list[RawClause], number: int):
+    """The words of a clause with the filler about it: from the last punctuation after the
+    clause before (or the start) to the next clause (or the end)."""
+    clause = clauses[number]
+    start = clauses[number - 1].tokens[-1] + 1 if number else 0
+    while any(doc[i].is_punct for i in range(start, clause.tokens[0])):
+        start += 1
+    end = clauses[number + 1].tokens[0] if number + 1 < len(clauses) else len(doc)
+    return doc[start:end]
+
+
+def _names_the_world(tokens, world_words: frozenset[str]) -> bool:
+    return any(t.lower_ in world_words or t.lemma_ in world_words for t in tokens)
 
 
 def _is_statement(doc: Doc, clause: RawClause) -> bool:

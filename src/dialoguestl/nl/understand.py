@@ -233,20 +233,25 @@ class DomainLanguage:
         examples: dict[str, list[str]] = {}
         for label, texts in phrases.items():
             examples[label] = [self._prepare(text) for text in texts]
-        examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [
-            self._prepare(t) for t in filler if len(t) > 3 and _has_words(t)]))  # (not "would you please": nothing left)
+        prepared = (self._prepare(t) for t in filler if len(t) > 3)
+        examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [t for t in prepared if t is not None]))
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: self._words(phrases))
         self.action_verbs = self.predictor.extras["verbs"]
-        self.world_words = self.predictor.extras["nouns"]
         # the nouns that name its things: the last word of each name ("box" of "red box")
         self.thing_words = frozenset(
             name.split()[-1] for place in domain.places() for name in (place.english, *place.words) if name
         ) | frozenset(name.split()[-1] for values in domain.values.values() for value in values
                       if isinstance(value.symbol, str) for name in (value.english, *value.words) if name)
+        self.world_words = self.thing_words | self.predictor.extras["nouns"]  # and what is no thing: a rug
         self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"])
 
-    def _prepare(self, text: str) -> str:
-        return self.grounder.ground(self.model.tokens(normalize(text).text)).masked
+    def _prepare(self, text: str) -> str | None:
+        """The text as the classifier reads it; None if nothing is left of it ("would you please")."""
+        try:
+            normalized = normalize(text).text
+        except InputError:
+            return None
+        return self.grounder.ground(self.model.tokens(normalized)).masked
 
     def _words(self, phrases: Mapping[str, Sequence[str]]) -> dict[str, frozenset[str]]:
         """"verbs": words that open the domain's imperative phrases (where a new task can
@@ -663,14 +668,6 @@ def _parallel_conditions(clauses: list[Clause], connectives: tuple[Connective, .
         if flipped:
             clauses[k.first] = replace(second, atoms=(*flipped, *(c for c in second.atoms if c.atom != other)))
     return clauses
-
-
-def _has_words(text: str) -> bool:
-    try:
-        normalize(text)
-    except InputError:
-        return False
-    return True
 
 
 def _pass_connective(dropped, after) -> None:

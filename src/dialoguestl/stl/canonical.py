@@ -14,18 +14,25 @@ def canonical(formula: Formula, complement: Callable[[Atom], Formula] | None = N
     if complement is not None:
         formula = _opposites(canonical(formula), complement)
     match formula:
-        case Not(Not(arg)):
-            return canonical(arg)
-        case Not(Eventually(interval, arg)):
-            return Always(interval, canonical(Not(arg)))
-        case Not(Always(interval, arg)):
-            return Eventually(interval, canonical(Not(arg)))
+        case Not(arg):
+            return _negated(canonical(arg))
         case And(args) | Or(args):
             parts = _flatten(type(formula), args)
             return parts[0] if len(parts) == 1 else type(formula)(parts)
-    mapped = map_children(formula, canonical)
-    # a part that became one of its own ("!(F a & F a)" is "!F a"): the rules above may apply now
-    return canonical(mapped) if mapped != formula and type(mapped) is Not else mapped
+    return map_children(formula, canonical)
+
+
+def _negated(arg: Formula) -> Formula:
+    """The canonical negation of a canonical formula: no double negation, ``!`` pushed
+    through ``F``/``G`` (the argument first, so "!(F a & F a)", whose part is "F a", is "G !a")."""
+    match arg:
+        case Not(inner):
+            return inner
+        case Eventually(interval, inner):
+            return Always(interval, _negated(inner))
+        case Always(interval, inner):
+            return Eventually(interval, _negated(inner))
+    return Not(arg)
 
 
 def flattened(formula: Formula) -> Formula:
