@@ -45,6 +45,20 @@ def test_times_in_the_sentence_are_not_asked(paper_tasks):
     assert str(result.formula) == "F[0,12](itemOnRobot(purpleCube))" and result.interactions == 0
 
 
+@pytest.mark.parametrize("task_id, sentence", [
+    ("task_8", "Open the door within 8 seconds and keep it open until you hold the green cube, which must "
+               "happen within 5 seconds"),
+    ("task_8", "open door in 8s, keep open till holding green cube, 5s"),
+    ("task_9", "Grab the green cube within 5 seconds, but first open the door within 8 seconds"),
+])
+def test_a_bound_belongs_to_what_its_operator_reaches_first(paper_tasks, task_id, sentence):
+    # an until's bound is said with what it waits for; an eventually's, with what it brings
+    # about first, wherever in the sentence that is
+    task = next(t for t in paper_tasks.tasks if t.id == task_id)
+    result = _learn(paper_tasks, task, sentence, ScriptedUser([]))
+    assert canonical(result.formula) == canonical(task.target) and result.interactions == 0
+
+
 def test_a_time_the_demonstration_contradicts_is_asked_again(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_2")  # the demonstration takes 7 seconds
     result = _learn(paper_tasks, task, "Pick up the purple cube immediately", ScriptedUser([5, 9]))

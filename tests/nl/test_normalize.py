@@ -22,6 +22,10 @@ from dialoguestl.nl import InputError, normalize
         ("go to column 7, row 4", "go to (7,4)"),
         ("go to row 4, column 7", "go to (7,4)"),
         ("within fifteen seconds", "within 15 seconds"),
+        # "one" that stands for a thing stays a word; a number of seconds does not
+        ("grab the purple one and then sit, in one second", "grab the purple one and then sit, in 1 seconds"),
+        ("one of the cubes, that one", "one of the cubes, that one"),
+        ("the green cube in one second", "the green cube in 1 seconds"),
         ("in 10 s", "in 10 seconds"),
         ("in 5secs", "in 5 seconds"),
         ("for one thousand five hundred seconds", "for 1500 seconds"),

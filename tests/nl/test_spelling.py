@@ -9,7 +9,8 @@ from dialoguestl.nl.understand import _known_phrases
 @pytest.fixture(scope="module")
 def speller():
     world = load_domain("paper")
-    return Speller(_known_phrases(world, world.training_phrases()), lexicon()["informal_spellings"])
+    return Speller(_known_phrases(world, world.training_phrases()), lexicon()["informal_spellings"],
+                   lexicon()["sound_alikes"]["words"])
 
 
 @pytest.mark.parametrize(("typed", "meant"), [
@@ -23,6 +24,15 @@ def speller():
     ("if the dor is open, close it", "if the door is open, close it"),  # a rare word, out of place
     ("opne door, then get the cube", "open door, then get the cube"),  # "open the door": one word between
     ("do not plug in the charger wile the door is open", "do not plug in the charger while the door is open"),
+    # a word split in two, as one
+    ("um with in ten seconds", "um within ten seconds"),
+    ("in what ever order you like, other wise", "in whatever order you like, otherwise"),
+    # a word that sounds like the one meant, where only that one fits the words around it
+    ("go too the door", "go to the door"),
+    ("open the door and than plug in", "open the door and then plug in"),
+    ("if your not plugged in", "if you are not plugged in"),
+    ("if its of pick up the key", "if it is off pick up the key"),
+    ("grab the key witch is yours", "grab the key which is yours"),  # no known phrase says "witch"
 ])
 def test_misspellings_are_mended(speller, typed, meant):
     assert speller.correct(typed)[0] == meant
@@ -35,6 +45,8 @@ def test_misspellings_are_mended(speller, typed, meant):
     "turn on the lamp, then pick up the purple cube",
     "whenever the lamp is on, no water",  # "no" is not a slip of "on"
     "stay off (2,3) until the key is yours",  # a common word, not a slip of "your"
+    "put the key in its place",  # "its" where "it is" does not fit
+    "go to your charger",
 ])
 def test_what_is_spelt_right_is_left_alone(speller, text):
     assert speller.correct(text) == (text, ())

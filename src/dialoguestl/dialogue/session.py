@@ -602,13 +602,16 @@ class Session:
     def _time_from_sentence(self, node, role: str, times: list, task: _Task) -> int | None:
         """A bound the sentence states: the task's, or the one of this operator's clause."""
         single = len({c for c in task.clauses if c is not None}) == 1
-        operand = node if isinstance(node, Until) else node.arg
-        own = {task.clauses[i] for i, literal in enumerate(task.literals) if _mentions(operand, literal)}
+        operand = node.right if isinstance(node, Until) else node.arg
+        # a bound is said at the clause its operator reaches first: an until's at what it waits
+        # for, an eventually's at what it brings about first (an until's left: when it starts)
+        now, later = _reached(operand)
+        own = {task.clauses[i] for i, literal in enumerate(task.literals) if literal in now - later}
         for bound in times:
             if (bound.kind == "for") != isinstance(node, Always):
                 continue  # "for 5 seconds" is how long something holds; "within 5 seconds", how soon
             if role == "task":
-                fits = single or (bound.edge and bound.clause in (0, None))
+                fits = single or (bound.edge and bound.clause in (0, None)) or bound.clause in own
             else:
                 fits = not single and bound.clause in own
             if fits:
@@ -719,10 +722,24 @@ def _siblings(args: tuple, index: int) -> Formula | None:
     return others[0] if len(others) == 1 else And(tuple(others))
 
 
-def _mentions(formula: Formula, literal: Formula) -> bool:
-    if formula == literal:
-        return True
-    return any(_mentions(child, literal) for child in children(formula))
+def _reached(formula: Formula, first: bool = True) -> tuple[set[Formula], set[Formula]]:
+    """The parts of a formula at its first moment (not under another operator's time,
+    except an until's left, which holds from when the until starts) and those later."""
+    now: set[Formula] = set()
+    later: set[Formula] = set()
+    (now if first else later).add(formula)
+    match formula:
+        case Eventually() | Always():
+            parts = [(child, False) for child in children(formula)]
+        case Until(_, left, right):
+            parts = [(left, first), (right, False)]
+        case _:
+            parts = [(child, first) for child in children(formula)]
+    for child, at_first in parts:
+        a, b = _reached(child, at_first)
+        now |= a
+        later |= b
+    return now, later
 
 
 def _strip_params(formula: Formula) -> Formula:

@@ -13,7 +13,7 @@ from spacy.tokens import Doc
 NEGATING = "!"  # a connective's label ends so when it negates the clause it opens ("without")
 LOCATIVE = "!at"  # the label of a negator that keeps away from a place
 # When two matches overlap, the longer wins; on equal length, the earlier kind here.
-PRIORITY = ("time", "repair", "not_required", "remark", "any_order", "choice", "connective", "adverb", "negator",
+PRIORITY = ("time", "not_required", "remark", "any_order", "choice", "connective", "adverb", "negator",
             "persist", "first", "beforehand", "reason", "ignored", "filler")
 
 
@@ -63,7 +63,6 @@ class Lexicon:
         add("filler", "filler", data["fillers"])
         add("not_required", "not_required", data["not_required"]["phrases"])  # "you do not need to pick it up"
         add("remark", "remark", data["remarks"]["phrases"])  # "..., because it is dark": no task
-        add("repair", "repair", data["repairs"]["phrases"])  # "take the box - no wait, ...": take back what came before
         add("any_order", "any_order", data["any_order"])
         add("choice", "choice", data["choice"])
         add("persist", "persist", data["persisting"])

@@ -101,15 +101,23 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     return Normalized(sentence, text, corrections)
 
 
-_PRONOUN_ONE = re.compile(r"(?:\b(?:that|this|any|each|every|the|which|no|only|just|another|other|either|either) )$")
+_DETERMINER = r"\b(?:that|this|any|each|every|the|which|no|only|just|another|other|either)"
+_PRONOUN_ONE = re.compile(rf"{_DETERMINER} $")
+# "the purple one", "that big green one": a determiner and a word or two that are not numbers
+_DESCRIBED_ONE = re.compile(rf"{_DETERMINER} (?:[a-z]+ ){{1,2}}$")
+_A_UNIT_NEXT = re.compile(rf"\s*(?:\d|{_SECONDS}\b|{_MINUTES}\b|more\b|(?:or|to) (?:\d|[a-z]+ (?:{_SECONDS}|{_MINUTES})\b))")
 
 
 def _number_words(match: re.Match) -> str:
     """Number words as digits; "seven four" is two numbers, "twenty one" one. A lone "one"
     that stands for a thing ("one of these", "that one") stays a word."""
-    if match.group(0) == "one" and (match.string.startswith(" of", match.end()) or
-                                    _PRONOUN_ONE.search(match.string, 0, match.start())):
-        return "one"
+    first, *rest = re.split(r"[\s-]+", match.group(0))
+    lone = first == "one" and all(word in ("a", "an", "and") for word in rest)  # "the red one and ..."
+    one_end = match.start() + 3
+    if lone and (match.string.startswith(" of", one_end) or _PRONOUN_ONE.search(match.string, 0, match.start())
+                 or (_DESCRIBED_ONE.search(match.string, 0, match.start())
+                     and not _A_UNIT_NEXT.match(match.string, one_end))):
+        return match.group(0)
     out: list[str] = []
     total = current = None
     last = None  # kind of the last number word: ones, tens, scales

@@ -61,10 +61,12 @@ def english() -> dict[str, int]:
 
 
 class Speller:
-    def __init__(self, phrases: Iterable[str], informal: dict[str, str]) -> None:
+    def __init__(self, phrases: Iterable[str], informal: dict[str, str],
+                 sound_alikes: dict[str, list[str]] | None = None) -> None:
         from symspellpy import SymSpell
 
         self.informal = informal
+        self.sound_alikes = sound_alikes or {}
         self.english = english()
         self.pairs: Counter[tuple[str, str]] = Counter()
         self.skips: Counter[tuple[str, str]] = Counter()  # a word and the one after the next
@@ -82,13 +84,20 @@ class Speller:
     def correct(self, text: str) -> tuple[str, tuple[Correction, ...]]:
         """The text with its misspellings corrected, and what was corrected where."""
         words = list(WORD.finditer(text))
-        meant = [m.group(0) for m in words]
+        meant: list[str | None] = [m.group(0) for m in words]
+        joined = self._joined(text, words)
+        for i in joined:
+            meant[i], meant[i + 1] = words[i].group(0) + words[i + 1].group(0), None
         for _ in range(2):  # the second time, each choice sees its neighbours mended ("opne teh box")
             for i, match in enumerate(words):
                 word = match.group(0)
-                before = meant[i - 1] if i else None
+                if i in joined or meant[i] is None:
+                    continue
+                before = next((w.split()[-1] for w in reversed(meant[:i]) if w is not None), None)
                 after = meant[i + 1] if i + 1 < len(meant) else None
-                if word in self.informal:
+                if word in self.sound_alikes and (alike := self._sound_alike(word, before, after)):
+                    meant[i] = alike
+                elif word in self.informal:
                     meant[i] = self.informal[word]
                 elif not word.isalpha():
                     continue
@@ -98,11 +107,46 @@ class Speller:
                     meant[i] = self._nearest(word, before, after, rarer_than=self.english[word]) or word
                 elif before is not None and self.pairs and (before, word) not in self.pairs:
                     meant[i] = self._slip(word, [w for w in meant[max(0, i - 2): i]]) or word
-        corrections = tuple(Correction(m.start(), m.end(), m.group(0), w)
-                            for m, w in zip(words, meant) if w != m.group(0))
+        corrections = tuple(
+            Correction(m.start(), words[i + 1].end(), text[m.start() : words[i + 1].end()], w) if i in joined
+            else Correction(m.start(), m.end(), m.group(0), w)
+            for i, (m, w) in enumerate(zip(words, meant)) if w is not None and w != m.group(0))
         for c in reversed(corrections):
             text = text[: c.start] + c.meant + text[c.end:]
         return text, corrections
+
+    def _joined(self, text: str, words: list[re.Match]) -> set[int]:
+        """Where a word is split in two ("with in", "other wise"): two words a space apart
+        that the known phrases never have side by side, but do have as one word."""
+        joined: set[int] = set()
+        for i, (a, b) in enumerate(zip(words, words[1:])):
+            first, second = a.group(0), b.group(0)
+            if (i - 1 not in joined and text[a.end() : b.start()] == " " and first.isalpha() and second.isalpha()
+                    and len(first) >= 2 and len(second) >= 2 and self.known[first + second]
+                    and not self.pairs[(first, second)]):
+                joined.add(i)
+        return joined
+
+    def _sound_alike(self, word: str, before: str | None, after: str | None) -> str | None:
+        """A word that sounds like ``word`` (the lexicon's table: "too" and "to", "witch" and
+        "which") where it stands next to the words around it in the known phrases and
+        ``word`` does not; for a word the known phrases never use, a one-word sound-alike they do."""
+        if self.pairs[(before, word)] or self.pairs[(word, after)]:
+            return None
+
+        def fits(alike: str) -> bool:  # "your not": "you are" must fit on both sides
+            if " " not in alike:
+                return self.pairs[(before, alike)] + self.pairs[(alike, after)] > 0
+            first, *_, last = alike.split()
+            nexts = [after, *self.sound_alikes.get(after, [])]  # "its of": "it is off"
+            return self.pairs[(before, first)] > 0 and (after is None or any(self.pairs[(last, n)] for n in nexts))
+
+        fitting = [w for w in self.sound_alikes[word] if fits(w)]
+        if fitting:
+            return fitting[0]
+        if not self.known[word]:
+            return next((w for w in self.sound_alikes[word] if " " not in w and self.known[w]), None)
+        return None
 
     def _english(self, word: str) -> bool:
         """An English word, or an inflection of one the dictionary lacks ("colored")."""

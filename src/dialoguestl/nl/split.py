@@ -10,7 +10,7 @@ the lamp and the fire").
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from spacy.tokens import Doc
 
@@ -106,12 +106,6 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
             current = _new_segment()
             i += 1
             continue
-        if piece is not None and piece.kind == "repair":  # "pick up the box - no wait, open the desk first"
-            handed = _take_back(segments, current)
-            current = _new_segment()
-            current["connective"], current["repaired"] = handed, True
-            i = piece.end
-            continue
         if piece is not None and (piece.kind == "remark" or _opens_purpose(doc, piece)):
             segments.append(current)  # "..., because it is dark", "..., so you do not trip"
             current = _new_segment()
@@ -152,24 +146,6 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
         i += 1
     segments.append(current)
     return _assemble(doc, segments, lexicon, action_verbs, thing_words, world_words)
-
-
-def _take_back(segments: list[dict], current: dict) -> tuple[str, str] | None:
-    """What a repair takes back: the words just before it (the clause, or only a connective
-    with no words of its own, "otherwise - no wait, ..."). Returns the connective of the
-    clause taken back, for what follows."""
-    segments.append(current)
-    for segment in reversed(segments):
-        if segment.get("repaired") and not segment["content"]:
-            return segment["connective"]  # "no wait, let me say it right": nothing said since the last one
-        if segment["content"]:
-            segment["retracted"] = True
-            handed, segment["connective"] = segment["connective"], None
-            return handed
-        if segment["connective"] is not None:
-            segment["connective"] = None
-            return None
-    return None
 
 
 def _new_segment() -> dict:
@@ -351,8 +327,6 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
         pending = {"pieces": [], "connective": None}
         clause = RawClause(content, _text(doc, content), _span(doc, content))
         clause.bare = all(doc[i].pos_ in ("DET", "NOUN", "PROPN", "PUNCT") for i in content)
-        if segment.get("retracted"):
-            clause.aside = "retracted"  # taken back by the speaker: reported, not a task
         if segment.get("remark") and not _obliges(doc, content):
             clause.aside = "remark"
         if connective is not None:
@@ -425,6 +399,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _resolve_pronouns(doc, clauses, action_verbs, thing_words)
     _set_aside_statements(doc, clauses, thing_words)
     _set_aside_remarks(doc, clauses, world_words)
+    times, adverbs = _relative_clauses(doc, clauses, times, adverbs, world_words)
     _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
@@ -438,7 +413,7 @@ def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: froz
     order (lexicon 'any_order_cues') leaves the order open; it is no task."""
     cues, said = _WORDS["any_order_cues"], False
     for number, clause in enumerate(clauses):
-        if clause.marker or clause.aside not in (None, "remark"):
+        if clause.marker or clause.aside not in (None, "remark", "relative"):
             continue
         words = _said_around(doc, clauses, number)  # with the filler before it ("you decide")
         if _names_the_world(words, world_words) or any(c.isdigit() for t in words for c in t.text):
@@ -613,8 +588,6 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
     (2,5), (3,5) or (4,5)": "put the key down at (3,5)")."""
     heads: dict[int, str] = {}  # clause -> the verb phrase it opens with, its own or borrowed
     for number, (before, clause) in enumerate(zip(clauses, clauses[1:]), start=1):
-        if before.aside == "retracted":  # "grab the key - no wait, the stove first": nothing to borrow
-            continue
         head = heads.get(number - 1) or _head(doc, before, action_verbs)
         # "A, B, or C" (not "if A, B": the comma after a condition ends it)
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
@@ -826,6 +799,26 @@ def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozense
         if after is not None and after.marker and after.joiner is None and after.aside is None and (
                 number + 2 == len(clauses) or clauses[number + 2].joiner is not None):
             after.aside = "remark"  # its condition ("if you get wet"), with no order of its own
+
+
+def _relative_clauses(doc: Doc, clauses: list[RawClause], times: list[TimeBound], adverbs: list[tuple],
+                      world_words: frozenset[str]) -> tuple[list[TimeBound], list[tuple]]:
+    """"..., which must happen within 5 seconds": a clause opened by a relative pronoun that
+    names nothing of the world tells when the clause before it is done. Its bounds and
+    adverbs are that clause's; it is no task."""
+    moved: dict[int, int] = {}
+    for number, clause in enumerate(clauses[1:], start=1):
+        first = doc[clause.tokens[0]]
+        if clause.aside or first.tag_ != "WDT" or first.head.dep_ != "relcl" or _names_the_world([doc[i] for i in clause.tokens], world_words):
+            continue
+        clause.aside = "relative"
+        moved[number] = moved.get(number - 1, number - 1)
+        clauses[moved[number]].adverbs.extend(clause.adverbs)
+    if not moved:
+        return times, adverbs
+    times = [replace(t, clause=moved.get(t.clause, t.clause)) for t in times]
+    adverbs = [(words, label, moved.get(index, index)) for words, label, index in adverbs]
+    return times, adverbs
 
 
 def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: frozenset[str]) -> bool:
