@@ -14,6 +14,7 @@ from dialoguestl.nl import InputError, normalize
         ("Go to location (7, 4)", "go to location (7,4)"),
         ("go to 7,4", "go to (7,4)"),
         ("go to 7 4 take green cube", "go to (7,4) take green cube"),
+        ("put it down at three one, then wait 3 5 seconds", "put it down at (3,1), then wait 3 5 seconds"),
         ("Go to location seven four", "go to location (7,4)"),
         ("move to x=7, y=4", "move to (7,4)"),
         ("reach [7 , 4]", "reach (7,4)"),
@@ -26,6 +27,10 @@ from dialoguestl.nl import InputError, normalize
         ("grab the purple one and then sit, in one second", "grab the purple one and then sit, in 1 seconds"),
         ("one of the cubes, that one", "one of the cubes, that one"),
         ("the green cube in one second", "the green cube in 1 seconds"),
+        # words said again for emphasis, on their own, are said once
+        ("It stays open, OPEN, until you have the key, ten seconds, TEN!", "it stays open, until you have the key, 10 seconds"),
+        ("plug in, plug IN! go to (1,1), (1,1)", "plug in! go to (1,1)"),
+        ("never, never go in the water, go to (2,5) or (3,5)", "never, never go in the water, go to (2,5) or (3,5)"),
         ("in 10 s", "in 10 seconds"),
         ("in 5secs", "in 5 seconds"),
         ("for one thousand five hundred seconds", "for 1500 seconds"),

@@ -11,6 +11,8 @@ import pytest
     # a number the last number, a place the last place
     ("plug in within, um, ten, no, six seconds", "plug in within, um, 6 seconds", "10"),
     ("Get to square 4,7, sorry, 7,4, in ten seconds", "get to square (7,4), in 10 seconds", "(4,7)"),
+    ("Put the green cube down at (1,3), wait, no, at (3,1), within 35 seconds",
+     "put the green cube down at (3,1), within 35 seconds", "at (1,3)"),
     # anything else the clause before it, or the connective if nothing was said since
     ("Stay off the water, sorry, I mean stay off the walls, the whole time", "stay off the walls, the whole time",
      "stay off the water"),

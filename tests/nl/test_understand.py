@@ -336,6 +336,30 @@ def test_temporal_adverbs(read, sentence, operator):
     assert [a.operator for a in read(sentence).adverbs] == [operator]
 
 
+@pytest.mark.parametrize("sentence", [
+    "Open the door within 8 seconds and keep it open until you hold the green cube, which must happen within 5 seconds",
+    "Open the door in 8 seconds. Keep it open until you hold the green cube. Do it in 5 seconds.",
+])
+def test_a_clause_about_the_one_before_gives_it_its_bound(read, sentence):
+    # a relative clause that names nothing, or an order only to do what was said: no task
+    result = read(sentence)
+    assert [c.top.text for c in result.clauses] == ["doorOpen", "itemOnRobot(greenCube)"]
+    assert [(t.seconds, t.clause) for t in result.times] == [(8, 0), (5, 1)]
+
+
+@pytest.mark.parametrize(("sentence", "atoms", "times"), [
+    ("within 10 seconds check the fire and if it is on put it out", ["fireOn", "fireOff"], [(10, None)]),
+    ("Take a look at the door, and if it's standing open, close it up.", ["doorOpen", "doorClosed"], []),
+    ("If the door is open, close it. Check it in the first 10 seconds.", ["doorOpen", "doorClosed"], [(10, None)]),
+    ("Check the door: if it is open, close it", ["doorOpen", "doorClosed"], []),
+])
+def test_a_check_before_a_condition_is_no_task(read, sentence, atoms, times):
+    # the condition says what the check finds; a bound said with the check is the task's
+    result = read(sentence)
+    assert [c.top.text for c in result.clauses] == atoms
+    assert [(t.seconds, t.clause) for t in result.times] == times
+
+
 def test_immediately_is_a_one_step_deadline(read):
     result = read("open the door immediately")
     assert [(t.seconds, t.kind) for t in result.times] == [(1, "within")]

@@ -27,6 +27,7 @@ _SECONDS = r"(?:seconds?|secs?|s|sec\.?|timesteps?|time steps?|steps?)"
 _MINUTES = r"(?:minutes?|mins?|m)"
 _DURATION = re.compile(rf"\b(\d+)\s*(?:({_MINUTES})|{_SECONDS})(?![a-z])")
 _COORDINATE_WORDS = "(?:" + "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True)) + ")"
+_CELL_PREPOSITIONS = "|".join(re.escape(w) for w in lexicon()["cell_prepositions"]["words"])
 _MOTION = "|".join(re.escape(v) for v in sorted(lexicon()["motion_verbs"], key=len, reverse=True))
 # Each pattern captures (prefix, x, y); the match becomes "prefix(x,y)".
 _COORDINATES = [
@@ -37,8 +38,9 @@ _COORDINATES = [
     re.compile(r"()\bcolumn\s+(\d+)\s*,?\s*(?:and\s+)?row\s+(\d+)\b"),
     re.compile(rf"(\b{_COORDINATE_WORDS}\s+)(\d+)\s*(?:,\s*|\s+and\s+|\s+)(\d+)\b"),  # location 7 4
     re.compile(r"()(?<![(\d])\b(\d+)\s*,\s*(\d+)\b(?![)\d]|\s*seconds)"),  # 7,4
-    # a bare "7 4" after a motion verb
+    # a bare "7 4" after a motion verb, or a preposition of place ("at 3 1")
     re.compile(rf"(\b(?:{_MOTION})(?: to| towards| over to)? )(\d) (\d)\b"),
+    re.compile(rf"(\b(?:{_CELL_PREPOSITIONS}) )(\d) (\d)\b(?! seconds)"),
 ]
 
 _ROW_COLUMN = re.compile(r"\brow\s+(\d+)\s*,?\s*(?:and\s+)?column\s+(\d+)\b")
@@ -96,6 +98,7 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     text = re.sub(r"\s+([,;.!?])", r"\1", text)
     text = re.sub(r"([!?.;,])\1+", r"\1", text)
     text = re.sub(r"\s+", " ", text).strip(" .!?,;")
+    text = _without_echoes(text)
     if not re.search(r"[a-z]", text):
         raise InputError("the task has no words in it")
     return Normalized(sentence, text, corrections)
@@ -159,6 +162,23 @@ def _number_words(match: re.Match) -> str:
             last = "scales"
     flush()
     return " ".join(out)
+
+
+ECHO_WORDS = 3  # the most words a speaker says again for emphasis
+
+
+def _without_echoes(text: str) -> str:
+    """Words said again for emphasis, set off on their own: "it stays open, open, until
+    ...", "plug in, plug in!", "10 seconds, 10!" (at most ECHO_WORDS, all of them in the
+    part just before)."""
+    parts = re.split(r"([,!?.;])(?![^(]*\))", text)  # (not the comma of a cell, "(7,4)")
+    kept = [parts[0]]
+    for mark, part in zip(parts[1::2], parts[2::2]):
+        words, before = part.split(), kept[-1].split()
+        if mark in ",!" and 0 < len(words) <= ECHO_WORDS and set(words) <= set(before):
+            continue
+        kept += [mark, part]
+    return "".join(kept).strip(" .!?,;")
 
 
 def _duration(match: re.Match) -> str:

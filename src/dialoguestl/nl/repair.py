@@ -95,12 +95,17 @@ class Repairer:
     def _made(self, doc: Doc, start: int, meant: int, connectives: dict[int, int]) -> tuple[str, Repair]:
         said = [t.text_with_ws for t in doc]
         first = doc[meant]
-        if _a_number(first):
-            end = _number_end(doc, meant)
+        # a number or place, or one with its preposition ("at (1,3), wait, no, at (3,1)")
+        number = meant + 1 if first.pos_ == "ADP" and meant + 1 < len(doc) and _a_number(doc[meant + 1]) else meant
+        if _a_number(doc[number]):
+            end = _number_end(doc, number)
             old = next((i for i in range(start - 1, max(start - 9, -1), -1) if doc[i].like_num), None)
             if old is not None:
                 old_start = old - 1 if old > 0 and doc[old - 1].text == "(" else old
-                return self._replaced(said, old_start, _number_end(doc, old_start), start, meant, end, doc)
+                old_end = _number_end(doc, old_start)
+                if number > meant and old_start > 0 and doc[old_start - 1].pos_ == "ADP":
+                    old_start -= 1
+                return self._replaced(said, old_start, old_end, start, meant, end, doc)
         elif not self._opens_clause(doc, first):
             end = meant
             while end < len(doc) and doc[end].pos_ in _NAME_PARTS:

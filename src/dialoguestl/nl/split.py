@@ -396,10 +396,11 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _going_to(doc, clauses)
     _share_verbs(doc, clauses, action_verbs)
     _share_negation_in_choices(clauses)
-    _resolve_pronouns(doc, clauses, action_verbs, thing_words)
+    _resolve_pronouns(doc, clauses, action_verbs, thing_words, world_words)
     _set_aside_statements(doc, clauses, thing_words)
     _set_aside_remarks(doc, clauses, world_words)
-    times, adverbs = _relative_clauses(doc, clauses, times, adverbs, world_words)
+    times, adverbs = _about_the_clause_before(doc, clauses, times, adverbs, world_words)
+    times = _set_aside_checks(doc, clauses, times)
     _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
@@ -575,6 +576,8 @@ def _has_verb(doc: Doc, tokens: list[int]) -> bool:
 
 _STATE_ANAPHOR = re.compile(rf"(?:(?:{_alternatives(_WORDS['pronouns'])}) )?"
                             rf"(?:{_alternatives(_WORDS['state_anaphors']['phrases'])})")
+_CHECKING = re.compile(rf"(?:{_alternatives(_WORDS['checking']['verbs'])})\b")
+_RESTATING = re.compile(rf"(?:{_alternatives(_WORDS['restating']['phrases'])})")
 _DONE = re.compile(rf"(?:{_alternatives(_WORDS['done_anaphors']['phrases'])})")
 _PLACE_PRONOUN_WORDS = re.compile(rf"\b(?:{_alternatives(_WORDS['place_pronouns'])})\b")
 _PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{_alternatives(_WORDS['place_pronouns'])})")
@@ -685,9 +688,10 @@ _PRONOUNS = re.compile(rf"\b({_alternatives(_WORDS['pronouns'])})\b")
 
 
 def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str] = frozenset(),
-                      thing_words: frozenset[str] = frozenset()) -> None:
-    """"If the gate is open, close it": 'it' becomes 'the gate' (the nearest other noun; in
-    its clause, the last one outside a prepositional phrase: "there is a box in the hall";
+                      thing_words: frozenset[str] = frozenset(), world_words: frozenset[str] = frozenset()) -> None:
+    """"If the gate is open, close it": 'it' becomes 'the gate' (the nearest other noun, one
+    naming something of the world first; in its clause, the last one outside a prepositional
+    phrase: "there is a box in the hall";
     where the parse finds no noun phrase, "that box -", "box off first", the last word
     naming one of the domain's things). Not the one who acts: in "until it picks up the
     box", 'it' is the robot."""
@@ -695,6 +699,8 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
     for index, clause in enumerate(clauses):
         tokens = set(clause.tokens)
         chunks = [chunk for chunk in doc.noun_chunks if chunk.root.i in tokens and chunk.root.pos_ in ("NOUN", "PROPN")]
+        # one naming something of the world first ("take a look at the box": the box, not the look)
+        chunks = [c for c in chunks if _names_the_world([c.root], world_words)] or chunks
         direct = [chunk for chunk in chunks if chunk.root.dep_ != "pobj"] or chunks
         named = [i for i in clause.tokens if doc[i].lower_ in thing_words]
         if direct or not named:
@@ -801,15 +807,18 @@ def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozense
             after.aside = "remark"  # its condition ("if you get wet"), with no order of its own
 
 
-def _relative_clauses(doc: Doc, clauses: list[RawClause], times: list[TimeBound], adverbs: list[tuple],
-                      world_words: frozenset[str]) -> tuple[list[TimeBound], list[tuple]]:
-    """"..., which must happen within 5 seconds": a clause opened by a relative pronoun that
-    names nothing of the world tells when the clause before it is done. Its bounds and
+def _about_the_clause_before(doc: Doc, clauses: list[RawClause], times: list[TimeBound], adverbs: list[tuple],
+                             world_words: frozenset[str]) -> tuple[list[TimeBound], list[tuple]]:
+    """"..., which must happen within 5 seconds", "... . do it in 5 seconds": a clause opened
+    by a relative pronoun that names nothing of the world, or an order only to do what the
+    clause before says (lexicon 'restating'), tells when that clause is done. Its bounds and
     adverbs are that clause's; it is no task."""
     moved: dict[int, int] = {}
     for number, clause in enumerate(clauses[1:], start=1):
         first = doc[clause.tokens[0]]
-        if clause.aside or first.tag_ != "WDT" or first.head.dep_ != "relcl" or _names_the_world([doc[i] for i in clause.tokens], world_words):
+        said = doc[_said_around(doc, clauses, number).start : clause.tokens[-1] + 1]  # with "do" of "do it"
+        relative = first.tag_ == "WDT" and first.head.dep_ == "relcl" and not _names_the_world(said, world_words)
+        if clause.aside or clause.marker or not (relative or _RESTATING.fullmatch(said.text.lower())):
             continue
         clause.aside = "relative"
         moved[number] = moved.get(number - 1, number - 1)
@@ -819,6 +828,22 @@ def _relative_clauses(doc: Doc, clauses: list[RawClause], times: list[TimeBound]
     times = [replace(t, clause=moved.get(t.clause, t.clause)) for t in times]
     adverbs = [(words, label, moved.get(index, index)) for words, label, index in adverbs]
     return times, adverbs
+
+
+def _set_aside_checks(doc: Doc, clauses: list[RawClause], times: list[TimeBound]) -> list[TimeBound]:
+    """"within 10 seconds check the stove, and if it is on, turn it off", "if it is on, turn it
+    off; check it in the first 10 seconds": looking at a thing (lexicon 'checking') in a
+    sentence with a condition is no task; a bound said with it is the whole task's."""
+    if not any(clause.marker in _CONDITIONAL for clause in clauses):
+        return times
+    checks = set()
+    for number, clause in enumerate(clauses):
+        said = doc[_said_around(doc, clauses, number).start : clause.tokens[-1] + 1].text.lower()
+        if clause.aside is None and clause.marker is None and not clause.negated and (
+                _CHECKING.match(said) or _CHECKING.match(clause.text)):
+            clause.aside = "check"
+            checks.add(number)
+    return [replace(t, clause=None, edge=True) if t.clause in checks else t for t in times]
 
 
 def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: frozenset[str]) -> bool:
