@@ -360,6 +360,25 @@ def test_a_check_before_a_condition_is_no_task(read, sentence, atoms, times):
     assert [(t.seconds, t.clause) for t in result.times] == times
 
 
+@pytest.mark.parametrize("sentence", [
+    "within 5 seconds have the fire off and the key in your hand at the same time",
+    "fire off + key in hand together, 5s",
+])
+def test_at_the_same_time_joins_with_while(read, sentence):
+    result = read(sentence)
+    assert [k.kind for k in result.connectives] == ["while"] and result.order_known
+
+
+def test_bounds_of_a_clause_said_with_words_around_it(read):
+    # on its own before a connective (after a remark): the clause before's
+    result = read("Reach cell (7,4), where the green cube lies, within 10 seconds, and pick up the green cube "
+                  "within 4 seconds")
+    assert [(t.seconds, t.clause) for t in result.times] == [(10, 0), (4, 1)]
+    # a bare duration said with the state of the clause before again: how long it lasts
+    result = read("grab purple cube within 12s, hold it 25s")
+    assert [(t.seconds, t.kind, t.clause) for t in result.times] == [(12, "within", 0), (25, "for", 0)]
+
+
 def test_immediately_is_a_one_step_deadline(read):
     result = read("open the door immediately")
     assert [(t.seconds, t.kind) for t in result.times] == [(1, "within")]

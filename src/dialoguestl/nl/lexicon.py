@@ -13,7 +13,7 @@ from spacy.tokens import Doc
 NEGATING = "!"  # a connective's label ends so when it negates the clause it opens ("without")
 LOCATIVE = "!at"  # the label of a negator that keeps away from a place
 # When two matches overlap, the longer wins; on equal length, the earlier kind here.
-PRIORITY = ("time", "not_required", "remark", "any_order", "choice", "connective", "adverb", "negator",
+PRIORITY = ("time", "not_required", "remark", "any_order", "together", "choice", "connective", "adverb", "negator",
             "persist", "first", "beforehand", "reason", "ignored", "filler")
 
 
@@ -64,6 +64,7 @@ class Lexicon:
         add("not_required", "not_required", data["not_required"]["phrases"])  # "you do not need to pick it up"
         add("remark", "remark", data["remarks"]["phrases"])  # "..., because it is dark": no task
         add("any_order", "any_order", data["any_order"])
+        add("together", "together", data["together"]["phrases"])  # "... at the same time": one moment
         add("choice", "choice", data["choice"])
         add("persist", "persist", data["persisting"])
         add("persist", "at", data["persisting_at"]["at"])  # "do not leave the desk": stay at it

@@ -29,7 +29,7 @@ _FOR = set(_TIME_WORDS["for"])
 _WORDS = lexicon()
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--", "\u2014", "\u2013"}
 _NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
-SAID_ASIDE = ("filler", "any_order", "choice")  # pieces that are not part of any task's words
+SAID_ASIDE = ("filler", "any_order", "together", "choice")  # pieces that are not part of any task's words
 
 
 @dataclass(frozen=True)
@@ -81,6 +81,7 @@ class SplitSentence:
     adverbs: tuple[tuple[str, str, int | None], ...]  # (text, operator, clause)
     any_order: bool = False  # "in any order", "whichever first"
     choice: bool = False  # "one of these: ...": the listed tasks are alternatives
+    together: bool = False  # "... at the same time": what "and" joins holds at one moment
 
 
 def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words: frozenset[str] = frozenset(),
@@ -309,15 +310,20 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     fillers = {i for segment in segments for p in segment["pieces"] if p.kind in SAID_ASIDE
                for i in range(p.start, p.end)}
     opening = next((i for i in range(len(doc)) if not doc[i].is_punct and i not in fillers), 0)
-    for segment in segments:
+    for number, segment in enumerate(segments):
         content = _strip_fillers(doc, segment["content"], segment["pieces"])
         connective = segment["connective"] or pending["connective"]
         # "..., and if it is off, ...": the coordinator before a subordinator is kept as its joiner
         coordinator = pending["connective"] if segment["connective"] else None
         pieces = pending["pieces"] + segment["pieces"]
+        # "go to (3,0), within 8 seconds. then ...", "go to (3,0), within 8 seconds, and then ...": the
+        # bound, on its own before the end of a sentence or a connective, is the clause before's
+        follows = next((s["connective"] for s in segments[number + 1 :] if s["content"] or s["connective"] or s["pieces"]),
+                       None)
         if not content and clauses and segment["pieces"] and all(p.kind == "time" for p in segment["pieces"]) \
-                and segment["connective"] is None and _ends_a_sentence(doc, segment["pieces"][-1].end):
-            for piece in segment["pieces"]:  # "go to (3,0), within 8 seconds. then ...": the bound of the clause before
+                and segment["connective"] is None and (_ends_a_sentence(doc, segment["pieces"][-1].end)
+                                                       or follows is not None and follows[0] not in lexicon.subordinators):
+            for piece in segment["pieces"]:
                 times.append(_time_bound(doc, piece, len(clauses) - 1, piece.end - 1 >= last_index
                                          or _only_punct_after(doc, piece.end)))
             continue
@@ -405,7 +411,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _end_else_phrases(doc, clauses)
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
     any_order = _leaves_the_order_open(doc, clauses, world_words) or "any_order" in kinds
-    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order, "choice" in kinds)
+    return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order, "choice" in kinds,
+                         "together" in kinds)
 
 
 def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> bool:

@@ -312,6 +312,9 @@ class DomainLanguage:
             kept.append(self._kept_as_it_is(doc, made, clause, ground, kept[-1] if kept else None))
             last_place = here or last_place
         connectives = self._connectives(raw, mapping)
+        if raw.together:  # "A and B at the same time": A while B
+            connectives = tuple(replace(k, kind="while", operator=self.model.kind_operator["while"]) if k.kind == "and"
+                                else k for k in connectives)
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"], self._opposite)
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
         kept, connectives = _unless(kept, connectives, self.model.kind_operator["if"])
@@ -333,9 +336,16 @@ class DomainLanguage:
         )
         def kind(t: TimeBound) -> str:  # a bare "4 seconds": how long in a clause that says to stay, else how soon
             persists = t.clause is not None and raw.clauses[t.clause].persists
-            return t.kind if t.kind != "bare" else "for" if persists else "within"
+            # ... or one that says the state of the clause before again: "grab the box, hold it 25 seconds"
+            repeats = t.clause in mapping and any(final(r) == final(t.clause) for r in mapping if r < t.clause)
+            return t.kind if t.kind != "bare" else "for" if persists or repeats else "within"
 
-        times = tuple(TimeBound(t.seconds, kind(t), t.text, final(t.clause), t.edge) for t in raw.times
+        def owner(t: TimeBound) -> int | None:  # a bound said with words set aside: the clause before them
+            if t.clause in mapping or t.clause is None or t.edge:
+                return final(t.clause)
+            return final(next((i for i in range(t.clause - 1, -1, -1) if i in mapping), None))
+
+        times = tuple(TimeBound(t.seconds, kind(t), t.text, owner(t), t.edge) for t in raw.times
                       if t.clause not in remarks)
         understanding = Understanding(
             sentence, doc.text, tuple(kept), connectives, adverbs, times, order, known, tuple(filler),
