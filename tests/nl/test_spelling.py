@@ -33,6 +33,7 @@ def speller():
     ("if your not plugged in", "if you are not plugged in"),
     ("if its of pick up the key", "if it is off pick up the key"),
     ("grab the key witch is yours", "grab the key which is yours"),  # no known phrase says "witch"
+    ("keep out off the water", "keep out of the water"),  # "out of the" fits on both sides, "off the" on one
 ])
 def test_misspellings_are_mended(speller, typed, meant):
     assert speller.correct(typed)[0] == meant

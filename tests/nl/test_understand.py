@@ -379,6 +379,20 @@ def test_bounds_of_a_clause_said_with_words_around_it(read):
     assert [(t.seconds, t.kind, t.clause) for t in result.times] == [(12, "within", 0), (25, "for", 0)]
 
 
+def test_conditions_said_without_commas(read):
+    # "and" sets a condition off from the order before it: its order is the one after it;
+    # "make it stop": "it" is what is made to stop, not the one who acts
+    result = read("if it is on put it out in 5 seconds and if it is off pick up the key. look at the fire first")
+    assert [(k.kind, k.first, k.second) for k in result.connectives if k.kind == "if"] == [("if", 0, 1), ("if", 2, 3)]
+    result = read("Look at the fire in ten seconds. If it burns, make it stop in ten seconds.")
+    assert [c.top.text for c in result.clauses] == ["fireOn", "fireOff"]
+
+
+def test_a_bound_with_at_most_after_it_is_a_deadline(read):
+    result = read("take the green cube, 4 seconds tops")
+    assert [(t.seconds, t.kind) for t in result.times] == [(4, "within")]
+
+
 def test_immediately_is_a_one_step_deadline(read):
     result = read("open the door immediately")
     assert [(t.seconds, t.kind) for t in result.times] == [(1, "within")]

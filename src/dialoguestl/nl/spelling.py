@@ -129,21 +129,20 @@ class Speller:
 
     def _sound_alike(self, word: str, before: str | None, after: str | None) -> str | None:
         """A word that sounds like ``word`` (the lexicon's table: "too" and "to", "witch" and
-        "which") where it stands next to the words around it in the known phrases and
-        ``word`` does not; for a word the known phrases never use, a one-word sound-alike they do."""
-        if self.pairs[(before, word)] or self.pairs[(word, after)]:
-            return None
+        "which") where it stands next to more of the words around it in the known phrases
+        than ``word`` does ("keep out off the water": "out of the", not only "off the"); for a
+        word the known phrases never use, a one-word sound-alike they do."""
 
-        def fits(alike: str) -> bool:  # "your not": "you are" must fit on both sides
-            if " " not in alike:
-                return self.pairs[(before, alike)] + self.pairs[(alike, after)] > 0
-            first, *_, last = alike.split()
-            nexts = [after, *self.sound_alikes.get(after, [])]  # "its of": "it is off"
-            return self.pairs[(before, first)] > 0 and (after is None or any(self.pairs[(last, n)] for n in nexts))
+        def sides(alike: str) -> int:  # how many of its neighbours it is known beside
+            parts = alike.split()
+            first, last = parts[0], parts[-1]
+            nexts = [after, *self.sound_alikes.get(after, [])] if len(parts) > 1 else [after]  # "its of": "it is off"
+            return (self.pairs[(before, first)] > 0) + any(self.pairs[(last, n)] > 0 for n in nexts)
 
-        fitting = [w for w in self.sound_alikes[word] if fits(w)]
-        if fitting:
-            return fitting[0]
+        own = sides(word)
+        best = max(self.sound_alikes[word], key=sides)
+        if sides(best) > own and (" " not in best or sides(best) == 2 or after is None):
+            return best
         if not self.known[word]:
             return next((w for w in self.sound_alikes[word] if " " not in w and self.known[w]), None)
         return None

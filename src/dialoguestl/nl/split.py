@@ -163,7 +163,8 @@ def _time_pieces(doc: Doc) -> list[Piece]:
             pieces.append(Piece("time", "within:1", span.start, span.end))
             continue
         lead = match.group("lead") or ""
-        kind = "for" if lead in _FOR else "within" if lead else "bare"  # "wait there 4 seconds": the clause says
+        # "wait there 4 seconds": the clause says; "4 seconds tops": at most, a deadline
+        kind = "for" if lead in _FOR else "within" if lead or match.group("tail") else "bare"
         pieces.append(Piece("time", f"{kind}:{match.group('n')}", span.start, span.end))
     return pieces
 
@@ -754,6 +755,8 @@ def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
     if pronoun is None or pronoun.dep_ not in ("nsubj", "nsubjpass") or pronoun.head.pos_ != "VERB":
         return False  # ("until it is plugged into the socket": it, the one who acts, is)
     verb = pronoun.head
+    if verb.dep_ in ("ccomp", "xcomp") and verb.head.lemma_ in _WORDS["causatives"]:
+        return False  # "make it stop in 10 seconds": what is made to, not the one who acts
     if any(child.dep_ == "dobj" for child in verb.children):  # "whenever it has the box": things do not
         return True
     return (verb.lemma_ in action_verbs or verb.lower_ in action_verbs) and any(

@@ -562,12 +562,14 @@ class DomainLanguage:
             # when an unjoined main clause follows it ("X if A, and if B, Y"; "when A, X; when B, Y").
             # Not when nothing sets it off from the clause before ("do not step on the rug
             # before the box is open, you must open it": the rug before the box).
+            # (An "and" before it sets it off too: "put it out in 5 seconds and if it is off get the key".)
             previous = raw.clauses[kept[position - 1]] if position > 0 else None
-            tight = previous is not None and not re.search(r"[,;:.!?-]", raw.text[previous.span[1]:clause.span[0]])
+            coordinated = clause.joiner in ("and", "then") or (clause.marker_text or "").startswith(("and ", "then "))
+            tight = previous is not None and not coordinated and not re.search(
+                r"[,;:.!?-]", raw.text[previous.span[1]:clause.span[0]])
             forward = bool(clause.marker) and following is not None and (position == 0 or not (
                 following.marker or following.joiner or following.connective_unknown or tight))
             kind, text, certain = None, None, True
-            coordinated = clause.joiner in ("and", "then") or (clause.marker_text or "").startswith(("and ", "then "))
             # "first A, after you B": the adverb, afterwards (not "first A, after you B do C")
             opened_first = position > 0 and raw.clauses[kept[position - 1]].first and not forward
             if clause.marker == "after" and position > 0 and (coordinated and following is None or opened_first):
