@@ -39,16 +39,17 @@ class Repairer:
         self.set_off = tokens(data["set_off"])  # only between commas ("..., no, ...")
         self.lead_ins = tokens(data["lead_ins"])  # after a comma, straight into what is meant
         self.lexicon = lexicon_
-        self.opening = frozenset(data["not_meant"])  # "i mean it": emphasis, nothing taken back
+        self.not_meant = frozenset(data["not_meant"])  # "i mean it": emphasis, nothing taken back
         self.pronouns = frozenset(p for p in lexicon()["pronouns"] if " " not in p)
 
     def repair(self, doc: Doc) -> tuple[str, Repair] | None:
         """The sentence with its first repair made, and what it took back; None if it has none."""
-        connectives = {p.end: p.start for p in self.lexicon.pieces(doc) if p.kind == "connective"}
+        pieces = self.lexicon.pieces(doc)
+        connectives = {p.end: p.start for p in pieces if p.kind == "connective"}
         chain = self._first_chain(doc, [t.lower_ for t in doc], connectives)
         if chain is None:
             return None
-        return self._made(doc, *chain, connectives)
+        return self._made(doc, *chain, pieces, connectives)
 
     def _first_chain(self, doc: Doc, words: list[str], connectives: dict[int, int]) -> tuple[int, int] | None:
         """The first chain of markers: (where it starts, where what is meant starts). A lone
@@ -71,13 +72,13 @@ class Repairer:
             comma_after = words[j - 1] in _SET_OFF
             if units == ["set_off"] and not comma_after or units == ["lead_in"] and comma_after:
                 continue
-            if words[j] in self.opening and (j + 1 == len(doc) or not doc[j + 1].is_alpha):
+            if words[j] in self.not_meant and (j + 1 == len(doc) or not doc[j + 1].is_alpha):
                 continue  # "i mean it!"
             start = i - 1 if after_boundary else i
-            said = start
-            while said > 0 and not doc[said - 1].is_alpha:
-                said -= 1
-            if said in connectives and "phrase" not in units:
+            last_word = start  # where the words before the marker end
+            while last_word > 0 and not doc[last_word - 1].is_alpha:
+                last_word -= 1
+            if last_word in connectives and "phrase" not in units:
                 continue
             if any(t.is_alpha for t in doc[:start]):
                 return start, j
@@ -92,7 +93,7 @@ class Repairer:
                     return kind, unit
         return None
 
-    def _made(self, doc: Doc, start: int, meant: int, connectives: dict[int, int]) -> tuple[str, Repair]:
+    def _made(self, doc: Doc, start: int, meant: int, pieces: list, connectives: dict[int, int]) -> tuple[str, Repair]:
         said = [t.text_with_ws for t in doc]
         first = doc[meant]
         # a number or place, or one with its preposition ("at (1,3), wait, no, at (3,1)")
@@ -106,7 +107,7 @@ class Repairer:
                 if number > meant and old_start > 0 and doc[old_start - 1].pos_ == "ADP":
                     old_start -= 1
                 return self._replaced(said, old_start, old_end, start, meant, end, doc)
-        elif not self._opens_clause(doc, first):
+        elif not self._opens_clause(first, pieces):
             end = meant
             while end < len(doc) and doc[end].pos_ in _NAME_PARTS:
                 end += 1
@@ -119,7 +120,7 @@ class Repairer:
         while begin > 0 and doc[begin - 1].text not in _BOUNDARIES and begin not in connectives:
             begin -= 1
         if begin in connectives and (not any(t.is_alpha for t in doc[begin:start]) or any(
-                p.start == meant and p.kind == "connective" for p in self.lexicon.pieces(doc))):
+                p.start == meant and p.kind == "connective" for p in pieces)):
             begin = connectives[begin]  # "otherwise - no wait, ...", "if A, i mean if B"
         taken = doc[begin:start].text
         meant_words = said[meant:]
@@ -131,9 +132,9 @@ class Repairer:
             meant_words[pronoun - meant] = name.text + doc[pronoun].whitespace_
         return "".join(said[:begin]) + "".join(meant_words), Repair(taken, "".join(meant_words).strip())
 
-    def _opens_clause(self, doc: Doc, token: Token) -> bool:
+    def _opens_clause(self, token: Token, pieces: list) -> bool:
         return (token.pos_ in ("VERB", "AUX") or token.tag_ == "VB" or token.lower_ in self.lexicon.subordinators
-                or any(p.start == token.i and p.kind in ("negator", "connective") for p in self.lexicon.pieces(doc)))
+                or any(p.start == token.i and p.kind in ("negator", "connective") for p in pieces))
 
     @staticmethod
     def _last_name(doc: Doc, before: int) -> tuple[int, int] | None:
@@ -145,7 +146,7 @@ class Repairer:
                 return None
             end -= 1
         begin = end
-        while begin > 0 and doc[begin - 1].pos_ in _NAME_PARTS and doc[begin - 1].lower_ not in ("no",):
+        while begin > 0 and doc[begin - 1].pos_ in _NAME_PARTS:
             begin -= 1
         return (begin, end) if begin < end else None
 
