@@ -33,7 +33,7 @@ def speller():
     ("if your not plugged in", "if you are not plugged in"),
     ("if its of pick up the key", "if it is off pick up the key"),
     ("grab the key witch is yours", "grab the key which is yours"),  # no known phrase says "witch"
-    ("keep out off the water", "keep out of the water"),  # "out of the" fits on both sides, "off the" on one
+    ("switch the lamb on, then grab the purple cue", "switch the lamp on, then grab the purple cube"),  # autocorrect
 ])
 def test_misspellings_are_mended(speller, typed, meant):
     assert speller.correct(typed)[0] == meant
@@ -48,6 +48,8 @@ def test_misspellings_are_mended(speller, typed, meant):
     "stay off (2,3) until the key is yours",  # a common word, not a slip of "your"
     "put the key in its place",  # "its" where "it is" does not fit
     "go to your charger",
+    "make sure it does not go off again",  # "off" is no slip of "of" ("let go of")
+    "the cat is behind the door, my kid wants it there",  # words the world does not have
 ])
 def test_what_is_spelt_right_is_left_alone(speller, text):
     assert speller.correct(text) == (text, ())

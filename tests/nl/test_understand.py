@@ -393,6 +393,16 @@ def test_a_bound_with_at_most_after_it_is_a_deadline(read):
     assert [(t.seconds, t.kind) for t in result.times] == [(4, "within")]
 
 
+@pytest.mark.parametrize(("sentence", "atom", "seconds"), [
+    ("Don't forget to put out the fire, and make sure it's done within 5 seconds", "fireOff", 5),
+    ("Don't let fifteen seconds go by without picking up the purple cube", "itemOnRobot(purpleCube)", 15),
+])
+def test_a_reminder_is_an_order_not_a_negation(read, sentence, atom, seconds):
+    result = read(sentence)
+    assert [(c.top.text, c.negated) for c in result.clauses] == [(atom, False)]
+    assert [(t.seconds, t.clause) for t in result.times] == [(seconds, 0)]
+
+
 def test_immediately_is_a_one_step_deadline(read):
     result = read("open the door immediately")
     assert [(t.seconds, t.kind) for t in result.times] == [(1, "within")]

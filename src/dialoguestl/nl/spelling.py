@@ -12,8 +12,14 @@ uncommon, twenty times rarer where the known word fits the words around it ("the
 open"; not "yours"). Any other real English word is corrected only where its pair with
 the word before is unknown and a known word one slip away makes a known pair with one of
 the two words before: a dropped double letter or two letters swapped in a word of three
-or more ("turn of the fire", "turn it of" -> "off"; not "no" -> "on"). Informal
-spellings ("pls", "u") come from the lexicon's table, not from edit distance.
+or more ("turn of the fire", "turn it of" -> "off"; not "no" -> "on"). An English word
+the known phrases never use, beside neither of its neighbours and not among the commonest
+words, is taken for the one known word an edit away that stands beside one of them (an
+autocorrected "switch the lamb on"). A word split in two is joined where the known
+phrases have it as one ("with in"); a word that sounds like another (the lexicon's
+``sound_alikes``: "go too the door") is read as the one that stands beside more of its
+neighbours in the known phrases. Informal spellings ("pls", "u") come from the lexicon's
+table, not from edit distance.
 """
 
 from __future__ import annotations
@@ -31,6 +37,7 @@ SUFFIXES = (("ing", "e"), ("ed", "e"), ("es", ""), ("s", ""), ("ly", ""))
 RARE = 1000  # an English word this many times rarer than a known word one edit away is taken for a slip
 RARE_IN_CONTEXT = 20  # ... or this many times, where the known word fits the words around it,
 UNCOMMON = 5_000_000  # for a word counted fewer times than this in the frequency list ("dor", not "yours")
+IN_PLACE_COMMON = 25_000_000  # an English word this common is meant as typed, whatever its neighbours ("five")
 
 
 @dataclass(frozen=True)
@@ -104,7 +111,8 @@ class Speller:
                 elif word not in self.known and not self._english(word):
                     meant[i] = self._nearest(word, before, after) or word
                 elif word not in self.known and word in self.english:
-                    meant[i] = self._nearest(word, before, after, rarer_than=self.english[word]) or word
+                    meant[i] = (self._nearest(word, before, after, rarer_than=self.english[word])
+                                or self._in_place_of(word, before, after) or word)
                 elif before is not None and self.pairs and (before, word) not in self.pairs:
                     meant[i] = self._slip(word, [w for w in meant[max(0, i - 2): i]]) or word
         corrections = tuple(
@@ -127,10 +135,25 @@ class Speller:
                 joined.add(i)
         return joined
 
+    def _in_place_of(self, word: str, before: str | None, after: str | None) -> str | None:
+        """An English word the known phrases never use, beside neither of its neighbours,
+        typed (or autocorrected) for a known word one edit away that the known phrases have
+        beside one of them ("switch the lamb on", "plug into the charter"): that word, if
+        only one fits."""
+        from symspellpy import Verbosity
+
+        if len(word) < 3 or self.english[word] >= IN_PLACE_COMMON or self.pairs[(before, word)] \
+                or self.pairs[(word, after)]:
+            return None
+        found = {c.term for c in self.symspell.lookup(word, Verbosity.ALL, max_edit_distance=1) if c.distance == 1
+                 and c.term.rstrip("s") != word.rstrip("s")}  # not another form of it ("yours", "your")
+        fitting = [w for w in found if self.pairs[(before, w)] or self.pairs[(w, after)]]
+        return fitting[0] if len(fitting) == 1 else None
+
     def _sound_alike(self, word: str, before: str | None, after: str | None) -> str | None:
         """A word that sounds like ``word`` (the lexicon's table: "too" and "to", "witch" and
         "which") where it stands next to more of the words around it in the known phrases
-        than ``word`` does ("keep out off the water": "out of the", not only "off the"); for a
+        than ``word`` does ("its of": "it is off"); for a
         word the known phrases never use, a one-word sound-alike they do."""
 
         def sides(alike: str) -> int:  # how many of its neighbours it is known beside

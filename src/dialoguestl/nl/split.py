@@ -828,7 +828,9 @@ def _about_the_clause_before(doc: Doc, clauses: list[RawClause], times: list[Tim
         first = doc[clause.tokens[0]]
         said = doc[_said_around(doc, clauses, number).start : clause.tokens[-1] + 1]  # with "do" of "do it"
         relative = first.tag_ == "WDT" and first.head.dep_ == "relcl" and not _names_the_world(said, world_words)
-        if clause.aside or clause.marker or not (relative or _RESTATING.fullmatch(said.text.lower())):
+        own = doc[clause.tokens[0] : clause.tokens[-1] + 1].text.lower()
+        restated = _RESTATING.fullmatch(said.text.lower()) or _DONE.fullmatch(own)  # "make sure it is done in 5 s"
+        if clause.aside or clause.marker or not (relative or restated):
             continue
         clause.aside = "relative"
         moved[number] = moved.get(number - 1, number - 1)
