@@ -3,14 +3,14 @@ import pytest
 from dialoguestl.domain import load_domain
 from dialoguestl.nl.lexicon import lexicon
 from dialoguestl.nl.spelling import Speller
-from dialoguestl.nl.understand import _known_phrases
+from dialoguestl.nl.understand import _known_phrases, _name_words
 
 
 @pytest.fixture(scope="module")
 def speller():
     world = load_domain("paper")
     return Speller(_known_phrases(world, world.training_phrases()), lexicon()["informal_spellings"],
-                   lexicon()["sound_alikes"]["words"])
+                   lexicon()["sound_alikes"]["words"], _name_words(world))
 
 
 @pytest.mark.parametrize(("typed", "meant"), [
@@ -49,6 +49,7 @@ def test_misspellings_are_mended(speller, typed, meant):
     "put the key in its place",  # "its" where "it is" does not fit
     "go to your charger",
     "make sure it does not go off again",  # "off" is no slip of "of" ("let go of")
+    "i would hate to see them scuffed",  # an autocorrected word stands for a thing's name only
     "the cat is behind the door, my kid wants it there",  # words the world does not have
 ])
 def test_what_is_spelt_right_is_left_alone(speller, text):

@@ -835,6 +835,8 @@ def test_what_need_not_be_done_is_no_task(read):
     ("Keep the light on till you've sat down in the armchair, so you don't trip.", ["lampOn", "robotSittingOnChair"]),
     ("Turn on the lamp because it is getting dark", ["lampOn"]),
     ("Stay away from those puddles the whole time, you'll short circuit if you get wet.", ["robotAtWater"]),
+    ("keep off the walls at all times - my husband built those himself and I'd hate to see them scuffed",
+     ["robotAtWall"]),  # the remark goes on after "and", with a subject of its own
 ])
 def test_a_remark_beside_the_orders_is_no_task(read, sentence, expected):
     result = read(sentence)

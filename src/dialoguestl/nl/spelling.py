@@ -14,8 +14,8 @@ the word before is unknown and a known word one slip away makes a known pair wit
 the two words before: a dropped double letter or two letters swapped in a word of three
 or more ("turn of the fire", "turn it of" -> "off"; not "no" -> "on"). An English word
 the known phrases never use, beside neither of its neighbours and not among the commonest
-words, is taken for the one known word an edit away that stands beside one of them (an
-autocorrected "switch the lamb on"). A word split in two is joined where the known
+words, is taken for the one word of a thing's name an edit away that stands beside one of
+them (an autocorrected "switch the lamb on"; not "i would hate to"). A word split in two is joined where the known
 phrases have it as one ("with in"); a word that sounds like another (the lexicon's
 ``sound_alikes``: "go too the door") is read as the one that stands beside more of its
 neighbours in the known phrases. Informal spellings ("pls", "u") come from the lexicon's
@@ -69,11 +69,12 @@ def english() -> dict[str, int]:
 
 class Speller:
     def __init__(self, phrases: Iterable[str], informal: dict[str, str],
-                 sound_alikes: dict[str, list[str]] | None = None) -> None:
+                 sound_alikes: dict[str, list[str]] | None = None, names: Iterable[str] = ()) -> None:
         from symspellpy import SymSpell
 
         self.informal = informal
         self.sound_alikes = sound_alikes or {}
+        self.names = frozenset(names)  # the words naming the domain's things (an autocorrected word stood for one)
         self.english = english()
         self.pairs: Counter[tuple[str, str]] = Counter()
         self.skips: Counter[tuple[str, str]] = Counter()  # a word and the one after the next
@@ -137,9 +138,9 @@ class Speller:
 
     def _in_place_of(self, word: str, before: str | None, after: str | None) -> str | None:
         """An English word the known phrases never use, beside neither of its neighbours,
-        typed (or autocorrected) for a known word one edit away that the known phrases have
-        beside one of them ("switch the lamb on", "plug into the charter"): that word, if
-        only one fits."""
+        typed (or autocorrected) for a word of a thing's name one edit away that the known
+        phrases have beside one of them ("switch the lamb on", "plug into the charter"):
+        that word, if only one fits."""
         from symspellpy import Verbosity
 
         if len(word) < 3 or self.english[word] >= IN_PLACE_COMMON or self.pairs[(before, word)] \
@@ -147,7 +148,7 @@ class Speller:
             return None
         found = {c.term for c in self.symspell.lookup(word, Verbosity.ALL, max_edit_distance=1) if c.distance == 1
                  and c.term.rstrip("s") != word.rstrip("s")}  # not another form of it ("yours", "your")
-        fitting = [w for w in found if self.pairs[(before, w)] or self.pairs[(w, after)]]
+        fitting = [w for w in found if w in self.names and (self.pairs[(before, w)] or self.pairs[(w, after)])]
         return fitting[0] if len(fitting) == 1 else None
 
     def _sound_alike(self, word: str, before: str | None, after: str | None) -> str | None:

@@ -812,6 +812,8 @@ def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozense
         clause = clauses[number]
         clause.aside = "remark"
         after = clauses[number + 1] if number + 1 < len(clauses) else None
+        if after is not None and after.joiner in ("and", "but") and _says_of_itself(doc, after):
+            after.aside = "remark"  # "the cat is behind it and I would hate to wake it": the same remark, on
         if after is not None and after.marker and after.joiner is None and after.aside is None and (
                 number + 2 == len(clauses) or clauses[number + 2].joiner is not None):
             after.aside = "remark"  # its condition ("if you get wet"), with no order of its own
@@ -856,6 +858,15 @@ def _set_aside_checks(doc: Doc, clauses: list[RawClause], times: list[TimeBound]
             clause.aside = "check"
             checks.add(number)
     return [replace(t, clause=None, edge=True) if t.clause in checks else t for t in times]
+
+
+def _says_of_itself(doc: Doc, clause: RawClause) -> bool:
+    """A clause with a subject of its own, neither the one who acts nor a thing of the world
+    ("... and i never like leaving it on"), with no modal of obligation."""
+    subject = next((doc[i] for i in clause.tokens if doc[i].dep_ in ("nsubj", "nsubjpass")
+                    and doc[i].head.i in clause.tokens), None)
+    return subject is not None and subject.pos_ == "PRON" and subject.lower_ not in ("you", "u", "it") \
+        and not _obliges(doc, clause.tokens)
 
 
 def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: frozenset[str]) -> bool:

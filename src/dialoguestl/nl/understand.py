@@ -249,7 +249,7 @@ class DomainLanguage:
                       if isinstance(value.symbol, str) for name in (value.english, *value.words) if name)
         self.world_words = self.thing_words | self.predictor.extras["nouns"]  # and what is no thing: a rug
         self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"],
-                              lexicon()["sound_alikes"]["words"])
+                              lexicon()["sound_alikes"]["words"], _name_words(domain))
 
     def _prepare(self, text: str) -> str | None:
         """The text as the classifier reads it; None if nothing is left of it ("would you please")."""
@@ -859,6 +859,14 @@ def _one_relation_a_pair(connectives: tuple[Connective, ...]) -> tuple[Connectiv
         elif all(o.kind in plain for o in rivals) and k.kind not in plain:
             out = [o for o in out if {o.first, o.second} != pair] + [k]
     return tuple(out)
+
+
+def _name_words(domain: Domain) -> frozenset[str]:
+    """Every word of the names of the domain's things and places ("purple", "cube")."""
+    names = [name for values in domain.values.values() for value in values if isinstance(value.symbol, str)
+             for name in (value.english, *value.words)]
+    names += [name for place in domain.places() for name in (place.english, *place.words)]
+    return frozenset(word for name in names if name for word in name.lower().split())
 
 
 def _known_phrases(domain: Domain, phrases: Mapping[str, Sequence[str]]) -> list[str]:
