@@ -2,6 +2,7 @@ import pytest
 
 from dialoguestl.dialogue import OracleUser, ScriptedUser, Session, SessionError
 from dialoguestl.domain import DemoError, load_benchmark, load_domain
+from dialoguestl.rl.planner import plan
 from dialoguestl.stl import canonical, parse
 from dialoguestl.synth import Candidate
 
@@ -57,6 +58,19 @@ def test_a_bound_belongs_to_what_its_operator_reaches_first(paper_tasks, task_id
     task = next(t for t in paper_tasks.tasks if t.id == task_id)
     result = _learn(paper_tasks, task, sentence, ScriptedUser([]))
     assert canonical(result.formula) == canonical(task.target) and result.interactions == 0
+
+
+@pytest.mark.parametrize(("sentence", "target"), [
+    ("in the next 10 seconds open the door", "F[0,10](doorOpen)"),
+    ("never open the door in the next 10 seconds", "G[0,10](!doorOpen)"),
+])
+def test_the_next_seconds_bound_an_eventually_or_an_always(sentence, target):
+    # a window from now ("in the next 10 seconds") is a deadline or a duration, as the task needs
+    world = load_domain("paper")
+    formula = parse(target)
+    demo = list(plan(world, formula, {"door": "closed"}).actions) if "F[" in target else ["up", "up"]
+    result = Session(world, sentence, [demo], OracleUser(formula, world, {}), [], {}).run()
+    assert canonical(result.formula) == canonical(formula) and result.interactions == 0
 
 
 def test_a_time_the_demonstration_contradicts_is_asked_again(paper_tasks):

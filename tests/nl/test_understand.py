@@ -1037,9 +1037,10 @@ def test_a_wordy_polite_request_is_no_condition(read, sentence, expected):
     assert [k.kind for k in result.connectives] == (["then"] if "fetch" in sentence else ["if"])
 
 
-def test_within_the_next_is_a_deadline(read):
+def test_within_the_next_is_a_window_from_now(read):
+    # a deadline for what is to be done, a duration for what is to hold (the session decides)
     result = read("put out that fire, dear, within the next five seconds if you can manage it")
-    assert atoms(result) == ["fireOff"] and [(t.seconds, t.kind) for t in result.times] == [(5, "within")]
+    assert atoms(result) == ["fireOff"] and [(t.seconds, t.kind) for t in result.times] == [(5, "window")]
 
 
 def test_more_informal_and_non_native_spellings(read):

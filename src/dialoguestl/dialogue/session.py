@@ -608,7 +608,7 @@ class Session:
         now, later = _reached(operand)
         own = {task.clauses[i] for i, literal in enumerate(task.literals) if literal in now - later}
         for bound in times:
-            if (bound.kind == "for") != isinstance(node, Always):
+            if bound.kind != "window" and (bound.kind == "for") != isinstance(node, Always):
                 continue  # "for 5 seconds" is how long something holds; "within 5 seconds", how soon
             if role == "task":
                 fits = single or (bound.edge and bound.clause in (0, None)) or bound.clause in own

@@ -22,10 +22,11 @@ def _alternatives(phrases) -> str:
 
 _TIME_WORDS = lexicon()["time"]
 _TIME = re.compile(
-    rf"\b(?P<lead>{_alternatives(_TIME_WORDS['within'] + _TIME_WORDS['for'])})?\s*(?P<n>\d+) seconds"
+    rf"\b(?P<lead>{_alternatives(_TIME_WORDS['within'] + _TIME_WORDS['for'] + _TIME_WORDS['window'])})?\s*(?P<n>\d+) seconds"
     rf"(?P<tail> (?:{_alternatives(_TIME_WORDS['tails'])}))?\b|\b(?P<now>{_alternatives(_TIME_WORDS['now'])})\b"
 )
 _FOR = set(_TIME_WORDS["for"])
+_WINDOW = set(_TIME_WORDS["window"])
 _WORDS = lexicon()
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--", "\u2014", "\u2013"}
 _NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
@@ -35,7 +36,7 @@ SAID_ASIDE = ("filler", "any_order", "together", "choice")  # pieces that are no
 @dataclass(frozen=True)
 class TimeBound:
     seconds: int
-    kind: str  # "within" (a deadline), "for" (a duration) or "bare" (no word says which)
+    kind: str  # "within" (a deadline), "for" (a duration), "window" (the next N seconds: either) or "bare"
     text: str
     clause: int | None  # the clause it stands in, None if it stands alone
     edge: bool  # at the very start or end of the sentence
@@ -164,7 +165,8 @@ def _time_pieces(doc: Doc) -> list[Piece]:
             continue
         lead = match.group("lead") or ""
         # "wait there 4 seconds": the clause says; "4 seconds tops": at most, a deadline
-        kind = "for" if lead in _FOR else "within" if lead or match.group("tail") else "bare"
+        kind = ("for" if lead in _FOR else "window" if lead in _WINDOW else "within" if lead or match.group("tail")
+                else "bare")
         pieces.append(Piece("time", f"{kind}:{match.group('n')}", span.start, span.end))
     return pieces
 
