@@ -43,19 +43,23 @@ class Repairer:
         self.pronouns = frozenset(p for p in lexicon()["pronouns"] if " " not in p)
 
     def repair(self, doc: Doc) -> tuple[str, Repair] | None:
-        """The sentence with its first repair made, and what it took back; None if it has none."""
-        pieces = self.lexicon.pieces(doc)
-        connectives = {p.end: p.start for p in pieces if p.kind == "connective"}
-        chain = self._first_chain(doc, [t.lower_ for t in doc], connectives)
-        if chain is None:
-            return None
-        return self._made(doc, *chain, pieces, connectives)
+        """The sentence with its first repair made, and what it took back; None if it has none.
+        The lexicon's pieces are matched only once a marker is found (most sentences have none)."""
+        pieces: list | None = None
+        for start, meant, units, last_word in self._chains(doc, [t.lower_ for t in doc]):
+            if pieces is None:
+                pieces = self.lexicon.pieces(doc)
+                connectives = {p.end: p.start for p in pieces if p.kind == "connective"}
+            if last_word in connectives and "phrase" not in units:
+                continue  # right after a connective only a phrase takes it back ("or, actually, ...": a hedge)
+            return self._made(doc, start, meant, pieces, connectives)
+        return None
 
-    def _first_chain(self, doc: Doc, words: list[str], connectives: dict[int, int]) -> tuple[int, int] | None:
-        """The first chain of markers: (where it starts, where what is meant starts). A lone
-        marker set off by commas must be followed by one ("..., no, the blue one", not "no
-        water"); a lone lead-in must not ("i mean the desk", not the hedge "..., i mean, go");
-        right after a connective only a phrase takes it back ("or, actually, ..." is a hedge)."""
+    def _chains(self, doc: Doc, words: list[str]):
+        """Chains of markers: (where one starts, where what is meant starts, the kinds of its
+        units, where the words before it end). A lone marker set off by commas must be
+        followed by one ("..., no, the blue one", not "no water"); a lone lead-in must not
+        ("i mean the desk", not the hedge "..., i mean, go")."""
         for i in range(1, len(doc)):
             after_boundary = words[i - 1] in _BOUNDARIES
             j, units = i, []
@@ -75,14 +79,11 @@ class Repairer:
             if words[j] in self.not_meant and (j + 1 == len(doc) or not doc[j + 1].is_alpha):
                 continue  # "i mean it!"
             start = i - 1 if after_boundary else i
-            last_word = start  # where the words before the marker end
+            last_word = start
             while last_word > 0 and not doc[last_word - 1].is_alpha:
                 last_word -= 1
-            if last_word in connectives and "phrase" not in units:
-                continue
             if any(t.is_alpha for t in doc[:start]):
-                return start, j
-        return None
+                yield start, j, units, last_word
 
     def _unit(self, words: list[str], j: int, set_off: bool) -> tuple[str, tuple[str, ...]] | None:
         for kind, units in (("phrase", self.phrases), ("lead_in", self.lead_ins), ("set_off", self.set_off)):

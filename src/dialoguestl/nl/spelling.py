@@ -15,11 +15,11 @@ the two words before: a dropped double letter or two letters swapped in a word o
 or more ("turn of the fire", "turn it of" -> "off"; not "no" -> "on"). An English word
 the known phrases never use, beside neither of its neighbours and not among the commonest
 words, is taken for the one word of a thing's name an edit away that stands beside one of
-them (an autocorrected "switch the lamb on"; not "i would hate to"). A word split in two is joined where the known
-phrases have it as one ("with in"); a word that sounds like another (the lexicon's
-``sound_alikes``: "go too the door") is read as the one that stands beside more of its
-neighbours in the known phrases. Informal spellings ("pls", "u") come from the lexicon's
-table, not from edit distance.
+them (an autocorrected "switch the lamb on"; not "i would hate to"). A word split in two
+is joined where the known phrases have it as one ("with in"); a word that sounds like
+another (the lexicon's ``sound_alikes``: "go too the door") is read as the one that
+stands beside more of its neighbours in the known phrases. Informal spellings ("pls",
+"u") come from the lexicon's table, not from edit distance.
 """
 
 from __future__ import annotations
@@ -154,8 +154,8 @@ class Speller:
     def _sound_alike(self, word: str, before: str | None, after: str | None) -> str | None:
         """A word that sounds like ``word`` (the lexicon's table: "too" and "to", "witch" and
         "which") where it stands next to more of the words around it in the known phrases
-        than ``word`` does ("its of": "it is off"); for a
-        word the known phrases never use, a one-word sound-alike they do."""
+        than ``word`` does ("its of": "it is off"); for a word the known phrases never use,
+        a one-word sound-alike they do."""
 
         def sides(alike: str) -> int:  # how many of its neighbours it is known beside
             parts = alike.split()

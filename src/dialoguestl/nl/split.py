@@ -30,6 +30,7 @@ _WINDOW = set(_TIME_WORDS["window"])
 _WORDS = lexicon()
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--", "\u2014", "\u2013"}
 _NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
+_ADDRESSEE = ("you", "u")  # the one the sentence speaks to: the robot
 SAID_ASIDE = ("filler", "any_order", "together", "choice")  # pieces that are not part of any task's words
 
 
@@ -830,7 +831,7 @@ def _about_the_clause_before(doc: Doc, clauses: list[RawClause], times: list[Tim
     moved: dict[int, int] = {}
     for number, clause in enumerate(clauses[1:], start=1):
         first = doc[clause.tokens[0]]
-        said = doc[_said_around(doc, clauses, number).start : clause.tokens[-1] + 1]  # with "do" of "do it"
+        said = _with_its_opening(doc, clauses, number)  # with "do" of "do it"
         relative = first.tag_ == "WDT" and first.head.dep_ == "relcl" and not _names_the_world(said, world_words)
         own = doc[clause.tokens[0] : clause.tokens[-1] + 1].text.lower()
         restated = _RESTATING.fullmatch(said.text.lower()) or _DONE.fullmatch(own)  # "make sure it is done in 5 s"
@@ -854,7 +855,7 @@ def _set_aside_checks(doc: Doc, clauses: list[RawClause], times: list[TimeBound]
         return times
     checks = set()
     for number, clause in enumerate(clauses):
-        said = doc[_said_around(doc, clauses, number).start : clause.tokens[-1] + 1].text.lower()
+        said = _with_its_opening(doc, clauses, number).text.lower()  # with "please", "do not forget to"
         if clause.aside is None and clause.marker is None and not clause.negated and (
                 _CHECKING.match(said) or _CHECKING.match(clause.text)):
             clause.aside = "check"
@@ -867,7 +868,7 @@ def _says_of_itself(doc: Doc, clause: RawClause) -> bool:
     ("... and i never like leaving it on"), with no modal of obligation."""
     subject = next((doc[i] for i in clause.tokens if doc[i].dep_ in ("nsubj", "nsubjpass")
                     and doc[i].head.i in clause.tokens), None)
-    return subject is not None and subject.pos_ == "PRON" and subject.lower_ not in ("you", "u", "it") \
+    return subject is not None and subject.pos_ == "PRON" and subject.lower_ not in (*_ADDRESSEE, "it") \
         and not _obliges(doc, clause.tokens)
 
 
@@ -893,7 +894,7 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     word = subject.lower_
     if _is_statement(doc, clause) and any(t.lower_ in _WORDS["remarks"]["approvals"] for t in tokens):
         return True  # "any corner is fine": the choice is free
-    if word in ("you", "u"):  # what will happen: "you will drop it" (not "if it is on, you will shut it":
+    if word in _ADDRESSEE:  # what will happen: "you will drop it" (not "if it is on, you will shut it":
         # an order after a condition that opens the sentence); how you are: "you are in timeout"
         future = any(t.tag_ == "MD" and t.lower_ in _WORDS["remarks"]["future"] and t.i > subject.i for t in tokens)
         unworldly = subject.head.lemma_ == "be" and not _names_the_world(tokens, world_words)
@@ -920,6 +921,11 @@ def _said_around(doc: Doc, clauses: list[RawClause], number: int):
         start += 1
     end = clauses[number + 1].tokens[0] if number + 1 < len(clauses) else len(doc)
     return doc[start:end]
+
+
+def _with_its_opening(doc: Doc, clauses: list[RawClause], number: int):
+    """The words of a clause with the filler before it ("do" of "do it", "please")."""
+    return doc[_said_around(doc, clauses, number).start : clauses[number].tokens[-1] + 1]
 
 
 def _names_the_world(tokens, world_words: frozenset[str]) -> bool:

@@ -243,10 +243,7 @@ class DomainLanguage:
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: self._words(phrases))
         self.action_verbs = self.predictor.extras["verbs"]
         # the nouns that name its things: the last word of each name ("box" of "red box")
-        self.thing_words = frozenset(
-            name.split()[-1] for place in domain.places() for name in (place.english, *place.words) if name
-        ) | frozenset(name.split()[-1] for values in domain.values.values() for value in values
-                      if isinstance(value.symbol, str) for name in (value.english, *value.words) if name)
+        self.thing_words = frozenset(name.split()[-1] for name in _names(domain))
         self.world_words = self.thing_words | self.predictor.extras["nouns"]  # and what is no thing: a rug
         self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"],
                               lexicon()["sound_alikes"]["words"], _name_words(domain))
@@ -861,12 +858,17 @@ def _one_relation_a_pair(connectives: tuple[Connective, ...]) -> tuple[Connectiv
     return tuple(out)
 
 
+def _names(domain: Domain) -> list[str]:
+    """The names of the domain's places and things, each way it is called ("red box", "box")."""
+    names = [name for place in domain.places() for name in (place.english, *place.words)]
+    names += [name for values in domain.values.values() for value in values if isinstance(value.symbol, str)
+              for name in (value.english, *value.words)]
+    return [name for name in names if name]
+
+
 def _name_words(domain: Domain) -> frozenset[str]:
-    """Every word of the names of the domain's things and places ("purple", "cube")."""
-    names = [name for values in domain.values.values() for value in values if isinstance(value.symbol, str)
-             for name in (value.english, *value.words)]
-    names += [name for place in domain.places() for name in (place.english, *place.words)]
-    return frozenset(word for name in names if name for word in name.lower().split())
+    """Every word of those names ("purple", "cube")."""
+    return frozenset(word for name in _names(domain) for word in name.lower().split())
 
 
 def _known_phrases(domain: Domain, phrases: Mapping[str, Sequence[str]]) -> list[str]:
