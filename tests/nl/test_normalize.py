@@ -56,6 +56,13 @@ from dialoguestl.nl import InputError, normalize
         ("If you happen to see that the door is open, close it", "if you see that the door is open, close it"),
         ("Check within 10 seconds whether the door is open, and if so close it",
          "within 10 seconds if the door is open, close it"),
+        # a list's steps on one line: each next number ends the step before
+        ("1) open the door 2) never pick up the key", "open the door. never pick up the key"),
+        ("1. go to the fire 2. switch it off 3. take the key", "go to the fire. switch it off. take the key"),
+        ("step 1 go to (2,3) step 2 sit", "go to (2,3). sit"),
+        ("wait 2. then sit", "wait 2. then sit"),
+        ("go to the door 2) then sit", "go to the door 2) then sit"),
+        ("go to one of these: 1) the chair 2) the door", "go to one of these: the chair. the door"),
     ],
 )
 def test_normal_forms(sentence, expected):

@@ -1054,3 +1054,39 @@ def test_leaving_a_thing_where_it_is_is_not_touching_it(read):
     result = read("Until the fire has been extinguished, leave the key where it is.")
     assert atoms(result) == ["fireOff", "itemOnRobot(key)"]  # not the key until then: the fire out before the key
     assert [(k.kind, k.first, k.second, k.denied) for k in result.connectives] == [("before", 0, 1, True)]
+
+
+@pytest.mark.parametrize("sentence", ["Make sure the gate is open, and then take the key",
+                                      "the gate is open within 10 seconds, and then take the key"])
+def test_a_state_said_as_what_is_to_be_is_a_task(read, sentence):
+    assert atoms(read(sentence)) == ["doorOpen", "itemOnRobot(key)"]
+
+
+def test_a_state_said_before_an_order_is_why(read):
+    assert atoms(read("Look, the gate is open, close it")) == ["doorClosed"]
+
+
+def test_steps_numbered_on_one_line(read):
+    result = read("1) open the gate 2) never pick up the key")
+    assert atoms(result) == ["doorOpen", "itemOnRobot(key)"]
+    assert result.clauses[1].negated
+
+
+def test_a_pronoun_after_a_place_it_was_carried_to_is_the_thing(read):
+    result = read("carry the key to the top left corner. drop it there")
+    assert result.clauses[-1].text == "drop the key there"
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("if gate open take the key, if closed open it", ["doorOpen", "itemOnRobot(key)", "doorClosed", "doorOpen"]),
+    ("check the gate within 10 seconds. if open close it", ["doorOpen", "doorClosed"])])
+def test_a_condition_said_by_its_state_alone(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == expected
+    assert all(kind == "if" for kind, *_ in relations(result))
+
+
+def test_if_so_after_seeing_whether(read):
+    result = read("I'd like you to see whether the fire is lit within 20 seconds; if so, put it out, and if not, grab the key")
+    assert atoms(result) == ["fireOn", "fireOff", "itemOnRobot(key)"]
+    assert [k.kind for k in result.connectives] == ["if", "else"]

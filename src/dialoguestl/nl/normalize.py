@@ -93,6 +93,7 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
     text = _DURATION.sub(_duration, text)
     text = _coordinates(text)
+    text = _numbered_steps(text)
     for pattern, replacement in _PHRASINGS:
         text = pattern.sub(replacement, text).strip().lstrip(",;: ")  # (nothing before a comma left: ", should ...")
     text = re.sub(r"\s+([,;.!?])", r"\1", text)
@@ -109,6 +110,23 @@ _PRONOUN_ONE = re.compile(rf"{_DETERMINER} $")
 # "the purple one", "that big green one": a determiner and a word or two that are not numbers
 _DESCRIBED_ONE = re.compile(rf"{_DETERMINER} (?:[a-z]+ ){{1,2}}$")
 _A_UNIT_NEXT = re.compile(rf"\s*(?:\d|{_SECONDS}\b|{_MINUTES}\b|more\b|(?:or|to) (?:\d|[a-z]+ (?:{_SECONDS}|{_MINUTES})\b))")
+
+
+_FIRST_STEP = re.compile(r"(?:^|(?<=: ))(?:step 1[.):]?|1(?:[.):]| -))\s+")
+
+
+def _numbered_steps(text: str) -> str:
+    """"1) open the box 2) take the key": a list's steps typed on one line. When the sentence
+    (or what follows a colon) opens with step 1, its number goes, and each next number in turn (2, then 3, ...) ends
+    the step before."""
+    first = _FIRST_STEP.search(text)
+    if first is None:
+        return text
+    text, number = text[: first.start()] + text[first.end():], 2
+    while match := re.search(rf"(?<=[^\s.;,])(?<!\bstep) (?:step {number}[.):]?|{number}(?:[.):]| -))\s+", text):
+        text = f"{text[:match.start()]}. {text[match.end():]}"
+        number += 1
+    return text
 
 
 def _number_words(match: re.Match) -> str:

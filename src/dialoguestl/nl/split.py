@@ -243,6 +243,9 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
         return True
     if condition and i >= 2 and doc[i - 1].lemma_ == "be" and doc[i - 2].lower_ == "you" and token.text in action_verbs:
         return True  # "if you are go to the desk": the condition said by its verb alone, then the order
+    if condition and content == [i - 1] and token.text in action_verbs and (
+            doc[i - 1].pos_ == "ADJ" or doc[i - 1].tag_ in ("VBN", "VBD") or doc[i - 1].lower_ in _WORDS["state_particles"]):
+        return True  # "if open close it": the state alone, then the order
     # in a condition, only filler may come between ("if it is already out just grab the key")
     said_aside = {j for piece in segment["pieces"] if condition and piece.kind in ("filler", "ignored")
                   for j in range(piece.start, piece.end)}
@@ -401,13 +404,13 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 times.append(_time_bound(doc, piece, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
     _state_conditions(doc, clauses, action_verbs, thing_words)
-    _elliptical_conditions(doc, clauses)
+    _elliptical_conditions(doc, clauses, thing_words)
     _topic_states(doc, clauses, action_verbs, thing_words)
     _going_to(doc, clauses)
     _share_verbs(doc, clauses, action_verbs)
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words, world_words)
-    _set_aside_statements(doc, clauses, thing_words)
+    _set_aside_statements(doc, clauses, times, thing_words)
     _set_aside_remarks(doc, clauses, world_words)
     times, adverbs = _about_the_clause_before(doc, clauses, times, adverbs, world_words)
     times = _set_aside_checks(doc, clauses, times)
@@ -468,17 +471,25 @@ def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozense
             before.marker, before.marker_text = "if", between.text
 
 
-def _elliptical_conditions(doc: Doc, clauses: list[RawClause]) -> None:
+def _elliptical_conditions(doc: Doc, clauses: list[RawClause], thing_words: frozenset[str]) -> None:
     """"When you are not at the desk, go there; when you already are, ...": a condition with
-    nothing but its verb says the last condition's state again, with its own sign."""
+    nothing but its verb says the last condition's state again, with its own sign. One with
+    nothing but a state ("check the box; if open, shut it", "if box open take the key, if
+    closed open it") is about the thing named last before it."""
     last = None
-    for clause in clauses:
+    for number, clause in enumerate(clauses):
         if clause.marker != "if":
             continue
         words = [doc[i] for i in clause.tokens]
         if last is not None and any(t.lemma_ == "be" for t in words) and all(
                 t.pos_ in ("PRON", "AUX", "PART") or t.lower_ in _WORDS["elliptical_adverbs"]["words"] for t in words):
             clause.text = last.text
+        elif all(t.pos_ in ("ADJ", "ADV", "PART") or t.tag_ in ("VBN", "VBD") or t.lower_ in _WORDS["state_particles"]
+                 or t.tag_ == "VBG" and len(words) == 1 for t in words):  # "if burning"
+            earlier = [c for c in (last, *reversed(clauses[:number])) if c is not None]
+            thing = next((doc[i].lower_ for c in earlier for i in reversed(c.tokens) if doc[i].lower_ in thing_words), None)
+            if thing is not None:
+                clause.text = f"{thing} {clause.text}"
         last = clause
 
 
@@ -706,13 +717,16 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
     where the parse finds no noun phrase, "that box -", "box off first", the last word
     naming one of the domain's things). Not the one who acts: in "until it picks up the
     box", 'it' is the robot."""
-    mentions = []
+    mentions, places = [], set()  # places: clauses whose only mention is a preposition's object
     for index, clause in enumerate(clauses):
         tokens = set(clause.tokens)
         chunks = [chunk for chunk in doc.noun_chunks if chunk.root.i in tokens and chunk.root.pos_ in ("NOUN", "PROPN")]
         # one naming something of the world first ("take a look at the box": the box, not the look)
         chunks = [c for c in chunks if _names_the_world([c.root], world_words)] or chunks
-        direct = [chunk for chunk in chunks if chunk.root.dep_ != "pobj"] or chunks
+        direct = [chunk for chunk in chunks if chunk.root.dep_ != "pobj"]
+        if chunks and not direct:
+            places.add(index)
+        direct = direct or chunks
         named = [i for i in clause.tokens if doc[i].lower_ in thing_words]
         if direct or not named:
             mentions.append(direct[-1].text if direct else None)
@@ -741,7 +755,9 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
                       if m != antecedent]
             clause.readings = tuple(_PRONOUNS.sub(m, clause.text, count=1) for m in others)
             clause.text = _PRONOUNS.sub(antecedent, clause.text, count=1)
-            mentions[index] = mentions[index] or antecedent  # "if it is off, turn it on": the same thing
+            # "if it is off, turn it on": the same thing; "carry it to the rug, drop it there": what
+            # the pronoun stands for, not the place it is carried to
+            mentions[index] = antecedent if index in places or not mentions[index] else mentions[index]
         if nearest is None:
             continue
         named = clauses[nearest]
@@ -766,16 +782,21 @@ def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
         child.dep_ == "prep" for child in verb.children)
 
 
-def _set_aside_statements(doc: Doc, clauses: list[RawClause], thing_words: frozenset[str]) -> None:
+def _set_aside_statements(doc: Doc, clauses: list[RawClause], times: list[TimeBound],
+                          thing_words: frozenset[str]) -> None:
     """"It is dark in here - turn on the light", "there is a box at (7,4), go and get it":
     how a thing is (or "it", "there"), said before an order, is why or where, not a task;
-    not "see to it that the box is open, then ..." (what is to be), "your first stop is
-    (2,5)" (an order said as a plan)."""
+    not what is to be: "see to it that the box is open, then ...", "make sure the box is
+    open, then ..." (an order's verb before it), "the box is open within 10 seconds, then
+    ..." (a deadline for it), "your first stop is (2,5)" (an order said as a plan)."""
     for number, clause in enumerate(clauses):
         if clause.marker or clause.aside or clause.negated or not _is_statement(doc, clause):
             continue
         start = clause.tokens[0]
         if start > 0 and doc[start - 1].lower_ == "that":
+            continue
+        opening = doc[_said_around(doc, clauses, number).start : start]
+        if any(t.tag_ == "VB" for t in opening) or any(t.clause == number and t.kind == "within" for t in times):
             continue
         subject = next((doc[i] for i in clause.tokens if doc[i].dep_ in ("nsubj", "expl")), None)
         if subject is None or not (subject.lower_ in thing_words or subject.lower_ in ("it", "there")):
