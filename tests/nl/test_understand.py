@@ -1090,3 +1090,22 @@ def test_if_so_after_seeing_whether(read):
     result = read("I'd like you to see whether the fire is lit within 20 seconds; if so, put it out, and if not, grab the key")
     assert atoms(result) == ["fireOn", "fireOff", "itemOnRobot(key)"]
     assert [k.kind for k in result.connectives] == ["if", "else"]
+
+
+def test_terse_orders_one_after_another(read):
+    result = read("grab green cube open gate then grab purple cube")
+    assert atoms(result) == ["itemOnRobot(greenCube)", "doorOpen", "itemOnRobot(purpleCube)"]
+
+
+def test_how_a_verb_leaves_a_thing_is_no_new_order(read):
+    result = read("leave the gate open the whole time")
+    assert atoms(result) == ["doorOpen"] and "G" in result.clauses[0].adverbs
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("sit on the chair and stay there", "robotSittingOnChair"),  # a state of the one who acts, at a place
+    ("pick up the key and stay there", "robotAt(0,5)"),  # an item names where it lay: the robot stays there
+    ("go to the chair and stay there", "robotAt(0,1)")])
+def test_staying_there_after_a_state_of_ones_own(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result)[-1] == expected and result.clauses[-1].persists

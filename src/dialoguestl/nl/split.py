@@ -142,7 +142,8 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
                 current["pieces"].append(piece)
             i = piece.end
             continue
-        if _starts_task(doc, i, current, action_verbs, lexicon.subordinators):
+        if _starts_task(doc, i, current, action_verbs, lexicon.subordinators) or \
+                _next_terse_order(doc, i, current, action_verbs, thing_words):
             segments.append(current)
             current = _new_segment()
         current["content"].append(i)
@@ -264,10 +265,27 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
         return False  # "have the window shut": a causative's participle, not a new order
     if token.dep_ in ("ccomp", "xcomp") and token.head.i < i and token.head.i in content:
         return False  # "make the music stop playing": a verb that completes the one before
+    start = min([*content, *(p.start for p in segment["pieces"])])
+    if token.dep_ == "oprd" and start <= token.head.i < i:
+        return False  # "leave the box open the whole time": how the verb before leaves it
     if token.pos_ == "VERB":
         return True
     # A verb the tagger missed ("if the gate is open close it"): only after a finished phrase.
     return token.pos_ in ("ADV", "NOUN", "PROPN", "ADJ") and before.pos_ in ("ADJ", "NUM", "PUNCT") and i + 1 < len(doc)
+
+
+def _next_terse_order(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], thing_words: frozenset[str]) -> bool:
+    """"take key close box then sit": orders typed one after another with nothing between,
+    where the tagger takes the verb for an adjective. An action verb right after an order's
+    thing, with a thing of its own after it, begins the next order (not "leave the box open
+    the whole time", "put it close to the box": no thing right after)."""
+    content = segment["content"]
+    if not content or content[-1] != i - 1 or doc[i].text not in action_verbs or doc[i - 1].lower_ not in thing_words:
+        return False
+    if segment["connective"] is not None or doc[content[0]].text not in action_verbs:
+        return False
+    after = next((t for t in doc[i + 1 :] if t.pos_ not in ("DET", "ADJ") or t.lower_ in thing_words), None)
+    return after is not None and after.lower_ in thing_words
 
 
 def _condition_ends(doc: Doc, i: int, segment: dict, subordinators) -> bool:

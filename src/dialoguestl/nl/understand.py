@@ -293,6 +293,7 @@ class DomainLanguage:
         if not any(tasks):  # nothing but "filler": more likely words it does not know
             tasks = [True] * len(tasks)
         last_place: Location | None = None  # where "there" points: the last place named
+        last_ground: Grounded | None = None  # the last task clause's
         for index, (clause, ground, ranking) in enumerate(zip(raw.clauses, grounded, rankings)):
             here = _location(ground, last=True)  # "take the key to the desk and leave it there": the desk
             if not tasks[index]:
@@ -306,8 +307,8 @@ class DomainLanguage:
             named = {(m.type, m.candidates[0]) for other in grounded if other is not ground
                      for m in other.mentions if len(m.candidates) == 1}
             made = self._clause(len(kept), clause, ground, ranking, there, frozenset(named))
-            kept.append(self._kept_as_it_is(doc, made, clause, ground, kept[-1] if kept else None))
-            last_place = here or last_place
+            kept.append(self._kept_as_it_is(doc, made, clause, ground, kept[-1] if kept else None, last_ground))
+            last_place, last_ground = here or last_place, ground
         connectives = self._connectives(raw, mapping)
         if raw.together:  # "A and B at the same time": A while B
             connectives = tuple(replace(k, kind="while", operator=self.model.kind_operator["while"]) if k.kind == "and"
@@ -388,13 +389,17 @@ class DomainLanguage:
                 rankings[i] = [top] + [Ranked(r.label, located[0].probability) if r is rankings[i][0] else r
                                        for r in rankings[i] if r is not located[0]]
 
-    def _kept_as_it_is(self, doc, made: Clause, clause: RawClause, ground: Grounded, before: Clause | None) -> Clause:
+    def _kept_as_it_is(self, doc, made: Clause, clause: RawClause, ground: Grounded, before: Clause | None,
+                       before_ground: Grounded | None) -> Clause:
         """"The box should end up in your hand and stay there": a thing that stays, naming
         nowhere, after a state that is not a place (held), stays as it is, not at the place
         where it got so (the one who acts staying there, "pick up the box and stay there",
-        stays at the place)."""
+        stays at the place). So does the one who acts after a state of its own at a place
+        ("sit on the stool and stay there": seated; "plug into the socket and remain there")."""
         if not clause.persists or before is None or before.negated or ground.mentions or ground.cells or ground.places:
             return made
+        if made.top.name != NONE and self._located(made.top.name) and self._own_state_at_a_place(before, before_ground):
+            return replace(made, atoms=before.atoms, slots=before.slots, masked=before.masked, unclear=False)
         verb = doc[clause.tokens[0] - 1] if clause.tokens[0] else doc[0]  # the persisting verb, before its words
         while not any(c.dep_ in ("nsubj", "nsubjpass") for c in verb.children) and verb.dep_ in ("conj", "xcomp"):
             verb = verb.head  # "... should end up in your hand and stay there": the subject of the first verb
@@ -409,6 +414,16 @@ class DomainLanguage:
         """The atom takes a location (a cell), not only things named by words."""
         return atom_name != NONE and any(param.type not in self.grounder.word_values
                                          for param in self.domain.atom_specs[atom_name].params)
+
+    def _own_state_at_a_place(self, clause: Clause, ground: Grounded | None) -> bool:
+        """The clause names a place (not an item, which names where it lies), and its atom is
+        a state of the one who acts (in the domain's words, "the robot sits on the stool")
+        that takes no location of its own."""
+        atom = clause.top.atom
+        if atom is None or ground is None or not ground.places or ground.mentions or self._located(atom.name):
+            return False
+        subject = self.domain.phrase(atom).holds.split()[:2]
+        return any(word in lexicon()["actors"] for word in subject)
 
     def _opposite(self, atom: Atom) -> Atom | None:
         other = self.domain.complement(atom)
