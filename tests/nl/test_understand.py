@@ -1109,3 +1109,30 @@ def test_how_a_verb_leaves_a_thing_is_no_new_order(read):
 def test_staying_there_after_a_state_of_ones_own(read, sentence, expected):
     result = read(sentence)
     assert atoms(result)[-1] == expected and result.clauses[-1].persists
+
+
+@pytest.mark.parametrize("sentence", ["Would you mind checking the gate within 10 seconds and, if it's open, shutting it?",
+                                      "The robot has to check the gate within 10 seconds, and if it's open, have it closed."])
+def test_a_check_said_politely_or_as_a_duty_is_no_task(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["doorOpen", "doorClosed"]
+    assert [(t.seconds, t.clause) for t in result.times] == [(10, None)]
+
+
+def test_a_destination_after_a_list_is_each_ones(read):
+    result = read("bring the key, the purple cube or the green cube to (3,5)")
+    assert atoms(result) == ["itemAt(key,3,5)", "itemAt(purpleCube,3,5)", "itemAt(greenCube,3,5)"]
+    assert [k.kind for k in result.connectives] == ["or", "or"]
+
+
+def test_after_it_with_no_verb_agreeing_is_afterwards(read):
+    result = read("Robot should open door, after it go plug at charger.")
+    assert atoms(result) == ["doorOpen", "chargerPlugged"] and relations(result)[0][:1] == ("then",)
+
+
+@pytest.mark.parametrize("sentence", ["Take the green cube and do not step in water before you have it.",
+                                      "Robot must take green cube and not step on water before it have it."])
+def test_what_is_had_is_a_thing_not_a_place(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["itemOnRobot(greenCube)", "robotAtWater"]
+    assert [(k.kind, k.denied) for k in result.connectives] == [("before", True)]

@@ -124,8 +124,12 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
                                                               or doc[piece.end].lower_ in _WORDS["causatives"])
                     and doc[piece.end].tag_ not in ("VBG", "VBN", "VBD"))):
                 label = "then"  # "and after go to the desk", "and after switch on": the adverb, afterwards
-            current["connective"] = (label, doc[piece.start : piece.end].text)
-            i = piece.end
+            end = piece.end
+            if label == "after" and end + 1 < len(doc) and doc[end].lower_ == "it" and doc[end + 1].tag_ in ("VB", "VBP") \
+                    and doc[end + 1].lemma_ in action_verbs:
+                label, end = "then", end + 1  # "after it go to the desk": no verb agrees with "it"; after that
+            current["connective"] = (label, doc[piece.start : end].text)
+            i = end
             continue
         if piece is None and _unknown_connective(token, lexicon) and current["content"]:
             segments.append(current)
@@ -667,6 +671,29 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
             # "never touch the stove or the sink", "stay away from the desk and the bed"
             clause.negated, clause.locative = True, before.locative
             clause.adverbs = clause.adverbs or list(before.adverbs)
+    _share_destinations(doc, clauses, heads)
+
+
+def _share_destinations(doc: Doc, clauses: list[RawClause], heads: dict[int, str]) -> None:
+    """"bring the box, the key or the cup to the desk": where the last thing of a list that
+    shares one verb goes is where each of them goes (those that say no place of their own)."""
+    prepositions = _WORDS["place_prepositions"]["words"]
+
+    def place(clause: RawClause) -> int | None:
+        return next((i for i in clause.tokens if doc[i].lower_ in prepositions and doc[i].dep_ in ("prep", "dative")), None)
+
+    last = len(clauses) - 1
+    while last > 0:
+        first = last
+        while first in heads and heads.get(first - 1, heads[first]) == heads[first]:
+            first -= 1  # back to the clause whose verb the list borrows
+        start = place(clauses[last]) if first < last else None
+        if start is not None:
+            tail = _text(doc, [i for i in clauses[last].tokens if i >= start])
+            for item in clauses[first:last]:
+                if place(item) is None:
+                    item.text = f"{item.text} {tail}"
+        last = first - 1
 
 
 def _states(doc: Doc, tokens: list[int]) -> bool:
@@ -758,9 +785,22 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
                 and all(doc[i].pos_ in ("VERB", "ADP", "PART", "ADV") for i in clause.tokens):
             clause.text = f"{clause.text} {mentions[index - 1]}"  # "stove on? put out": the thing of the condition
             continue
-        if not _PRONOUNS.search(clause.text) or _acts(doc, clause, action_verbs):
+        if not _PRONOUNS.search(clause.text):
             continue
+        pronouns = [doc[i] for i in clause.tokens if _PRONOUNS.fullmatch(doc[i].lower_)]
+        if _acts(doc, clause, action_verbs):
+            if len(_PRONOUNS.findall(clause.text)) < 2:
+                continue
+            # "before it has it": the one who acts, then the thing
+            clause.text = _PRONOUNS.sub("you", clause.text, count=1)
+            pronouns = pronouns[1:]
         nearest = next((j for j in range(index - 1, -1, -1) if mentions[j]), None)
+        pronoun = pronouns[0] if pronouns else None
+        if pronoun is not None and pronoun.dep_ == "dobj" and not clause.locative:
+            # "take the box, and do not step on the rug before you have it": what is acted on
+            # is a thing acted on before, not a place gone to or kept off (unless it is kept
+            # off: "do not climb onto the desks, keep off them")
+            nearest = next((j for j in range(index - 1, -1, -1) if mentions[j] and j not in places), nearest)
         if clause.marker in _CONDITIONAL or clause.joiner == "else":
             # "if the box is open shut it, and if it is shut ...", "..., if not, open it": the
             # thing the conditions are about (not the last one named in the order between)
@@ -896,10 +936,22 @@ def _set_aside_checks(doc: Doc, clauses: list[RawClause], times: list[TimeBound]
     for number, clause in enumerate(clauses):
         said = _with_its_opening(doc, clauses, number).text.lower()  # with "please", "do not forget to"
         if clause.aside is None and clause.marker is None and not clause.negated and (
-                _CHECKING.match(said) or _CHECKING.match(clause.text)):
+                _CHECKING.match(said) or _CHECKING.match(clause.text) or _CHECKING.match(_from_its_verb(doc, clause))
+                and any(doc[i].pos_ == "NOUN" for i in clause.tokens)):  # (its thing said: not "..., checking")
             clause.aside = "check"
             checks.add(number)
     return [replace(t, clause=None, edge=True) if t.clause in checks else t for t in times]
+
+
+def _from_its_verb(doc: Doc, clause: RawClause) -> str:
+    """The clause's words from its verb on, the verb in its plain form: "the robot has to
+    check the box", "would you mind checking the box": "check the box" (no verb of
+    obligation: "has to")."""
+    verb = next((i for i in clause.tokens if doc[i].pos_ == "VERB" and doc[i].lemma_ not in _WORDS["obligation_verbs"]),
+                None)
+    if verb is None:
+        return ""
+    return " ".join(doc[i].lemma_ if i == verb else doc[i].lower_ for i in clause.tokens if i >= verb)
 
 
 def _says_of_itself(doc: Doc, clause: RawClause) -> bool:
