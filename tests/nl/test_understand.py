@@ -1136,3 +1136,14 @@ def test_what_is_had_is_a_thing_not_a_place(read, sentence):
     result = read(sentence)
     assert atoms(result) == ["itemOnRobot(greenCube)", "robotAtWater"]
     assert [(k.kind, k.denied) for k in result.connectives] == [("before", True)]
+
+
+def test_a_pronoun_for_what_a_noun_is_of_is_the_thing(read):
+    result = read("get hold of the key within 30 seconds and hang onto it for 10 seconds")
+    assert atoms(result) == ["itemOnRobot(key)"] and result.clauses[0].persists
+
+
+def test_a_list_after_a_header_with_its_actor_borrows_its_verb(read):
+    result = read("The robot has to reach one of these: the top-right corner, the chair's cell, or the charger's cell.")
+    assert atoms(result) == ["robotAt(8,0)", "robotAt(0,1)", "robotAt(8,5)"]
+    assert [k.kind for k in result.connectives] == ["or", "or"]

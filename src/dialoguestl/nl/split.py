@@ -739,9 +739,16 @@ def _share_negation_in_choices(clauses: list[RawClause]) -> None:
 
 
 def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | None:
-    """The action verb and its particles a clause opens with ("turn on", "go to")."""
+    """The action verb and its particles a clause opens with ("turn on", "go to"), after the
+    one who acts and a modal if it names them ("the robot has to reach", "you must go to")."""
     head = []
-    for i in clause.tokens:
+    tokens = clause.tokens
+    verb = next((n for n, i in enumerate(tokens) if doc[i].pos_ == "VERB" and doc[i].lemma_ not in _WORDS["obligation_verbs"]),
+                None)
+    if verb and all(doc[i].lower_ in (*_WORDS["actors"], *_ADDRESSEE) or doc[i].pos_ in ("DET", "AUX", "PART")
+                    or doc[i].lemma_ in _WORDS["obligation_verbs"] for i in tokens[:verb]):
+        tokens = tokens[verb:]
+    for i in tokens:
         if doc[i].pos_ in ("VERB", "ADP", "PART") and (not head or doc[head[-1]].pos_ in ("VERB", "ADP", "PART")):
             head.append(i)
         else:
@@ -768,7 +775,7 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         chunks = [chunk for chunk in doc.noun_chunks if chunk.root.i in tokens and chunk.root.pos_ in ("NOUN", "PROPN")]
         # one naming something of the world first ("take a look at the box": the box, not the look)
         chunks = [c for c in chunks if _names_the_world([c.root], world_words)] or chunks
-        direct = [chunk for chunk in chunks if chunk.root.dep_ != "pobj"]
+        direct = [_of_a_thing(doc, chunk, thing_words) for chunk in chunks if chunk.root.dep_ != "pobj"]
         if chunks and not direct:
             places.add(index)
         direct = direct or chunks
@@ -822,6 +829,15 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         if named.marker is None and named.joiner is None and (
                 named.text == antecedent or (nearest == index - 1 and _is_statement(doc, named))):
             named.aside = "mention"  # "the gate, close it", "the gate is open; close it"
+
+
+def _of_a_thing(doc: Doc, chunk, thing_words: frozenset[str]):
+    """"get hold of the box", "take care of the box": the thing the noun is of."""
+    of = next((child for child in chunk.root.children if child.dep_ == "prep" and child.lower_ == "of"), None)
+    thing = next((child for child in of.children if child.dep_ == "pobj"), None) if of is not None else None
+    if thing is None or thing.lower_ not in thing_words:
+        return chunk
+    return next((c for c in doc.noun_chunks if c.root == thing), chunk)
 
 
 def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
