@@ -1147,3 +1147,13 @@ def test_a_list_after_a_header_with_its_actor_borrows_its_verb(read):
     result = read("The robot has to reach one of these: the top-right corner, the chair's cell, or the charger's cell.")
     assert atoms(result) == ["robotAt(8,0)", "robotAt(0,1)", "robotAt(8,5)"]
     assert [k.kind for k in result.connectives] == ["or", "or"]
+
+
+def test_make_sure_a_state_after_a_condition_is_its_consequence(read):
+    result = read("check the lamp; if it's on, make sure it's off within 20 seconds")
+    assert atoms(result) == ["lampOn", "lampOff"] and relations(result) == [("if", "->", 0, 1)]
+
+
+def test_what_to_keep_in_mind_is_no_task(read):
+    result = read("First, keep in mind where the walls are. Second, do not hit any of them, ever.")
+    assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated

@@ -826,8 +826,8 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         if nearest is None:
             continue
         named = clauses[nearest]
-        if named.marker is None and named.joiner is None and (
-                named.text == antecedent or (nearest == index - 1 and _is_statement(doc, named))):
+        if named.marker is None and named.joiner is None and (named.text == antecedent or (
+                nearest == index - 1 and _is_statement(doc, named) and not _what_is_to_be(doc, clauses, nearest))):
             named.aside = "mention"  # "the gate, close it", "the gate is open; close it"
 
 
@@ -869,8 +869,7 @@ def _set_aside_statements(doc: Doc, clauses: list[RawClause], times: list[TimeBo
         start = clause.tokens[0]
         if start > 0 and doc[start - 1].lower_ == "that":
             continue
-        opening = doc[_said_around(doc, clauses, number).start : start]
-        if any(t.tag_ == "VB" for t in opening) or any(t.clause == number and t.kind == "within" for t in times):
+        if _what_is_to_be(doc, clauses, number) or any(t.clause == number and t.kind == "within" for t in times):
             continue
         subject = next((doc[i] for i in clause.tokens if doc[i].dep_ in ("nsubj", "expl")), None)
         if subject is None or not (subject.lower_ in thing_words or subject.lower_ in ("it", "there")):
@@ -882,6 +881,17 @@ def _set_aside_statements(doc: Doc, clauses: list[RawClause], times: list[TimeBo
         first = next((doc[i] for i in after.tokens if doc[i].pos_ not in ("ADV", "INTJ", "PUNCT")), None)
         if first is not None and first.tag_ == "VB":  # an order: its verb first ("just turn on ...")
             clause.aside = "statement"
+
+
+def _what_is_to_be(doc: Doc, clauses: list[RawClause], number: int) -> bool:
+    """"Make sure the box is shut", "see to it that it is shut": a state said after an order's
+    verb (in the filler before the clause) is what is to be, not how things are (nor is
+    "keep in mind where the desks are": what to know)."""
+    clause = clauses[number]
+    start = _said_around(doc, clauses, number).start
+    subject = next((i for i in clause.tokens if doc[i].dep_ in ("nsubj", "nsubjpass", "expl")), clause.tokens[0])
+    return any(t.tag_ == "VB" for t in doc[start : clause.tokens[0]]) and not any(
+        t.tag_ in ("WRB", "WP", "WDT") for t in doc[start:subject])
 
 
 def _opens_purpose(doc: Doc, piece: Piece) -> bool:
@@ -998,6 +1008,8 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     first = next((t for t in tokens if t.pos_ not in ("ADV", "INTJ", "CCONJ", "PUNCT")), subject)
     if first.i < subject.i and first.tag_ in ("VB", "MD") or _obliges(doc, [t.i for t in tokens]):
         return False  # an order, or a question that asks for one ("could you ...")
+    if _what_is_to_be(doc, clauses, number):
+        return False
     word = subject.lower_
     if _is_statement(doc, clause) and any(t.lower_ in _WORDS["remarks"]["approvals"] for t in tokens):
         return True  # "any corner is fine": the choice is free
