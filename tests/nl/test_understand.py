@@ -1157,3 +1157,16 @@ def test_make_sure_a_state_after_a_condition_is_its_consequence(read):
 def test_what_to_keep_in_mind_is_no_task(read):
     result = read("First, keep in mind where the walls are. Second, do not hit any of them, ever.")
     assert atoms(result) == ["robotAtWall"] and result.clauses[0].negated
+
+
+def test_what_is_let_be_is_the_state(read):
+    result = read("Open the door in eight seconds. Do not let it close until you have the green block.")
+    assert atoms(result) == ["doorOpen", "itemOnRobot(greenCube)"] and relations(result)[0][0] == "until"
+    assert atoms(read("never let the gate be open")) == ["doorOpen"]
+
+
+def test_reached_then_never_the_opposite_again_is_kept(read):
+    result = read("Make sure the fire is off within 10 seconds, and don't let it be on again at any point "
+                  "in the 15 seconds after that.")
+    assert atoms(result) == ["fireOff"] and result.clauses[0].persists and "G" not in result.clauses[0].adverbs
+    assert [(t.seconds, t.kind) for t in result.times] == [(10, "within"), (15, "window")]

@@ -432,6 +432,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _share_verbs(doc, clauses, action_verbs)
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words, world_words)
+    _causative_complements(doc, clauses)
     _set_aside_statements(doc, clauses, times, thing_words)
     _set_aside_remarks(doc, clauses, world_words)
     times, adverbs = _about_the_clause_before(doc, clauses, times, adverbs, world_words)
@@ -881,6 +882,19 @@ def _set_aside_statements(doc: Doc, clauses: list[RawClause], times: list[TimeBo
         first = next((doc[i] for i in after.tokens if doc[i].pos_ not in ("ADV", "INTJ", "PUNCT")), None)
         if first is not None and first.tag_ == "VB":  # an order: its verb first ("just turn on ...")
             clause.aside = "statement"
+
+
+def _causative_complements(doc: Doc, clauses: list[RawClause]) -> None:
+    """"Do not let the box be open": what is let (or made) to be is the clause's state, with
+    its own subject ("the box be open"); the causative verb says nothing of it."""
+    for clause in clauses:
+        verb = doc[clause.tokens[0]]
+        if len(clause.tokens) < 3 or verb.lower_ != "let" or not clause.text.startswith("let "):
+            continue
+        complement = next((c for c in verb.children if c.dep_ in ("ccomp", "xcomp") and c.i > verb.i), None)
+        if complement is not None and any(c.dep_ in ("nsubj", "nsubjpass") for c in complement.children):
+            clause.text = clause.text.removeprefix("let ")
+            clause.readings = tuple(r.removeprefix("let ") for r in clause.readings)
 
 
 def _what_is_to_be(doc: Doc, clauses: list[RawClause], number: int) -> bool:

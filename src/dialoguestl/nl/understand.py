@@ -814,6 +814,10 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         # a state said to last until something: the until says so, it is not kept a while
         persists = a.persists or (b.persists and b.index not in lasting)
         adverbs = tuple(dict.fromkeys(a.adverbs + b.adverbs))  # "leave it shut, never open it": always
+        if lasts and b.negated and not (a.persists or b.persists) and "G" in b.adverbs and not a.adverbs \
+                and b.index not in lasting:
+            # "put out the stove, and do not let it be on again at any point": reached, then kept
+            persists, adverbs = True, tuple(x for x in adverbs if x != "G")
         kept = [replace(c, persists=persists, adverbs=adverbs) if c.index == keep else c
                 for c in clauses if c.index != drop]
         renumber = {c.index: i for i, c in enumerate(kept)}
