@@ -1170,3 +1170,9 @@ def test_reached_then_never_the_opposite_again_is_kept(read):
                   "in the 15 seconds after that.")
     assert atoms(result) == ["fireOff"] and result.clauses[0].persists and "G" not in result.clauses[0].adverbs
     assert [(t.seconds, t.kind) for t in result.times] == [(10, "within"), (15, "window")]
+
+
+def test_an_always_after_a_trailing_condition_is_the_orders(read):
+    result = read("Don't sit on the chair while the fire is lit, at any point in the next forty-five seconds.")
+    assert atoms(result) == ["robotSittingOnChair", "fireOn"]
+    assert "G" in result.clauses[0].adverbs and "G" not in result.clauses[1].adverbs

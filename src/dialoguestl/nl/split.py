@@ -439,10 +439,27 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     times = _set_aside_checks(doc, clauses, times)
     _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
+    adverbs = _always_of_the_order(clauses, adverbs)
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
     any_order = _leaves_the_order_open(doc, clauses, world_words) or "any_order" in kinds
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order, "choice" in kinds,
                          "together" in kinds)
+
+
+def _always_of_the_order(clauses: list[RawClause], adverbs: list) -> list:
+    """"Do not sit on the stool while the desk is lit, at any point": an "always" said after
+    a condition it ends is the order's (the one before a trailing condition, else the one
+    after), not the condition's."""
+    for number, clause in enumerate(clauses):
+        if clause.marker not in ("while", *_CONDITIONAL) or clause.negated or "G" not in clause.adverbs:
+            continue
+        main = number - 1 if number > 0 else number + 1
+        if main >= len(clauses) or clauses[main].marker or clauses[main].aside or "G" in clauses[main].adverbs:
+            continue
+        clause.adverbs = [a for a in clause.adverbs if a != "G"]
+        clauses[main].adverbs.append("G")
+        adverbs = [(words, label, main if at == number and label == "G" else at) for words, label, at in adverbs]
+    return adverbs
 
 
 def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> bool:
