@@ -37,3 +37,8 @@ def test_a_repair_replaces_what_it_takes_back(read, sentence, normalized, taken_
 ])
 def test_words_of_a_repair_that_take_nothing_back(read, sentence):
     assert read(sentence).repairs == ()
+
+
+def test_an_apology_about_the_speaker_takes_nothing_back(read):
+    result = read("fetch the green cube. Sorry, I'm mumbling, it's late.")
+    assert [c.top.text for c in result.clauses] == ["itemOnRobot(greenCube)"] and not result.repairs

@@ -1176,3 +1176,9 @@ def test_an_always_after_a_trailing_condition_is_the_orders(read):
     result = read("Don't sit on the chair while the fire is lit, at any point in the next forty-five seconds.")
     assert atoms(result) == ["robotSittingOnChair", "fireOn"]
     assert "G" in result.clauses[0].adverbs and "G" not in result.clauses[1].adverbs
+
+
+def test_the_if_after_a_verb_of_finding_out_opens_what_is_checked(read):
+    result = read("figure out if you're plugged in. If you're not, go plug in; if you already are, fetch the green cube.")
+    assert atoms(result) == ["chargerPlugged", "chargerPlugged", "chargerPlugged", "itemOnRobot(greenCube)"]
+    assert result.clauses[0].negated and relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]

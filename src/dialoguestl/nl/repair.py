@@ -19,6 +19,7 @@ from dialoguestl.nl.lexicon import Lexicon, lexicon
 # where a clause ends: what a taken-back clause reaches back to
 _BOUNDARIES = frozenset({",", ";", ".", "!", "?", ":", "-", "\u2014", "\u2013", "..."})
 _SET_OFF = frozenset({",", "-", "\u2014", "\u2013"})  # what sets a marker off from the words around it
+_SENTENCE_ENDS = frozenset({".", "!", "?", "..."})
 _NAME_PARTS = ("DET", "ADJ", "NOUN", "PROPN", "NUM")
 
 
@@ -40,6 +41,7 @@ class Repairer:
         self.lead_ins = tokens(data["lead_ins"])  # after a comma, straight into what is meant
         self.lexicon = lexicon_
         self.not_meant = frozenset(data["not_meant"])  # "i mean it": emphasis, nothing taken back
+        self.speaker = frozenset(data["speaker"])  # "... sorry, i am mumbling": an apology
         self.pronouns = frozenset(p for p in lexicon()["pronouns"] if " " not in p)
 
     def repair(self, doc: Doc) -> tuple[str, Repair] | None:
@@ -78,6 +80,8 @@ class Repairer:
                 continue
             if words[j] in self.not_meant and (j + 1 == len(doc) or not doc[j + 1].is_alpha):
                 continue  # "i mean it!"
+            if words[j] in self.speaker and words[i - 1] in _SENTENCE_ENDS and "lead_in" not in units:
+                continue  # "... . sorry, i am mumbling": a new sentence about the speaker
             start = i - 1 if after_boundary else i
             last_word = start
             while last_word > 0 and not doc[last_word - 1].is_alpha:

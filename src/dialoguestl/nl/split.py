@@ -639,6 +639,7 @@ def _has_verb(doc: Doc, tokens: list[int]) -> bool:
 _STATE_ANAPHOR = re.compile(rf"(?:(?:{_alternatives(_WORDS['pronouns'])}) )?"
                             rf"(?:{_alternatives(_WORDS['state_anaphors']['phrases'])})")
 _CHECKING = re.compile(rf"(?:{_alternatives(_WORDS['checking']['verbs'])})\b")
+_ASKING_WHETHER = re.compile(rf"\b(?:{_alternatives(_WORDS['checking']['whether'])})$")
 _RESTATING = re.compile(rf"(?:{_alternatives(_WORDS['restating']['phrases'])})")
 _DONE = re.compile(rf"(?:{_alternatives(_WORDS['done_anaphors']['phrases'])})")
 _PLACE_PRONOUN_WORDS = re.compile(rf"\b(?:{_alternatives(_WORDS['place_pronouns'])})\b")
@@ -991,6 +992,15 @@ def _set_aside_checks(doc: Doc, clauses: list[RawClause], times: list[TimeBound]
         return times
     checks = set()
     for number, clause in enumerate(clauses):
+        start = clause.tokens[0]
+        while start > 0 and not doc[start - 1].is_punct:
+            start -= 1  # the words since the last punctuation: "figure out if"
+        before = [t.lower_ for t in doc[start : clause.tokens[0]]]
+        mark = next((k for k in range(len(before) - 1, -1, -1) if before[k] in ("if", "whether")), None)
+        if clause.marker == "if" and clause.aside is None and mark and _ASKING_WHETHER.search(" ".join(before[:mark])):
+            clause.aside = "check"  # "figure out if you are at the desk. if you are not, ...": what is checked
+            checks.add(number)
+            continue
         said = _with_its_opening(doc, clauses, number).text.lower()  # with "please", "do not forget to"
         if clause.aside is None and clause.marker is None and not clause.negated and (
                 _CHECKING.match(said) or _CHECKING.match(clause.text) or _CHECKING.match(_from_its_verb(doc, clause))
