@@ -1004,7 +1004,7 @@ def _set_aside_checks(doc: Doc, clauses: list[RawClause], times: list[TimeBound]
         said = _with_its_opening(doc, clauses, number).text.lower()  # with "please", "do not forget to"
         if clause.aside is None and clause.marker is None and not clause.negated and (
                 _CHECKING.match(said) or _CHECKING.match(clause.text) or _CHECKING.match(_from_its_verb(doc, clause))
-                and any(doc[i].pos_ == "NOUN" for i in clause.tokens)):  # (its thing said: not "..., checking")
+                and any(doc[i].pos_ in ("NOUN", "PRON") for i in clause.tokens)):  # (its thing said: not "..., checking")
             clause.aside = "check"
             checks.add(number)
     return [replace(t, clause=None, edge=True) if t.clause in checks else t for t in times]
