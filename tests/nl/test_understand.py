@@ -1182,3 +1182,9 @@ def test_the_if_after_a_verb_of_finding_out_opens_what_is_checked(read):
     result = read("figure out if you're plugged in. If you're not, go plug in; if you already are, fetch the green cube.")
     assert atoms(result) == ["chargerPlugged", "chargerPlugged", "chargerPlugged", "itemOnRobot(greenCube)"]
     assert result.clauses[0].negated and relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]
+
+
+def test_either_before_a_noun_in_a_list_says_any_of_them(read):
+    result = read("pick up the key or either cube")
+    assert atoms(result) == ["itemOnRobot(key)", "itemOnRobot(?)"]
+    assert result.clauses[1].text == "pick up either cube"

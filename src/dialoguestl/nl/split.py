@@ -185,8 +185,10 @@ def _unfinished(doc: Doc, content: list[int]) -> bool:
 
 def _a_determiner(doc: Doc, piece: Piece) -> bool:
     """"Grab either cube": a structure word the parse reads as a thing's determiner stays
-    with the thing (it says which: any of them)."""
-    return piece.end - piece.start == 1 and piece.kind in ("connective", "ignored", "choice") and doc[piece.start].dep_ == "det"
+    with the thing (it says which: any of them); so does one set aside right before a noun
+    ("the key or either cube": the parse may take it for a conjunction)."""
+    return piece.end - piece.start == 1 and piece.kind in ("connective", "ignored", "choice") and (
+        doc[piece.start].dep_ == "det" or piece.kind == "ignored" and piece.end < len(doc) and doc[piece.end].pos_ == "NOUN")
 
 
 def _a_preposition(doc: Doc, piece: Piece) -> bool:
