@@ -1188,3 +1188,11 @@ def test_either_before_a_noun_in_a_list_says_any_of_them(read):
     result = read("pick up the key or either cube")
     assert atoms(result) == ["itemOnRobot(key)", "itemOnRobot(?)"]
     assert result.clauses[1].text == "pick up either cube"
+
+
+def test_a_hedge_after_it_is_does_not_end_the_condition(read):
+    result = read("Check the door: if it's open, close it. If it's, uh, already closed, then just go fetch the green block.")
+    assert atoms(result) == ["doorOpen", "doorClosed", "doorClosed", "itemOnRobot(greenCube)"]
+    assert relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]
+    result = read("Please make sure that the lamp is turned on, and once it is, go ahead and pick up the purple cube")
+    assert atoms(result) == ["lampOn", "itemOnRobot(purpleCube)"]

@@ -101,7 +101,10 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     while i < len(doc):
         piece = by_start.get(i)
         token = doc[i]
-        if piece is None and token.text == "," and _unfinished(doc, current["content"]):
+        after = by_start.get(i + 1)
+        aside = (after is not None and after.kind in SAID_ASIDE and after.end < len(doc) and doc[after.end].text == ",") \
+            or any(p.end == i and p.kind in SAID_ASIDE for p in current["pieces"])  # ", uh," next to the comma
+        if piece is None and token.text == "," and _unfinished(doc, current["content"], aside):
             i += 1  # "if the gate is, like, open": the predicate is still to come
             continue
         if piece is None and (token.text in _PUNCT or _arrow_head(doc, i)):
@@ -177,10 +180,12 @@ def _time_pieces(doc: Doc) -> list[Piece]:
     return pieces
 
 
-def _unfinished(doc: Doc, content: list[int]) -> bool:
-    """A thing and "is", and nothing yet of how it is."""
+def _unfinished(doc: Doc, content: list[int], filler_next: bool = False) -> bool:
+    """A thing and "is", and nothing yet of how it is; a pronoun and "is" too when filler set
+    off by commas follows ("if it is, uh, already shut"; not "once it is, go ahead and ...")."""
+    subjects = ("NOUN", "PROPN", "PRON") if filler_next else ("NOUN", "PROPN")
     return len(content) >= 2 and doc[content[-1]].lemma_ == "be" and any(
-        doc[j].pos_ in ("NOUN", "PROPN") and doc[j].dep_.startswith("nsubj") for j in content)
+        doc[j].pos_ in subjects and doc[j].dep_.startswith("nsubj") for j in content)
 
 
 def _a_determiner(doc: Doc, piece: Piece) -> bool:
