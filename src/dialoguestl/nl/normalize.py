@@ -117,8 +117,8 @@ _FIRST_STEP = re.compile(r"(?:^|(?<=: ))(?:step 1[.):]?|1(?:[.):]| -))\s+")
 
 def _numbered_steps(text: str) -> str:
     """"1) open the box 2) take the key": a list's steps typed on one line. When the sentence
-    (or what follows a colon) opens with step 1, its number goes, and each next number in turn (2, then 3, ...) ends
-    the step before."""
+    (or what follows a colon) opens with step 1, its number goes, and each next number in
+    turn (2, then 3, ...) ends the step before."""
     first = _FIRST_STEP.search(text)
     if first is None:
         return text

@@ -101,10 +101,7 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     while i < len(doc):
         piece = by_start.get(i)
         token = doc[i]
-        after = by_start.get(i + 1)
-        aside = (after is not None and after.kind in SAID_ASIDE and after.end < len(doc) and doc[after.end].text == ",") \
-            or any(p.end == i and p.kind in SAID_ASIDE for p in current["pieces"])  # ", uh," next to the comma
-        if piece is None and token.text == "," and _unfinished(doc, current["content"], aside):
+        if piece is None and token.text == "," and _unfinished(doc, current["content"], _hedged(doc, i, current, by_start)):
             i += 1  # "if the gate is, like, open": the predicate is still to come
             continue
         if piece is None and (token.text in _PUNCT or _arrow_head(doc, i)):
@@ -186,6 +183,13 @@ def _unfinished(doc: Doc, content: list[int], filler_next: bool = False) -> bool
     subjects = ("NOUN", "PROPN", "PRON") if filler_next else ("NOUN", "PROPN")
     return len(content) >= 2 and doc[content[-1]].lemma_ == "be" and any(
         doc[j].pos_ in subjects and doc[j].dep_.startswith("nsubj") for j in content)
+
+
+def _hedged(doc: Doc, comma: int, segment: dict, by_start: dict[int, Piece]) -> bool:
+    """Filler set off by commas beside this comma (", uh,")."""
+    after = by_start.get(comma + 1)
+    return (after is not None and after.kind in SAID_ASIDE and after.end < len(doc) and doc[after.end].text == ",") \
+        or any(p.end == comma and p.kind in SAID_ASIDE for p in segment["pieces"])
 
 
 def _a_determiner(doc: Doc, piece: Piece) -> bool:
@@ -711,7 +715,7 @@ def _share_destinations(doc: Doc, clauses: list[RawClause], heads: dict[int, str
     last = len(clauses) - 1
     while last > 0:
         first = last
-        while first in heads and heads.get(first - 1, heads[first]) == heads[first]:
+        while first in heads:
             first -= 1  # back to the clause whose verb the list borrows
         start = place(clauses[last]) if first < last else None
         if start is not None:
@@ -769,11 +773,10 @@ def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | No
     one who acts and a modal if it names them ("the robot has to reach", "you must go to")."""
     head = []
     tokens = clause.tokens
-    verb = next((n for n, i in enumerate(tokens) if doc[i].pos_ == "VERB" and doc[i].lemma_ not in _WORDS["obligation_verbs"]),
-                None)
-    if verb and all(doc[i].lower_ in (*_WORDS["actors"], *_ADDRESSEE) or doc[i].pos_ in ("DET", "AUX", "PART")
-                    or doc[i].lemma_ in _WORDS["obligation_verbs"] for i in tokens[:verb]):
-        tokens = tokens[verb:]
+    verb = _main_verb(doc, tokens)
+    if verb is not None and all(doc[i].lower_ in (*_WORDS["actors"], *_ADDRESSEE) or doc[i].pos_ in ("DET", "AUX", "PART")
+                                or doc[i].lemma_ in _WORDS["obligation_verbs"] for i in tokens[: tokens.index(verb)]):
+        tokens = tokens[tokens.index(verb):]
     for i in tokens:
         if doc[i].pos_ in ("VERB", "ADP", "PART") and (not head or doc[head[-1]].pos_ in ("VERB", "ADP", "PART")):
             head.append(i)
@@ -914,12 +917,13 @@ def _causative_complements(doc: Doc, clauses: list[RawClause]) -> None:
     its own subject ("the box be open"); the causative verb says nothing of it."""
     for clause in clauses:
         verb = doc[clause.tokens[0]]
-        if len(clause.tokens) < 3 or verb.lower_ != "let" or not clause.text.startswith("let "):
+        said = f"{verb.lower_} "
+        if len(clause.tokens) < 3 or verb.lower_ not in _WORDS["causatives"] or not clause.text.startswith(said):
             continue
         complement = next((c for c in verb.children if c.dep_ in ("ccomp", "xcomp") and c.i > verb.i), None)
         if complement is not None and any(c.dep_ in ("nsubj", "nsubjpass") for c in complement.children):
-            clause.text = clause.text.removeprefix("let ")
-            clause.readings = tuple(r.removeprefix("let ") for r in clause.readings)
+            clause.text = clause.text.removeprefix(said)
+            clause.readings = tuple(r.removeprefix(said) for r in clause.readings)
 
 
 def _what_is_to_be(doc: Doc, clauses: list[RawClause], number: int) -> bool:
@@ -1021,11 +1025,15 @@ def _from_its_verb(doc: Doc, clause: RawClause) -> str:
     """The clause's words from its verb on, the verb in its plain form: "the robot has to
     check the box", "would you mind checking the box": "check the box" (no verb of
     obligation: "has to")."""
-    verb = next((i for i in clause.tokens if doc[i].pos_ == "VERB" and doc[i].lemma_ not in _WORDS["obligation_verbs"]),
-                None)
+    verb = _main_verb(doc, clause.tokens)
     if verb is None:
         return ""
     return " ".join(doc[i].lemma_ if i == verb else doc[i].lower_ for i in clause.tokens if i >= verb)
+
+
+def _main_verb(doc: Doc, tokens: list[int]) -> int | None:
+    """The first verb among the tokens that is not one of obligation ("has to check": check)."""
+    return next((i for i in tokens if doc[i].pos_ == "VERB" and doc[i].lemma_ not in _WORDS["obligation_verbs"]), None)
 
 
 def _says_of_itself(doc: Doc, clause: RawClause) -> bool:

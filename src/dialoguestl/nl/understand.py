@@ -398,8 +398,9 @@ class DomainLanguage:
         ("sit on the stool and stay there": seated; "plug into the socket and remain there")."""
         if not clause.persists or before is None or before.negated or ground.mentions or ground.cells or ground.places:
             return made
+        as_before = replace(made, atoms=before.atoms, slots=before.slots, masked=before.masked, unclear=False)
         if made.top.name != NONE and self._located(made.top.name) and self._own_state_at_a_place(before, before_ground):
-            return replace(made, atoms=before.atoms, slots=before.slots, masked=before.masked, unclear=False)
+            return as_before
         verb = doc[clause.tokens[0] - 1] if clause.tokens[0] else doc[0]  # the persisting verb, before its words
         while not any(c.dep_ in ("nsubj", "nsubjpass") for c in verb.children) and verb.dep_ in ("conj", "xcomp"):
             verb = verb.head  # "... should end up in your hand and stay there": the subject of the first verb
@@ -408,7 +409,7 @@ class DomainLanguage:
             return made
         if made.top.name == NONE or not self._located(made.top.name) or before.top.atom is None or self._located(before.top.name):
             return made
-        return replace(made, atoms=before.atoms, slots=before.slots, masked=before.masked, unclear=False)
+        return as_before
 
     def _located(self, atom_name: str) -> bool:
         """The atom takes a location (a cell), not only things named by words."""
