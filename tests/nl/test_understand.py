@@ -1196,3 +1196,57 @@ def test_a_hedge_after_it_is_does_not_end_the_condition(read):
     assert relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]
     result = read("Please make sure that the lamp is turned on, and once it is, go ahead and pick up the purple cube")
     assert atoms(result) == ["lampOn", "itemOnRobot(purpleCube)"]
+
+
+@pytest.mark.parametrize("sentence", [
+    "Open the gate and then plug into the charger: the gate within 8 seconds, the charger within 6 seconds after",
+    "Open the gate and plug into the charger - opening it in 8 seconds and plugging in within 6 seconds of that"])
+def test_the_tasks_said_again_with_their_bounds_are_bounds(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["doorOpen", "chargerPlugged"]
+    assert [(t.seconds, t.clause) for t in result.times] == [(8, 0), (6, 1)]
+
+
+@pytest.mark.parametrize("sentence", ["walk to the gate, open the gate within 5 seconds",
+                                      "pick up the key, pick up the purple cube within 10 seconds"])
+def test_a_new_task_after_a_comma_is_not_a_restatement(read, sentence):
+    result = read(sentence)
+    assert atoms(result)[-1] in ("doorOpen", "itemOnRobot(purpleCube)") and result.times[0].clause == len(result.clauses) - 1
+    assert len(result.clauses) == (1 if "walk" in sentence else 2)
+
+
+def test_a_check_among_restated_bounds_is_the_whole_tasks(read):
+    result = read("Shut the gate if it is open, checking within 10 seconds and shutting it within 5 seconds")
+    assert atoms(result) == ["doorClosed", "doorOpen"]
+    assert sorted((t.seconds, t.clause) for t in result.times) == [(5, 0), (10, None)]
+
+
+@pytest.mark.parametrize("sentence", ["The key shall be picked up within 10 seconds.",
+                                      "The robot ought to pick up the key within 10 seconds."])
+def test_the_modals_of_a_specification_are_orders(read, sentence):
+    assert atoms(read(sentence)) == ["itemOnRobot(key)"]
+
+
+def test_neither_nor_denies_both(read):
+    result = read("for 30 seconds the robot shall neither sit on the chair nor take the key")
+    assert atoms(result) == ["robotSittingOnChair", "itemOnRobot(key)"]
+    assert all(clause.negated for clause in result.clauses)
+
+
+def test_a_state_joined_to_a_passive_is_its_subjects(read):
+    result = read("the gate must be opened within 8 seconds and must remain open until the key is in your hand")
+    assert atoms(result) == ["doorOpen", "itemOnRobot(key)"] and relations(result)[0][0] == "until"
+
+
+def test_a_check_in_the_passive_before_if_so_is_the_condition(read):
+    result = read("within 10 seconds, it shall be verified whether the lamp is on; if so, it shall be switched off")
+    assert atoms(result) == ["lampOn", "lampOff"] and relations(result) == [("if", "->", 0, 1)]
+
+
+def test_an_order_left_open_in_words_that_make_no_clause(read):
+    assert read("switch on the lamp and sit on the chair, doesn't matter which one first").order_known
+
+
+def test_so_you_have_to_is_an_order_not_a_purpose(read):
+    result = read("so you gotta open the gate, and then sit on the chair")
+    assert atoms(result) == ["doorOpen", "robotSittingOnChair"]

@@ -373,7 +373,8 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
         pending = {"pieces": [], "connective": None}
         clause = RawClause(content, _text(doc, content), _span(doc, content))
         clause.bare = all(doc[i].pos_ in ("DET", "NOUN", "PROPN", "PUNCT") for i in content)
-        if segment.get("remark") and not _obliges(doc, content):
+        said = sorted(content + [j for piece in segment["pieces"] for j in range(piece.start, piece.end)])
+        if segment.get("remark") and not _obliges(doc, said):  # (its modal may be in a filler: "so you have to")
             clause.aside = "remark"
         if connective is not None:
             kind, words = connective
@@ -439,6 +440,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _state_conditions(doc, clauses, action_verbs, thing_words)
     _elliptical_conditions(doc, clauses, thing_words)
     _topic_states(doc, clauses, action_verbs, thing_words)
+    _shared_subjects(doc, clauses, thing_words)
     _going_to(doc, clauses)
     _share_verbs(doc, clauses, action_verbs)
     _share_negation_in_choices(clauses)
@@ -478,14 +480,22 @@ def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: froz
     sentence that names nothing of the world and has a word of indifference and one of
     order (lexicon 'any_order_cues') leaves the order open; it is no task."""
     cues, said = _WORDS["any_order_cues"], False
+
+    def leaves_it_open(words) -> bool:
+        if _names_the_world(words, world_words) or any(c.isdigit() for t in words for c in t.text):
+            return False
+        text = f" {' '.join(t.lower_ for t in words)} "
+        return any(f" {c} " in text for c in cues["indifference"]) and any(f" {c} " in text for c in cues["order"])
+
     for number, clause in enumerate(clauses):
+        # the words after it, set off by punctuation, that make no clause: "..., does not matter which one first"
+        end = clauses[number + 1].tokens[0] if number + 1 < len(clauses) else len(doc)
+        after = doc[clause.tokens[-1] + 1 : end]
+        if len(after) > 1 and after[0].is_punct and leaves_it_open(after):
+            said = True
         if clause.marker or clause.aside not in (None, "remark", "relative"):
             continue
-        words = _said_around(doc, clauses, number)  # with the filler before it ("you decide")
-        if _names_the_world(words, world_words) or any(c.isdigit() for t in words for c in t.text):
-            continue
-        text = f" {' '.join(t.lower_ for t in words)} "
-        if any(f" {c} " in text for c in cues["indifference"]) and any(f" {c} " in text for c in cues["order"]):
+        if leaves_it_open(_said_around(doc, clauses, number)):  # with the filler before it ("you decide")
             clause.aside, said = "any order", True
     return said
 
@@ -561,6 +571,30 @@ def _topic_states(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[st
             continue
         after.text = f"{before.text} {after.text}"
         before.aside = "mention"
+
+
+def _shared_subjects(doc: Doc, clauses: list[RawClause], thing_words: frozenset[str]) -> None:
+    """"The box must be shut and stay shut until ...", "the stove should be put out and remain
+    off": a verb joined to another by "and", with no subject, object or thing of its own,
+    that says how something is (a state word after it), is said of the thing the other
+    verb's subject names."""
+    for before, clause in zip(clauses, clauses[1:]):
+        index = _main_verb(doc, clause.tokens)
+        # ("remain off": the verb that says it lasts is read apart, the state is the clause)
+        verb = doc[index] if index is not None else doc[clause.tokens[0]].head
+        if verb.pos_ != "VERB" or verb.dep_ != "conj" or verb.head.i not in before.tokens or clause.marker \
+                or before.marker:  # ("..., before the box is shut, and not opened again": the parse may join either)
+            continue
+        words = [doc[i] for i in clause.tokens]
+        if any(t.lower_ in thing_words or t.dep_ in ("nsubj", "nsubjpass", "dobj", "expl") for t in words):
+            continue
+        if not any(t.i > verb.i and (t.pos_ == "ADJ" or t.lower_ in _WORDS["state_particles"]) for t in words):
+            continue
+        subject = next((c for c in verb.head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+        if subject is None or subject.lower_ not in thing_words or subject.lower_ in _WORDS["actors"]:
+            continue
+        named = next((chunk for chunk in doc.noun_chunks if chunk.root == subject), None)
+        clause.text = f"{(named or subject).text.lower()} {clause.text}"
 
 
 def _says_a_state(doc: Doc, clause: RawClause, action_verbs: frozenset[str], thing_words: frozenset[str]) -> bool:
@@ -881,8 +915,9 @@ def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
         return False  # "make it stop in 10 seconds": what is made to, not the one who acts
     if any(child.dep_ == "dobj" for child in verb.children):  # "whenever it has the box": things do not
         return True
+    # (a place it is done at, not a time: "it should be put out within 5 seconds" is the stove)
     return (verb.lemma_ in action_verbs or verb.lower_ in action_verbs) and any(
-        child.dep_ == "prep" for child in verb.children)
+        child.dep_ == "prep" and not any(t.like_num for t in child.subtree) for child in verb.children)
 
 
 def _set_aside_statements(doc: Doc, clauses: list[RawClause], times: list[TimeBound],

@@ -285,6 +285,7 @@ class DomainLanguage:
         self._locate(raw, grounded, rankings)
         self._mark_approaches(raw, grounded, rankings)
         self._mark_headers(doc, raw, grounded, rankings)
+        raw = _restated_tasks(doc, raw, rankings, self.world_words)
         kept, filler, mapping = [], [], {}
         # a condition ("if it is going") is part of the task's structure: if the classifier
         # reads nothing in it, it is asked about, not dropped (unlike "once there")
@@ -832,6 +833,84 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         rest = _one_relation_a_pair(rest)
         return _merge_repeats(kept, rest, opposite, {old: renumber[new] for old, new in merged.items()}, until_operator)
     return clauses, connectives, merged
+
+
+_ANCHORS = ("after", "once")  # "..., the charger within 6 seconds after the door is open": when it is counted from
+_CHECK_VERBS = frozenset(v for v in lexicon()["checking"]["verbs"] if " " not in v)
+_MOTION_VERBS = frozenset(v for v in lexicon()["motion_verbs"] if " " not in v)
+
+
+def _restated_tasks(doc, raw: SplitSentence, rankings: list[list[Ranked]], world_words: frozenset[str]) -> SplitSentence:
+    """"Open the door and plug in - the door within 8 seconds, the charger within 6 seconds
+    after", "get to (7,4) and pick up the cube, reaching it in 10 seconds and the pickup in 4
+    after": the tasks said again, each with its bound, after a break. The closing run of
+    clauses, each with a bound (or a clause it is counted from: "after the door is open"),
+    each naming an earlier task that has no bound, in the order they were said, says when
+    those are done: the bounds and adverbs are theirs, and the run is no task. A clause
+    names a task if it names no thing the task does not, and its verb is the task's (or both
+    are verbs of going), or it has none, or both read as the same atom; a check in the run
+    ("checking within 10 seconds") bounds the whole task."""
+    clauses, times = raw.clauses, raw.times
+    bounded = {t.clause for t in times if t.clause is not None}
+    conditional = any(c.marker in CONDITIONS for c in clauses)
+    words = [_content_words(doc, c, world_words) for c in clauses]
+
+    def verb(clause: RawClause):
+        return next((doc[i] for i in clause.tokens if doc[i].pos_ == "VERB"), None)
+
+    def names(r: int, e: int) -> bool:
+        nouns, task = words[r][1], words[e]
+        if not nouns <= task[1]:
+            return False
+        own, theirs = verb(clauses[r]), verb(clauses[e])
+        going = own is not None and theirs is not None and {own.lemma_, theirs.lemma_} <= _MOTION_VERBS
+        read, their_reading = rankings[r][0].label, rankings[e][0].label
+        other = read not in (NONE, their_reading) and own is not None and own.lemma_ not in task[0]
+        return going or (bool(words[r][0] & task[0]) or read == their_reading != NONE) and not other
+
+    for start in range(1, len(clauses)):
+        run = clauses[start:]
+        opening = clauses[start].tokens[0]
+        if clauses[start].joiner not in (None, "and") or opening == 0 or not doc[opening - 1].is_punct:
+            continue
+        if any(c.aside or c.marker in CONDITIONS or (i not in bounded and c.marker not in _ANCHORS)
+               for i, c in enumerate(run, start=start)):
+            continue
+        tasks = [e for e in range(start) if clauses[e].aside is None and e not in bounded]
+        moved, checks, last = {}, set(), -1
+        for r in range(start, len(clauses)):
+            own = verb(clauses[r])
+            if conditional and own is not None and own.lemma_ in _CHECK_VERBS and r in bounded:
+                checks.add(r)  # "checking within 10 seconds": the whole task's
+                continue
+            anchor = r not in bounded
+            match = next((e for e in tasks if (anchor or e > last) and names(r, e)), None)
+            if match is None:
+                break
+            moved[r] = match
+            last = match if not anchor else last
+        else:
+            if len(moved) - sum(r not in bounded for r in moved) < 1:
+                continue
+            for r in range(start, len(clauses)):
+                clauses[r].aside = "restated"
+                if r in moved:
+                    clauses[moved[r]].adverbs.extend(a for a in clauses[r].adverbs if a not in clauses[moved[r]].adverbs)
+            times = tuple(replace(t, clause=None, edge=True) if t.clause in checks else
+                          replace(t, clause=moved.get(t.clause, t.clause)) for t in times)
+            adverbs = tuple((text, op, moved.get(i, i)) for text, op, i in raw.adverbs)
+            return replace(raw, times=times, adverbs=adverbs)
+    return raw
+
+
+def _content_words(doc, clause: RawClause, world_words: frozenset[str]) -> tuple[frozenset[str], frozenset[str]]:
+    """The lemmas of a clause's own words that say something (verbs, nouns, adjectives;
+    a verb with its particle as one word too: "pick up", "the pickup"), and of those the
+    nouns naming the world."""
+    tokens = [doc[i] for i in clause.tokens]
+    said = {t.lemma_.lower() for t in tokens if t.pos_ in ("VERB", "NOUN", "PROPN", "ADJ")}
+    said |= {t.lemma_.lower() + c.lower_ for t in tokens for c in t.children if c.dep_ == "prt"}
+    return frozenset(said), frozenset(t.lemma_.lower() for t in tokens if t.lemma_.lower() in world_words)
 
 
 def _restated_conditionals(understanding: Understanding) -> list[int]:
