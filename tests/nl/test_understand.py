@@ -1250,3 +1250,33 @@ def test_an_order_left_open_in_words_that_make_no_clause(read):
 def test_so_you_have_to_is_an_order_not_a_purpose(read):
     result = read("so you gotta open the gate, and then sit on the chair")
     assert atoms(result) == ["doorOpen", "robotSittingOnChair"]
+
+
+def test_a_bound_in_more_seconds(read):
+    result = read("open the gate within 8 seconds, and then plug into the charger within six more seconds")
+    assert [(t.seconds, t.clause) for t in result.times] == [(8, 0), (6, 1)]
+
+
+@pytest.mark.parametrize("sentence", [
+    "If the lamp is on, switch it off; if it is off, sit on the chair. Look within 10 seconds, and do whichever it is within 5 seconds.",
+    "Switch off the lamp if it is on, or sit on the chair if it is off - look within 10 seconds, and 5 seconds for whichever one applies."])
+def test_a_bound_for_whichever_consequence_is_each_ones(read, sentence):
+    result = read(sentence)
+    consequences = [k.second for k in result.connectives if k.kind == "if"]
+    assert sorted(t.clause for t in result.times if t.seconds == 5) == sorted(consequences)
+    assert [t.clause for t in result.times if t.seconds == 10] == [None]
+    assert "or" not in [k.kind for k in result.connectives]  # whichever holds, its order is done
+
+
+def test_an_or_between_conditionals_on_unrelated_states_stays_a_choice(read):
+    result = read("switch off the lamp if it is on, or sit on the chair if the gate is open")
+    assert "or" in [k.kind for k in result.connectives]
+
+
+@pytest.mark.parametrize("sentence", ["Within 20 seconds do one of these, I'm not fussed which: sit on the chair, "
+                                      "put the fire out, or open the gate.",
+                                      "Sit on the chair, put the fire out, or open the gate, i do not care which."])
+def test_indifference_to_which_is_no_task_and_denies_nothing(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["robotSittingOnChair", "fireOff", "doorOpen"]
+    assert not any(clause.negated for clause in result.clauses) and [k.kind for k in result.connectives] == ["or", "or"]

@@ -105,10 +105,10 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     return Normalized(sentence, text, corrections)
 
 
-_DETERMINER = r"\b(?:that|this|any|each|every|the|which|no|only|just|another|other|either)"
+_DETERMINER = r"\b(?:that|this|any|each|every|the|which|whichever|whatever|no|only|just|another|other|either)"
 _PRONOUN_ONE = re.compile(rf"{_DETERMINER} $")
 # "the purple one", "that big green one": a determiner and a word or two that are not numbers
-_DESCRIBED_ONE = re.compile(rf"{_DETERMINER} (?:[a-z]+ ){{1,2}}$")
+_DESCRIBED_ONE = re.compile(rf"{_DETERMINER} (?:[a-z]+(?:-[a-z]+)? ){{1,2}}$")
 _A_UNIT_NEXT = re.compile(rf"\s*(?:\d|{_SECONDS}\b|{_MINUTES}\b|more\b|(?:or|to) (?:\d|[a-z]+ (?:{_SECONDS}|{_MINUTES})\b))")
 
 

@@ -22,7 +22,7 @@ def _alternatives(phrases) -> str:
 
 _TIME_WORDS = lexicon()["time"]
 _TIME = re.compile(
-    rf"\b(?P<lead>{_alternatives(_TIME_WORDS['within'] + _TIME_WORDS['for'] + _TIME_WORDS['window'])})?\s*(?P<n>\d+) seconds"
+    rf"\b(?P<lead>{_alternatives(_TIME_WORDS['within'] + _TIME_WORDS['for'] + _TIME_WORDS['window'])})?\s*(?P<n>\d+)(?: (?:{_alternatives(_TIME_WORDS['more'])}))? seconds"
     rf"(?P<tail> (?:{_alternatives(_TIME_WORDS['tails'])}))?\b|\b(?P<now>{_alternatives(_TIME_WORDS['now'])})\b"
 )
 _FOR = set(_TIME_WORDS["for"])
@@ -443,6 +443,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _shared_subjects(doc, clauses, thing_words)
     _going_to(doc, clauses)
     _share_verbs(doc, clauses, action_verbs)
+    _set_aside_indifference(doc, clauses, world_words)  # (its "not" denies no choice: "not fussed which")
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words, world_words)
     _causative_complements(doc, clauses)
@@ -450,6 +451,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _set_aside_remarks(doc, clauses, world_words)
     times, adverbs = _about_the_clause_before(doc, clauses, times, adverbs, world_words)
     times = _set_aside_checks(doc, clauses, times)
+    times = _for_each_consequence(doc, clauses, times, world_words)
     _mark_approaches(doc, clauses)
     _end_else_phrases(doc, clauses)
     adverbs = _always_of_the_order(clauses, adverbs)
@@ -794,7 +796,7 @@ def _share_negation_in_choices(clauses: list[RawClause]) -> None:
             end += 1
         run = clauses[start:end]
         first = run[0]
-        if first.negated and any(c.joiner == "or" for c in run[1:]):
+        if first.negated and first.aside is None and any(c.joiner == "or" for c in run[1:]):
             for clause in run[1:]:
                 if not clause.negated:
                     clause.negated, clause.locative = True, first.locative
@@ -1005,6 +1007,20 @@ def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozense
             after.aside = "remark"  # its condition ("if you get wet"), with no order of its own
 
 
+def _set_aside_indifference(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> None:
+    """"Do one of these, I'm not fussed which: ...", "take a cube, i do not care which": a
+    clause that names nothing of the world, with a word of indifference (lexicon
+    'any_order_cues') and "which", says the choice is free; it is no task."""
+    for number, clause in enumerate(clauses):
+        words = _with_its_opening(doc, clauses, number)
+        said = f" {' '.join(t.lower_ for t in words)} "
+        if clause.aside or clause.marker or _names_the_world(words, world_words) or " which " not in said \
+                or any(t.like_num for t in words):
+            continue
+        if any(f" {cue} " in said for cue in _WORDS["any_order_cues"]["indifference"]):
+            clause.aside = "remark"
+
+
 def _about_the_clause_before(doc: Doc, clauses: list[RawClause], times: list[TimeBound], adverbs: list[tuple],
                              world_words: frozenset[str]) -> tuple[list[TimeBound], list[tuple]]:
     """"..., which must happen within 5 seconds", "... . do it in 5 seconds": a clause opened
@@ -1054,6 +1070,33 @@ def _set_aside_checks(doc: Doc, clauses: list[RawClause], times: list[TimeBound]
             clause.aside = "check"
             checks.add(number)
     return [replace(t, clause=None, edge=True) if t.clause in checks else t for t in times]
+
+
+def _for_each_consequence(doc: Doc, clauses: list[RawClause], times: list[TimeBound],
+                          world_words: frozenset[str]) -> list[TimeBound]:
+    """"If the box is open, shut it; if not, take the key. Do whichever it is within 5 seconds",
+    "..., and 5 seconds for whichever one applies": in a sentence with conditions, a clause
+    that names nothing of the world but whichever consequence it is (lexicon
+    'each_consequence') is no task; its bound (said in it, or just before it) is each
+    consequence's that has none."""
+    if not any(clause.marker in _CONDITIONAL for clause in clauses):
+        return times
+    for number, clause in enumerate(clauses):
+        words = [doc[i] for i in clause.tokens]
+        if clause.aside or clause.marker or _names_the_world(words, world_words) or not any(
+                t.lower_ in _WORDS["each_consequence"]["words"] for t in words):
+            continue
+        start = doc[clauses[number - 1].tokens[-1]].idx if number else 0
+        own = [t for t in times if t.clause == number or t.clause == number - 1
+               and start < doc.text.find(t.text, start) < doc[clause.tokens[0]].idx]  # "and 5 seconds for whichever"
+        bounded = {t.clause for t in times if t not in own}
+        consequences = [i for i, c in enumerate(clauses) if i != number and c.aside is None and c.marker is None
+                        and i not in bounded]
+        if len(own) != 1 or not consequences:
+            continue
+        clause.aside = "each consequence"
+        times = [t for t in times if t not in own] + [replace(own[0], clause=i, edge=False) for i in consequences]
+    return times
 
 
 def _from_its_verb(doc: Doc, clause: RawClause) -> str:

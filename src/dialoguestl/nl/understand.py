@@ -318,6 +318,7 @@ class DomainLanguage:
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
         kept, connectives = _unless(kept, connectives, self.model.kind_operator["if"])
         kept = _parallel_conditions(kept, connectives, self._opposite)
+        connectives = _either_way(kept, connectives, self._opposite, self.model.kind_operator["and"])
         kept, connectives, merged = _merge_repeats(kept, connectives, self._opposite,
                                                    until_operator=self.model.kind_operator["until"])
 
@@ -705,6 +706,30 @@ def _parallel_conditions(clauses: list[Clause], connectives: tuple[Connective, .
         if flipped:
             clauses[k.first] = replace(second, atoms=(*flipped, *(c for c in second.atoms if c.atom != other)))
     return clauses
+
+
+def _either_way(clauses: list[Clause], connectives: tuple[Connective, ...], opposite, and_operator: str):
+    """"Put out the stove if it is burning, or take the key if it is already out": an "or"
+    between two conditionals whose conditions are opposites (one atom and its opposite, or
+    one atom said and denied) is no choice: whichever holds, its order is to be done. Both
+    hold, as with "and"."""
+    condition = {part: k.first for k in connectives if k.kind == "if" for part in (k.first, k.second)}
+
+    def state(index: int):
+        clause = clauses[index]
+        return clause.top.atom, clause.negated
+
+    def opposites(a: int, b: int) -> bool:
+        (atom, negated), (other, denied) = state(a), state(b)
+        if atom is None or other is None:
+            return False
+        return atom == other and negated != denied or negated == denied and opposite(atom) == other
+
+    return tuple(
+        replace(k, kind="and", operator=and_operator)
+        if k.kind == "or" and k.first in condition and k.second in condition
+        and condition[k.first] != condition[k.second] and opposites(condition[k.first], condition[k.second]) else k
+        for k in connectives)
 
 
 def _pass_connective(dropped, after) -> None:
