@@ -1280,3 +1280,18 @@ def test_indifference_to_which_is_no_task_and_denies_nothing(read, sentence):
     result = read(sentence)
     assert atoms(result) == ["robotSittingOnChair", "fireOff", "doorOpen"]
     assert not any(clause.negated for clause in result.clauses) and [k.kind for k in result.connectives] == ["or", "or"]
+
+
+def test_staying_said_after_once_there_keeps_the_task_before(read):
+    result = read("sit down on the chair, and once you are down, stay put")
+    assert atoms(result) == ["robotSittingOnChair"] and result.clauses[0].persists
+
+
+def test_a_hedge_after_an_auxiliary_does_not_end_the_clause(read):
+    result = read("keep the gate shut until you have, uh, picked up the key")
+    assert atoms(result) == ["doorClosed", "itemOnRobot(key)"] and relations(result)[0][0] == "until"
+
+
+def test_a_state_of_things_to_reach_is_no_place(read):
+    result = read("get yourself to a point where the lamp is on and you are sitting on the chair at the same moment")
+    assert atoms(result) == ["lampOn", "robotSittingOnChair"] and relations(result)[0][0] == "while"

@@ -101,7 +101,7 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     while i < len(doc):
         piece = by_start.get(i)
         token = doc[i]
-        if piece is None and token.text == "," and _unfinished(doc, current["content"], _hedged(doc, i, current, by_start)):
+        if piece is None and token.text == "," and _unfinished(doc, current["content"], i, _hedged(doc, i, current, by_start)):
             i += 1  # "if the gate is, like, open": the predicate is still to come
             continue
         if piece is None and (token.text in _PUNCT or _arrow_head(doc, i)):
@@ -177,9 +177,13 @@ def _time_pieces(doc: Doc) -> list[Piece]:
     return pieces
 
 
-def _unfinished(doc: Doc, content: list[int], filler_next: bool = False) -> bool:
+def _unfinished(doc: Doc, content: list[int], comma: int, filler_next: bool = False) -> bool:
     """A thing and "is", and nothing yet of how it is; a pronoun and "is" too when filler set
-    off by commas follows ("if it is, uh, already shut"; not "once it is, go ahead and ...")."""
+    off by commas follows ("if it is, uh, already shut"; not "once it is, go ahead and ..."),
+    and so is an auxiliary whose verb comes after the filler ("until you have, uh, sat down")."""
+    before = doc[content[-1]] if content else None  # (the filler between is no content)
+    if filler_next and before is not None and before.pos_ == "AUX" and before.head.i > comma:
+        return True
     subjects = ("NOUN", "PROPN", "PRON") if filler_next else ("NOUN", "PROPN")
     return len(content) >= 2 and doc[content[-1]].lemma_ == "be" and any(
         doc[j].pos_ in subjects and doc[j].dep_.startswith("nsubj") for j in content)

@@ -299,6 +299,8 @@ class DomainLanguage:
             here = _location(ground, last=True)  # "take the key to the desk and leave it there": the desk
             if not tasks[index]:
                 filler.append(clause.text)
+                if clause.persists and clause.marker and kept:  # "sit down, and once you are down, stay put"
+                    kept[-1] = replace(kept[-1], persists=True)
                 last_place = here or last_place
                 _pass_connective(clause, raw.clauses[index + 1] if index + 1 < len(raw.clauses) else None)
                 continue
