@@ -1295,3 +1295,11 @@ def test_a_hedge_after_an_auxiliary_does_not_end_the_clause(read):
 def test_a_state_of_things_to_reach_is_no_place(read):
     result = read("get yourself to a point where the lamp is on and you are sitting on the chair at the same moment")
     assert atoms(result) == ["lampOn", "robotSittingOnChair"] and relations(result)[0][0] == "while"
+
+
+def test_terse_conditions_on_a_thing_checked_and_said_by_a_participle(read):
+    result = read("within 10 seconds check the lamp, if on switch off, if off sit on the chair")
+    assert atoms(result) == ["lampOn", "lampOff", "lampOff", "robotSittingOnChair"]
+    result = read("if sitting on chair stand up, if standing get the purple cube")
+    assert atoms(result) == ["robotSittingOnChair", "robotStandingUp", "robotStandingUp", "itemOnRobot(purpleCube)"]
+    assert relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]

@@ -264,7 +264,8 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
     if condition and i >= 2 and doc[i - 1].lemma_ == "be" and doc[i - 2].lower_ == "you" and token.text in action_verbs:
         return True  # "if you are go to the desk": the condition said by its verb alone, then the order
     if condition and content == [i - 1] and token.text in action_verbs and (
-            doc[i - 1].pos_ == "ADJ" or doc[i - 1].tag_ in ("VBN", "VBD") or doc[i - 1].lower_ in _WORDS["state_particles"]):
+            doc[i - 1].pos_ == "ADJ" or doc[i - 1].tag_ in ("VBN", "VBD") or doc[i - 1].lower_ in _WORDS["state_particles"]
+            or _a_state_in_ing(doc[i - 1], segment)):
         return True  # "if open close it": the state alone, then the order
     # in a condition, only filler may come between ("if it is already out just grab the key")
     said_aside = {j for piece in segment["pieces"] if condition and piece.kind in ("filler", "ignored")
@@ -305,6 +306,13 @@ def _next_terse_order(doc: Doc, i: int, segment: dict, action_verbs: frozenset[s
         return False
     after = next((t for t in doc[i + 1 :] if t.pos_ not in ("DET", "ADJ") or t.lower_ in thing_words), None)
     return after is not None and after.lower_ in thing_words
+
+
+def _a_state_in_ing(token, segment: dict) -> bool:
+    """"If standing get the cube", "if burning put it out": after "if", a participle (the
+    tagger may take it for a noun) says a state (not "before grabbing hold of the key": what
+    is done before)."""
+    return segment["connective"][0] in _CONDITIONAL and token.lower_.endswith("ing")
 
 
 def _condition_ends(doc: Doc, i: int, segment: dict, subordinators) -> bool:
@@ -850,7 +858,9 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         direct = direct or chunks
         named = [i for i in clause.tokens if doc[i].lower_ in thing_words]
         if direct or not named:
-            mentions.append(direct[-1].text if direct else None)
+            # (a thing its text was given: "check the stove, if on put out": "stove on")
+            given = [word for word in clause.text.split() if word in thing_words]
+            mentions.append(direct[-1].text if direct else given[-1] if given else None)
             continue
         modifiers = [i for i in clause.tokens if i < named[-1]]  # "that box": the whole phrase
         whole = all(doc[i].pos_ in ("DET", "ADJ", "NUM") for i in modifiers)
