@@ -1303,3 +1303,25 @@ def test_terse_conditions_on_a_thing_checked_and_said_by_a_participle(read):
     result = read("if sitting on chair stand up, if standing get the purple cube")
     assert atoms(result) == ["robotSittingOnChair", "robotStandingUp", "robotStandingUp", "itemOnRobot(purpleCube)"]
     assert relations(result) == [("if", "->", 0, 1), ("if", "->", 2, 3)]
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("pick up the block over by the charging station", "itemOnRobot(greenCube)"),  # the cube nearer the charger
+    ("grab the cube that sits in the top row", "itemOnRobot(purpleCube)"),
+    ("pick up the key lying right beside the fire", "itemOnRobot(key)"),
+    ("turn off the fire at the bottom left, next to the key", "fireOff")])
+def test_where_a_thing_is_tells_which_it_is_and_is_no_task(read, sentence, expected):
+    result = read(sentence)
+    assert atoms(result) == [expected]
+
+
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("bring the key to the chair", "itemAt(key,0,1)"),  # where to take it, not where it is
+    ("drop the green cube at the chair", "itemAt(greenCube,0,1)")])
+def test_a_place_after_a_verb_of_putting_is_where_it_goes(read, sentence, expected):
+    assert atoms(read(sentence)) == [expected]
+
+
+def test_what_is_looked_at_is_the_thing_not_where_it_is(read):
+    result = read("take a look at the fireplace near the bottom-left corner; in case it's lit, put it out")
+    assert atoms(result) == ["fireOn", "fireOff"] and relations(result) == [("if", "->", 0, 1)]

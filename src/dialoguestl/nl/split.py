@@ -73,6 +73,7 @@ class RawClause:
     joiner_text: str | None = None
     marker_text: str | None = None
     connective_unknown: str | None = None  # a connective word the lexicon does not know
+    locator: str | None = None  # where its thing is said to be, to tell which: "the block by the charger"
 
 
 @dataclass(frozen=True)
@@ -449,6 +450,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
             elif piece.kind == "time":
                 times.append(_time_bound(doc, piece, len(clauses) - 1, True))
     _drop_consequent_then(clauses)
+    _locating_phrases(doc, clauses, action_verbs, thing_words, world_words)
     _state_conditions(doc, clauses, action_verbs, thing_words)
     _elliptical_conditions(doc, clauses, thing_words)
     _topic_states(doc, clauses, action_verbs, thing_words)
@@ -587,6 +589,80 @@ def _topic_states(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[st
         before.aside = "mention"
 
 
+_LOCATING = {kind: sorted((tuple(p.split()) for p in _WORDS["locating"][kind]), key=len, reverse=True)
+             for kind in ("prepositions", "relatives", "apart")}
+
+
+def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str],
+                      world_words: frozenset[str]) -> None:
+    """"Pick up the block over by the charging station", "turn off the fire at the bottom
+    left", "grab the cube that sits near the charger": words after the thing acted on that
+    say where it is (lexicon 'locating') tell which one is meant; they are no part of what
+    to do. They go from the clause, and the place they name is its ``locator``. Not after a
+    verb of going or of putting ("bring the key to the chair"), nor one the domain does not
+    act with ("i want the cube on the chair")."""
+    def phrase_at(words: list[str], k: int, kind: str) -> int:
+        return next((len(p) for p in _LOCATING[kind] if tuple(words[k : k + len(p)]) == p), 0)
+
+    for number, clause in enumerate(clauses):
+        tokens = clause.tokens
+        words = [doc[i].lower_ for i in tokens]
+        said = phrase_at(words, 0, "apart")
+        before = clauses[number - 1] if number else None
+        if said and before is not None and before.aside is None and clause.joiner is None and not clause.persists \
+                and _place_words(doc, tokens, said) == len(tokens) \
+                and _names_the_world([doc[i] for i in tokens[said:]], world_words) and clause.marker is None \
+                and any(doc[i].lower_ in thing_words for i in before.tokens):
+            clause.aside = "locator"  # "the fire at the bottom left, next to the key": where, said again
+            before.locator = before.locator or _text(doc, tokens[said:])
+            continue
+        looked = _CHECKING.match(" ".join(words))  # "take a look at the stove by the key": what is looked at
+        verb = _main_verb(doc, tokens)
+        verb = tokens[0] if verb is None else verb  # (the tagger may miss a verb: "then pick up ...")
+        lemma, particle = doc[verb].lemma_, any(c.dep_ == "prt" for c in doc[verb].children)
+        acts = doc[verb].text in action_verbs or lemma in action_verbs  # (on a thing where it is: not "want it on the chair")
+        if not looked and (not acts or lemma in _WORDS["motion_verbs"] or lemma in _WORDS["locating"]["placing"] and not particle):
+            continue
+        opening = len(looked.group(0).split()) if looked else 0
+        head = next((k for k, i in enumerate(tokens) if k >= opening and i > (verb if not looked else -1)
+                     and (doc[i].pos_ in ("NOUN", "PROPN") or doc[i].lower_ in thing_words)
+                     and not _CELL_TEXT.fullmatch(doc[i].text)), None)
+        if head is None:
+            continue
+        while head + 1 < len(tokens) and (doc[tokens[head + 1]].pos_ in ("NOUN", "PROPN") or words[head + 1] in thing_words):
+            head += 1  # the whole name: "the stove fire"
+        if any(c.dep_ == "poss" for c in doc[tokens[head]].children):
+            continue  # "get your hands on the cube": no thing of the world's
+        start = head + 1 + phrase_at(words, head + 1, "relatives")
+        said = phrase_at(words, start, "prepositions")
+        if not said:
+            continue
+        end = start + said
+        end = _place_words(doc, tokens, end)
+        place = [doc[i] for i in tokens[start + said : end]]
+        # (a place named by its words; a cell stays: "the cube at (7,4)" is read as said)
+        if not place or any(t.like_num or t.text == "(" for t in place) or not (
+                _names_the_world(place, world_words) or len(place) == 1 and place[0].pos_ == "PRON"):
+            continue
+        unchanged = clause.text == _text(doc, tokens)
+        modifier = _text(doc, tokens[head + 1 : end])
+        clause.locator = None if place[0].pos_ == "PRON" else " ".join(t.text for t in place)
+        clause.tokens = tokens[: head + 1] + tokens[end:]
+        clause.text = _text(doc, clause.tokens) if unchanged else clause.text.replace(f" {modifier}", "", 1)
+
+
+def _place_words(doc: Doc, tokens: list[int], start: int) -> int:
+    """Where the words naming a place that begin at ``tokens[start]`` end: a run with no gap
+    of determiners, adjectives (a participle too: "the charging station"), nouns, numbers
+    and brackets."""
+    end = start
+    while end < len(tokens) and (end == 0 or tokens[end] == tokens[end - 1] + 1) and (doc[tokens[end]].pos_ in (
+            "DET", "ADJ", "NOUN", "PROPN", "NUM", "PRON") or doc[tokens[end]].text in ("(", ")")
+            or doc[tokens[end]].dep_ in ("amod", "compound")):
+        end += 1
+    return end
+
+
 def _shared_subjects(doc: Doc, clauses: list[RawClause], thing_words: frozenset[str]) -> None:
     """"The box must be shut and stay shut until ...", "the stove should be put out and remain
     off": a verb joined to another by "and", with no subject, object or thing of its own,
@@ -716,7 +792,7 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         head = heads.get(number - 1) or _head(doc, before, action_verbs)
         # "A, B, or C" (not "if A, B": the comma after a condition ends it)
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
-        if clause.own_verb:
+        if clause.own_verb or clause.aside == "locator":  # (where the thing before is: no order)
             continue
         if clause.marker and _DONE.fullmatch(doc[clause.tokens[0]:clause.tokens[-1] + 1].text):
             clause.text = before.text  # "put out the stove, and before it is done ...": the stove out
@@ -933,7 +1009,7 @@ def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
         return True
     # (a place it is done at, not a time: "it should be put out within 5 seconds" is the stove)
     return (verb.lemma_ in action_verbs or verb.lower_ in action_verbs) and any(
-        child.dep_ == "prep" and not any(t.like_num for t in child.subtree) for child in verb.children)
+        child.dep_ == "prep" and child.i > verb.i and not any(t.like_num for t in child.subtree) for child in verb.children)
 
 
 def _set_aside_statements(doc: Doc, clauses: list[RawClause], times: list[TimeBound],

@@ -277,6 +277,9 @@ class DomainLanguage:
             repairs.append(repair)
             doc = self.model.nlp(text)
         raw = split(doc, self.model.lexicon, self.action_verbs, self.thing_words, self.world_words)
+        for clause in raw.clauses:
+            if clause.locator:
+                clause.text = self._which_one(clause.text, clause.locator)
         # "stay away from the desk": the classifier reads what is not to be: being at the desk
         grounded = [self.grounder.ground(("be at " if clause.locative else "") + clause.text) for clause in raw.clauses]
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
@@ -355,6 +358,32 @@ class DomainLanguage:
         )
         restated = _restated_conditionals(understanding)
         return understanding.without(restated) if restated else understanding
+
+    def _which_one(self, text: str, locator: str) -> str:
+        """"Pick up the block by the charger": of the values a mention may be, the one whose
+        place is nearest (in steps along the grid) to the place the locator names; the text
+        with its name. As said if none is nearer than the others."""
+        # the places its words may name together ("the top row": both top corners)
+        named = [self.grounder.place_words[word] for word in locator.split() if word in self.grounder.place_words]
+        where = [self.grounder.places[n].values for n in set.intersection(*named)] if named else []
+        if not where:
+            return text
+        located = {place.english: place.values for place in self.domain.places()}
+        for mention in self.grounder.ground(text).mentions:
+            if len(mention.candidates) < 2:
+                continue
+            names = {value.symbol: value.english for value in self.domain.values[mention.type]}
+
+            def distance(symbol) -> float:
+                at = located.get(f"the {names[symbol]}")
+                if at is None:
+                    return float("inf")
+                return min(sum(abs(at[key] - there[key]) for key in at if key in there) for there in where)
+
+            ranked = sorted(mention.candidates, key=distance)
+            if distance(ranked[0]) < distance(ranked[1]):
+                text = re.sub(rf"\b{re.escape(mention.words)}\b", names[ranked[0]], text, count=1)
+        return text
 
     def _settle_pronouns(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
         """A pronoun stands for the nearest thing named before it, unless another reading of
