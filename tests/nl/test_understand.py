@@ -1325,3 +1325,23 @@ def test_a_place_after_a_verb_of_putting_is_where_it_goes(read, sentence, expect
 def test_what_is_looked_at_is_the_thing_not_where_it_is(read):
     result = read("take a look at the fireplace near the bottom-left corner; in case it's lit, put it out")
     assert atoms(result) == ["fireOn", "fireOff"] and relations(result) == [("if", "->", 0, 1)]
+
+
+def test_a_place_named_alone_in_a_list_of_steps_is_where_to_go(read):
+    result = read("top-left corner within 12s, then lamp on within 15s")
+    assert atoms(result) == ["robotAt(0,0)", "lampOn"]
+
+
+def test_from_there_is_no_place_to_go(read):
+    result = read("get to the top right corner, and then from there switch on the lamp")
+    assert atoms(result) == ["robotAt(8,0)", "lampOn"]
+
+
+def test_once_done_it_is_the_task_before(read):
+    result = read("close the gate, and once you've done it, make sure it stays shut")
+    assert atoms(result) == ["doorClosed"] and result.clauses[0].persists
+
+
+def test_the_order_left_open_after_a_stop(read):
+    result = read("switch the lamp on and sit on the chair; which one first, it doesn't matter")
+    assert atoms(result) == ["lampOn", "robotSittingOnChair"] and result.order_known

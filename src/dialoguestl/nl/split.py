@@ -511,7 +511,13 @@ def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: froz
             said = True
         if clause.marker or clause.aside not in (None, "remark", "relative"):
             continue
-        if leaves_it_open(_said_around(doc, clauses, number)):  # with the filler before it ("you decide")
+        # with the filler before it ("you decide"), or the words since the last stop ("; which first, it does not matter")
+        start = clause.tokens[0]
+        while start > (clauses[number - 1].tokens[-1] + 1 if number else 0) and doc[start - 1].text not in (";", ".", "!", "?", ":"):
+            start -= 1
+        own = f" {doc[clause.tokens[0] : clause.tokens[-1] + 1].text.lower()} "
+        indifferent = any(f" {cue} " in own for cue in cues["indifference"])
+        if leaves_it_open(_said_around(doc, clauses, number)) or indifferent and leaves_it_open(doc[start : clause.tokens[-1] + 1]):
             clause.aside, said = "any order", True
     return said
 

@@ -285,6 +285,7 @@ class DomainLanguage:
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
         self._settle_pronouns(raw, grounded, rankings)
+        self._places_said_alone(doc, raw, grounded, rankings)
         self._locate(raw, grounded, rankings)
         self._mark_approaches(raw, grounded, rankings)
         self._mark_headers(doc, raw, grounded, rankings)
@@ -384,6 +385,19 @@ class DomainLanguage:
             if distance(ranked[0]) < distance(ranked[1]):
                 text = re.sub(rf"\b{re.escape(mention.words)}\b", names[ranked[0]], text, count=1)
         return text
+
+    def _places_said_alone(self, doc, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
+        """"Top-right corner within 12 s, then lamp on": a place named alone, with no verb,
+        in which the classifier reads no task, is where to go."""
+        for i, clause in enumerate(raw.clauses):
+            alone = all(doc[t].pos_ in ("DET", "ADJ", "NOUN", "PROPN", "NUM", "PUNCT") for t in clause.tokens)
+            if not alone or clause.marker or clause.aside or rankings[i][0].label != NONE or not (
+                    grounded[i].places or grounded[i].cells):
+                continue
+            ground = self.grounder.ground(f"go to {clause.text}")
+            ranking = self.predictor.rank([ground.masked], self.model.embedder.embed([ground.masked]))[0]
+            if ranking[0].label != NONE:
+                clause.text, grounded[i], rankings[i] = f"go to {clause.text}", ground, ranking
 
     def _settle_pronouns(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
         """A pronoun stands for the nearest thing named before it, unless another reading of
