@@ -1345,3 +1345,18 @@ def test_once_done_it_is_the_task_before(read):
 def test_the_order_left_open_after_a_stop(read):
     result = read("switch the lamp on and sit on the chair; which one first, it doesn't matter")
     assert atoms(result) == ["lampOn", "robotSittingOnChair"] and result.order_known
+
+
+def test_a_chain_of_arrows_is_steps_one_after_another(read):
+    result = read("lamp off -> sit on chair -> stand up -> open gate")
+    assert atoms(result) == ["lampOff", "robotSittingOnChair", "robotStandingUp", "doorOpen"]
+    assert [k.kind for k in result.connectives] == ["then"] * 3
+    result = read("lamp off -> turn it on, else -> sit on chair")
+    assert [k.kind for k in result.connectives] == ["if", "else"]
+
+
+def test_terse_conditions_with_bounds_in_brackets(read):
+    result = read("within 10s: fire on -> put out (5s); fire off -> grab key (5s)")
+    assert atoms(result) == ["fireOn", "fireOff", "fireOff", "itemOnRobot(key)"]
+    assert sorted((t.seconds, t.clause) for t in result.times if t.seconds == 5) == [(5, 1), (5, 3)]
+    assert atoms(read("check fire (10s); if on -> off (10s)")) == ["fireOn", "fireOff"]

@@ -540,10 +540,19 @@ def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozense
                       thing_words: frozenset[str]) -> None:
     """"Box open: close it. Box shut? Open it.", "box open -> close it": how a thing is, set
     off by a colon, a question mark or an arrow before an order, is the order's condition
-    (not "box open -> desk lit": a list of states, one after another)."""
-    for before, after in zip(clauses, clauses[1:]):
+    (not "box open -> desk lit": a list of states, one after another; nor "lamp off -> sit
+    -> stand up": a chain of arrows, steps one after another)."""
+    def arrow(first: RawClause, second: RawClause) -> bool:
+        return any(_arrow_head(doc, i) for i in range(first.tokens[-1] + 1, second.tokens[0]))
+
+    for number, (before, after) in enumerate(zip(clauses, clauses[1:])):
         if before.marker or before.aside or after.marker or after.joiner or not before.tokens or not after.tokens:
             continue
+        if arrow(before, after) and (number > 0 and clauses[number - 1].tokens and before.joiner is None
+                                     and arrow(clauses[number - 1], before)
+                                     or number + 2 < len(clauses) and clauses[number + 2].tokens
+                                     and clauses[number + 2].joiner is None and arrow(after, clauses[number + 2])):
+            continue  # (not "box open -> shut it, else -> sit": the arrow after "else" opens its order)
         end = before.tokens[-1] + 1  # the punctuation right after it (then perhaps "do not")
         while end < after.tokens[0] and (doc[end].is_punct or doc[end].text == ">"):
             end += 1
@@ -952,6 +961,10 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
                 and doc[clause.tokens[0]].text in action_verbs and doc[clause.tokens[0]].lower_ not in _WORDS["motion_verbs"] \
                 and all(doc[i].pos_ in ("VERB", "ADP", "PART", "ADV") for i in clause.tokens):
             clause.text = f"{clause.text} {mentions[index - 1]}"  # "stove on? put out": the thing of the condition
+            continue
+        if index and clauses[index - 1].marker in _CONDITIONAL and mentions[index - 1] and clause.marker is None \
+                and all(doc[i].lower_ in _WORDS["state_particles"] or doc[i].pos_ == "ADJ" for i in clause.tokens):
+            clause.text = f"{mentions[index - 1]} {clause.text}"  # "if on -> off": the condition's thing, off
             continue
         if not _PRONOUNS.search(clause.text):
             continue
