@@ -27,6 +27,7 @@ from dialoguestl.nl import InputError, normalize
         ("grab the purple one and then sit, in one second", "grab the purple one and then sit, in 1 seconds"),
         ("one of the cubes, that one", "one of the cubes, that one"),
         ("the top-left one or whichever one applies", "the top left one or whichever one applies"),
+        ("go in 12 seconds to one corner of the room", "go in 12 seconds to one corner of the room"),
         ("the green cube in one second", "the green cube in 1 seconds"),
         # words said again for emphasis, on their own, are said once
         ("It stays open, OPEN, until you have the key, ten seconds, TEN!", "it stays open, until you have the key, 10 seconds"),

@@ -1360,3 +1360,16 @@ def test_terse_conditions_with_bounds_in_brackets(read):
     assert atoms(result) == ["fireOn", "fireOff", "fireOff", "itemOnRobot(key)"]
     assert sorted((t.seconds, t.clause) for t in result.times if t.seconds == 5) == [(5, 1), (5, 3)]
     assert atoms(read("check fire (10s); if on -> off (10s)")) == ["fireOn", "fireOff"]
+
+
+@pytest.mark.parametrize("sentence", ["fire off within 10s, stays off 20s",
+                                      "put out the fire, and then make sure it keeps off for 20 seconds"])
+def test_stays_off_said_of_a_thing_is_its_state_lasting(read, sentence):
+    result = read(sentence)
+    assert atoms(result) == ["fireOff"] and result.clauses[0].persists
+
+
+def test_one_before_a_place_is_any_of_them_and_which_is_free(read):
+    result = read("go in 12 seconds to one corner of the room, which corner is not important")
+    assert len(result.clauses) == 1 and result.clauses[0].top.name == "robotAt"
+    assert len(result.clauses[0].top.alternatives) == 4

@@ -112,6 +112,11 @@ _DESCRIBED_ONE = re.compile(rf"{_DETERMINER} (?:[a-z]+(?:-[a-z]+)? ){{1,2}}$")
 _A_UNIT_NEXT = re.compile(rf"\s*(?:\d|{_SECONDS}\b|{_MINUTES}\b|more\b|(?:or|to) (?:\d|[a-z]+ (?:{_SECONDS}|{_MINUTES})\b))")
 
 
+# "go to one corner": a word after it that no number or unit begins: one of those things (a determiner;
+# not a word for anything at all: "one thing of these", "at least one thing": how many)
+_A_THING_NEXT = re.compile(r" (?!(?:and|or|to|by|more|less|at|in|for|then|after|before|sec|things?|objects?)\b)[a-z]{3,}")
+
+
 _FIRST_STEP = re.compile(r"(?:^|(?<=: ))(?:step 1[.):]?|1(?:[.):]| -))\s+")
 
 
@@ -136,8 +141,8 @@ def _number_words(match: re.Match) -> str:
     lone = first == "one" and all(word in ("a", "an", "and") for word in rest)  # "the red one and ..."
     one_end = match.start() + 3
     if lone and (match.string.startswith(" of", one_end) or _PRONOUN_ONE.search(match.string, 0, match.start())
-                 or (_DESCRIBED_ONE.search(match.string, 0, match.start())
-                     and not _A_UNIT_NEXT.match(match.string, one_end))):
+                 or (_DESCRIBED_ONE.search(match.string, 0, match.start()) or _A_THING_NEXT.match(match.string, one_end))
+                 and not _A_UNIT_NEXT.match(match.string, one_end)):
         return match.group(0)
     out: list[str] = []
     total = current = None

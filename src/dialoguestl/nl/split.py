@@ -92,8 +92,8 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
     """The sentence's task clauses, connectives, adverbs and times. ``action_verbs``,
     ``thing_words`` and ``world_words`` are the domain's: the verbs of its phrases, the words
     naming its things, and those with every other noun its phrases use (a rug, not a thing)."""
-    pieces = [p for p in _time_pieces(doc) + lexicon.pieces(doc)
-              if not _a_things_state(doc, p, thing_words) and not _a_determiner(doc, p) and not _a_preposition(doc, p)]
+    pieces = [_lasting(doc, p) if _a_things_state(doc, p, thing_words) else p for p in _time_pieces(doc) + lexicon.pieces(doc)]
+    pieces = [p for p in pieces if p is not None and not _a_determiner(doc, p) and not _a_preposition(doc, p)]
     pieces = _resolve(pieces)
     by_start = {piece.start: piece for piece in pieces}
     segments: list[dict] = []
@@ -224,9 +224,9 @@ def _a_things_state(doc: Doc, piece: Piece, thing_words: frozenset[str]) -> bool
     if piece.kind != "negator" or piece.label != LOCATIVE:
         return False
     after = doc[piece.end] if piece.end < len(doc) else None
-    if after is None or after.is_punct and after.text != "(" or after.pos_ in ("SCONJ", "AUX", "VERB") or (
+    if after is None or after.is_punct and after.text != "(" or after.pos_ in ("SCONJ", "AUX", "VERB") or after.like_num or (
             after.pos_ == "ADP" and after.lower_ not in _WORDS["place_prepositions"]["words"]):
-        return True  # "put out the stove, and it must stay off during 30 seconds": no place to keep off
+        return True  # "put out the stove, and it must stay off during 30 seconds", "stays off 20 s": no place to keep off
     verb = doc[piece.start]
     while True:
         subject = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
@@ -235,6 +235,16 @@ def _a_things_state(doc: Doc, piece: Piece, thing_words: frozenset[str]) -> bool
         verb = verb.head  # "the stove has to stay off": the subject of the verb it completes
     return (subject is not None and subject.lower_ in thing_words and subject.lower_ not in _WORDS["actors"]
             and not any(t.is_punct for t in doc[min(subject.i, verb.i) : max(subject.i, verb.i)]))
+
+
+def _lasting(doc: Doc, piece: Piece) -> Piece | None:
+    """"It keeps off", "stays off 20 seconds": of a thing's state said with a locative
+    negator's words, the persisting verb that opens it (lexicon 'persisting') still says the
+    state lasts; the rest is the state."""
+    verb = doc[piece.start]
+    if verb.lower_ in _WORDS["persisting"] or verb.lemma_ in _WORDS["persisting"]:
+        return Piece("persist", "persist", piece.start, piece.start + 1)
+    return None
 
 
 def _resolve(pieces: list[Piece]) -> list[Piece]:
@@ -456,7 +466,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     _topic_states(doc, clauses, action_verbs, thing_words)
     _shared_subjects(doc, clauses, thing_words)
     _going_to(doc, clauses)
-    _share_verbs(doc, clauses, action_verbs)
+    _share_verbs(doc, clauses, action_verbs, thing_words)
     _set_aside_indifference(doc, clauses, world_words)  # (its "not" denies no choice: "not fussed which")
     _share_negation_in_choices(clauses)
     _resolve_pronouns(doc, clauses, action_verbs, thing_words, world_words)
@@ -797,7 +807,7 @@ _PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{_alternatives(_WORDS['place_p
 _CELL_TEXT = re.compile(r"\( \d+,\d+ \)|\( \d+ , \d+ \)")
 
 
-def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str]) -> None:
+def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str]) -> None:
     """"turn on the lamp and the fire": the second clause borrows "turn on"; in a list
     ("go to the lamp, the charger, or the door") every item does. A list item that is only
     a cell takes the whole phrase before with its cell in place ("put the key down at
@@ -822,7 +832,10 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
             clause.text = "be there"
             continue
         if clause.persists and not _has_verb(doc, clause.tokens):
-            if clause.stays_at:  # "do not leave the desk"
+            thing = next((doc[i].lower_ for i in reversed(before.tokens) if doc[i].lower_ in thing_words), None)
+            if thing and all(doc[i].lower_ in _WORDS["state_particles"] for i in clause.tokens):
+                clause.text = f"the {thing} {clause.text}"  # "fire off in 10 s, stays off 20 s": the fire's state
+            elif clause.stays_at:  # "do not leave the desk"
                 clause.text = "be at " + clause.text
             elif doc[clause.tokens[0]].pos_ in ("ADP", "ADV", "SCONJ"):  # "stay (right there) at the desk"
                 clause.text = "be " + clause.text
@@ -1123,7 +1136,9 @@ def _set_aside_indifference(doc: Doc, clauses: list[RawClause], world_words: fro
     for number, clause in enumerate(clauses):
         words = _with_its_opening(doc, clauses, number)
         said = f" {' '.join(t.lower_ for t in words)} "
-        if clause.aside or clause.marker or _names_the_world(words, world_words) or " which " not in said \
+        # (the thing chosen may be named: "which corner is not important")
+        rest = [t for t in words if not (t.i > 0 and doc[t.i - 1].lower_ in ("which", "whichever"))]
+        if clause.aside or clause.marker or _names_the_world(rest, world_words) or " which " not in said \
                 or any(t.like_num for t in words):
             continue
         if any(f" {cue} " in said for cue in _WORDS["any_order_cues"]["indifference"]):

@@ -390,9 +390,12 @@ class DomainLanguage:
         """"Top-right corner within 12 s, then lamp on": a place named alone, with no verb,
         in which the classifier reads no task, is where to go."""
         for i, clause in enumerate(raw.clauses):
-            alone = all(doc[t].pos_ in ("DET", "ADJ", "NOUN", "PROPN", "NUM", "PUNCT") for t in clause.tokens)
+            alone = all(doc[t].pos_ in ("DET", "ADJ", "NUM", "PUNCT") or doc[t].pos_ in ("NOUN", "PROPN")
+                        and (doc[t].lower_ in self.world_words or doc[t].lemma_ in self.world_words)
+                        for t in clause.tokens)  # (no word it does not know)
             if not alone or clause.marker or clause.aside or rankings[i][0].label != NONE or not (
-                    grounded[i].places or grounded[i].cells):
+                    grounded[i].places or grounded[i].cells
+                    or any(doc[t].lemma_ in self.grounder.place_words for t in clause.tokens if doc[t].pos_ == "NOUN")):
                 continue
             ground = self.grounder.ground(f"go to {clause.text}")
             ranking = self.predictor.rank([ground.masked], self.model.embedder.embed([ground.masked]))[0]
