@@ -73,7 +73,7 @@ class RawClause:
     joiner_text: str | None = None
     marker_text: str | None = None
     connective_unknown: str | None = None  # a connective word the lexicon does not know
-    locator: str | None = None  # where its thing is said to be, to tell which: "the block by the charger"
+    locator: str | None = None  # where its thing is said to be, to tell which: "the box by the sink"
 
 
 @dataclass(frozen=True)
@@ -638,14 +638,14 @@ def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozense
                 and _place_words(doc, tokens, said) == len(tokens) \
                 and _names_the_world([doc[i] for i in tokens[said:]], world_words) and clause.marker is None \
                 and any(doc[i].lower_ in thing_words for i in before.tokens):
-            clause.aside = "locator"  # "the fire at the bottom left, next to the key": where, said again
+            clause.aside = "locator"  # "the stove at the back, next to the sink": where, said again
             before.locator = before.locator or _text(doc, tokens[said:])
             continue
         looked = _CHECKING.match(" ".join(words))  # "take a look at the stove by the key": what is looked at
         verb = _main_verb(doc, tokens)
         verb = tokens[0] if verb is None else verb  # (the tagger may miss a verb: "then pick up ...")
         lemma, particle = doc[verb].lemma_, any(c.dep_ == "prt" for c in doc[verb].children)
-        acts = doc[verb].text in action_verbs or lemma in action_verbs  # (on a thing where it is: not "want it on the chair")
+        acts = doc[verb].text in action_verbs or lemma in action_verbs  # (on a thing where it is: not "want it on the desk")
         if not looked and (not acts or lemma in _WORDS["motion_verbs"] or lemma in _WORDS["locating"]["placing"] and not particle):
             continue
         opening = len(looked.group(0).split()) if looked else 0
@@ -655,9 +655,9 @@ def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         if head is None:
             continue
         while head + 1 < len(tokens) and (doc[tokens[head + 1]].pos_ in ("NOUN", "PROPN") or words[head + 1] in thing_words):
-            head += 1  # the whole name: "the stove fire"
+            head += 1  # the whole name: "the gas stove"
         if any(c.dep_ == "poss" for c in doc[tokens[head]].children):
-            continue  # "get your hands on the cube": no thing of the world's
+            continue  # "get your hands on the box": no thing of the world's
         start = head + 1 + phrase_at(words, head + 1, "relatives")
         said = phrase_at(words, start, "prepositions")
         if not said:
@@ -665,7 +665,7 @@ def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         end = start + said
         end = _place_words(doc, tokens, end)
         place = [doc[i] for i in tokens[start + said : end]]
-        # (a place named by its words; a cell stays: "the cube at (7,4)" is read as said)
+        # (a place named by its words; a cell stays: "the box at (7,4)" is read as said)
         if not place or any(t.like_num or t.text == "(" for t in place) or not (
                 _names_the_world(place, world_words) or len(place) == 1 and place[0].pos_ == "PRON"):
             continue
@@ -834,7 +834,7 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
         if clause.persists and not _has_verb(doc, clause.tokens):
             thing = next((doc[i].lower_ for i in reversed(before.tokens) if doc[i].lower_ in thing_words), None)
             if thing and all(doc[i].lower_ in _WORDS["state_particles"] for i in clause.tokens):
-                clause.text = f"the {thing} {clause.text}"  # "fire off in 10 s, stays off 20 s": the fire's state
+                clause.text = f"the {thing} {clause.text}"  # "stove off in 10 s, stays off 20 s": the stove's state
             elif clause.stays_at:  # "do not leave the desk"
                 clause.text = "be at " + clause.text
             elif doc[clause.tokens[0]].pos_ in ("ADP", "ADV", "SCONJ"):  # "stay (right there) at the desk"

@@ -908,7 +908,7 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
     return clauses, connectives, merged
 
 
-_ANCHORS = ("after", "once")  # "..., the charger within 6 seconds after the door is open": when it is counted from
+_ANCHORS = ("after", "once")  # "..., the sink within 6 seconds after the box is open": when it is counted from
 _CHECK_VERBS = frozenset(v for v in lexicon()["checking"]["verbs"] if " " not in v)
 _MOTION_VERBS = frozenset(v for v in lexicon()["motion_verbs"] if " " not in v)
 
