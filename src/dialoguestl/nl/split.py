@@ -320,7 +320,7 @@ def _next_terse_order(doc: Doc, i: int, segment: dict, action_verbs: frozenset[s
 
 
 def _a_state_in_ing(token, segment: dict) -> bool:
-    """"If standing get the cube", "if burning put it out": after "if", a participle (the
+    """"If standing get the box", "if burning put it out": after "if", a participle (the
     tagger may take it for a noun) says a state (not "before grabbing hold of the key": what
     is done before)."""
     return segment["connective"][0] in _CONDITIONAL and token.lower_.endswith("ing")
@@ -550,7 +550,7 @@ def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozense
                       thing_words: frozenset[str]) -> None:
     """"Box open: close it. Box shut? Open it.", "box open -> close it": how a thing is, set
     off by a colon, a question mark or an arrow before an order, is the order's condition
-    (not "box open -> desk lit": a list of states, one after another; nor "lamp off -> sit
+    (not "box open -> desk lit": a list of states, one after another; nor "light off -> sit
     -> stand up": a chain of arrows, steps one after another)."""
     def arrow(first: RawClause, second: RawClause) -> bool:
         return any(_arrow_head(doc, i) for i in range(first.tokens[-1] + 1, second.tokens[0]))
@@ -620,12 +620,12 @@ _LOCATING = {kind: sorted((tuple(p.split()) for p in _WORDS["locating"][kind]), 
 
 def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str],
                       world_words: frozenset[str]) -> None:
-    """"Pick up the block over by the charging station", "turn off the fire at the bottom
-    left", "grab the cube that sits near the charger": words after the thing acted on that
+    """"Pick up the box over by the sink", "turn off the stove at the back, next to
+    the sink", "grab the mug that sits near the desk": words after the thing acted on that
     say where it is (lexicon 'locating') tell which one is meant; they are no part of what
     to do. They go from the clause, and the place they name is its ``locator``. Not after a
-    verb of going or of putting ("bring the key to the chair"), nor one the domain does not
-    act with ("i want the cube on the chair")."""
+    verb of going or of putting ("bring the key to the desk"), nor one the domain does not
+    act with ("i want the mug on the desk")."""
     def phrase_at(words: list[str], k: int, kind: str) -> int:
         return next((len(p) for p in _LOCATING[kind] if tuple(words[k : k + len(p)]) == p), 0)
 
@@ -1130,7 +1130,7 @@ def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozense
 
 
 def _set_aside_indifference(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> None:
-    """"Do one of these, I'm not fussed which: ...", "take a cube, i do not care which": a
+    """"Do one of these, I'm not fussed which: ...", "take a mug, i do not care which": a
     clause that names nothing of the world, with a word of indifference (lexicon
     'any_order_cues') and "which", says the choice is free; it is no task."""
     for number, clause in enumerate(clauses):

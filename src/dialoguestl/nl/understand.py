@@ -361,7 +361,7 @@ class DomainLanguage:
         return understanding.without(restated) if restated else understanding
 
     def _which_one(self, text: str, locator: str) -> str:
-        """"Pick up the block by the charger": of the values a mention may be, the one whose
+        """"Pick up the box by the sink": of the values a mention may be, the one whose
         place is nearest (in steps along the grid) to the place the locator names; the text
         with its name. As said if none is nearer than the others."""
         # the places its words may name together ("the top row": both top corners)
@@ -387,7 +387,7 @@ class DomainLanguage:
         return text
 
     def _places_said_alone(self, doc, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
-        """"Top-right corner within 12 s, then lamp on": a place named alone, with no verb,
+        """"Top-right corner within 12 s, then light on": a place named alone, with no verb,
         in which the classifier reads no task, is where to go."""
         for i, clause in enumerate(raw.clauses):
             alone = all(doc[t].pos_ in ("DET", "ADJ", "NUM", "PUNCT") or doc[t].pos_ in ("NOUN", "PROPN")
@@ -914,10 +914,10 @@ _MOTION_VERBS = frozenset(v for v in lexicon()["motion_verbs"] if " " not in v)
 
 
 def _restated_tasks(doc, raw: SplitSentence, rankings: list[list[Ranked]], world_words: frozenset[str]) -> SplitSentence:
-    """"Open the door and plug in - the door within 8 seconds, the charger within 6 seconds
-    after", "get to (7,4) and pick up the cube, reaching it in 10 seconds and the pickup in 4
+    """"Open the box and plug in - the box within 8 seconds, the socket within 6 seconds
+    after", "get to (7,4) and pick up the mug, reaching it in 10 seconds and the pickup in 4
     after": the tasks said again, each with its bound, after a break. The closing run of
-    clauses, each with a bound (or a clause it is counted from: "after the door is open"),
+    clauses, each with a bound (or a clause it is counted from: "after the box is open"),
     each naming an earlier task that has no bound, in the order they were said, says when
     those are done: the bounds and adverbs are theirs, and the run is no task. A clause
     names a task if it names no thing the task does not, and its verb is the task's (or both
@@ -963,7 +963,7 @@ def _restated_tasks(doc, raw: SplitSentence, rankings: list[list[Ranked]], world
             moved[r] = match
             last = match if not anchor else last
         else:
-            if len(moved) - sum(r not in bounded for r in moved) < 1:
+            if not any(r in bounded for r in moved):
                 continue
             for r in range(start, len(clauses)):
                 clauses[r].aside = "restated"
