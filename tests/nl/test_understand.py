@@ -1207,12 +1207,13 @@ def test_the_tasks_said_again_with_their_bounds_are_bounds(read, sentence):
     assert [(t.seconds, t.clause) for t in result.times] == [(8, 0), (6, 1)]
 
 
-@pytest.mark.parametrize("sentence", ["walk to the gate, open the gate within 5 seconds",
-                                      "pick up the key, pick up the purple cube within 10 seconds"])
-def test_a_new_task_after_a_comma_is_not_a_restatement(read, sentence):
+@pytest.mark.parametrize(("sentence", "expected"), [
+    ("walk to the gate, open the gate within 5 seconds", ["doorOpen"]),  # (the walk is the way there)
+    ("pick up the key, pick up the purple cube within 10 seconds", ["itemOnRobot(key)", "itemOnRobot(purpleCube)"])])
+def test_a_new_task_after_a_comma_is_not_a_restatement(read, sentence, expected):
     result = read(sentence)
-    assert atoms(result)[-1] in ("doorOpen", "itemOnRobot(purpleCube)") and result.times[0].clause == len(result.clauses) - 1
-    assert len(result.clauses) == (1 if "walk" in sentence else 2)
+    assert atoms(result) == expected
+    assert [t.clause for t in result.times] == [len(expected) - 1]  # the bound stays the last task's
 
 
 def test_a_check_among_restated_bounds_is_the_whole_tasks(read):

@@ -510,8 +510,7 @@ def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: froz
     def leaves_it_open(words) -> bool:
         if _names_the_world(words, world_words) or any(c.isdigit() for t in words for c in t.text):
             return False
-        text = f" {' '.join(t.lower_ for t in words)} "
-        return any(f" {c} " in text for c in cues["indifference"]) and any(f" {c} " in text for c in cues["order"])
+        return _says_any(words, cues["indifference"]) and _says_any(words, cues["order"])
 
     for number, clause in enumerate(clauses):
         # the words after it, set off by punctuation, that make no clause: "..., does not matter which one first"
@@ -525,11 +524,16 @@ def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: froz
         start = clause.tokens[0]
         while start > (clauses[number - 1].tokens[-1] + 1 if number else 0) and doc[start - 1].text not in (";", ".", "!", "?", ":"):
             start -= 1
-        own = f" {doc[clause.tokens[0] : clause.tokens[-1] + 1].text.lower()} "
-        indifferent = any(f" {cue} " in own for cue in cues["indifference"])
+        indifferent = _says_any(doc[clause.tokens[0] : clause.tokens[-1] + 1], cues["indifference"])
         if leaves_it_open(_said_around(doc, clauses, number)) or indifferent and leaves_it_open(doc[start : clause.tokens[-1] + 1]):
             clause.aside, said = "any order", True
     return said
+
+
+def _says_any(words, phrases) -> bool:
+    """One of the phrases is among the words, word for word ("not matter" in "it does not matter")."""
+    text = f" {' '.join(t.lower_ for t in words)} "
+    return any(f" {phrase} " in text for phrase in phrases)
 
 
 def _names_some(doc: Doc, piece: Piece) -> bool:
@@ -642,7 +646,7 @@ def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozense
             before.locator = before.locator or _text(doc, tokens[said:])
             continue
         looked = _CHECKING.match(" ".join(words))  # "take a look at the stove by the key": what is looked at
-        verb = _main_verb(doc, tokens)
+        verb = main_verb(doc, tokens)
         verb = tokens[0] if verb is None else verb  # (the tagger may miss a verb: "then pick up ...")
         lemma, particle = doc[verb].lemma_, any(c.dep_ == "prt" for c in doc[verb].children)
         acts = doc[verb].text in action_verbs or lemma in action_verbs  # (on a thing where it is: not "want it on the desk")
@@ -662,8 +666,7 @@ def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         said = phrase_at(words, start, "prepositions")
         if not said:
             continue
-        end = start + said
-        end = _place_words(doc, tokens, end)
+        end = _place_words(doc, tokens, start + said)
         place = [doc[i] for i in tokens[start + said : end]]
         # (a place named by its words; a cell stays: "the box at (7,4)" is read as said)
         if not place or any(t.like_num or t.text == "(" for t in place) or not (
@@ -681,7 +684,7 @@ def _place_words(doc: Doc, tokens: list[int], start: int) -> int:
     of determiners, adjectives (a participle too: "the charging station"), nouns, numbers
     and brackets."""
     end = start
-    while end < len(tokens) and (end == 0 or tokens[end] == tokens[end - 1] + 1) and (doc[tokens[end]].pos_ in (
+    while end < len(tokens) and (end == start or tokens[end] == tokens[end - 1] + 1) and (doc[tokens[end]].pos_ in (
             "DET", "ADJ", "NOUN", "PROPN", "NUM", "PRON") or doc[tokens[end]].text in ("(", ")")
             or doc[tokens[end]].dep_ in ("amod", "compound")):
         end += 1
@@ -694,7 +697,7 @@ def _shared_subjects(doc: Doc, clauses: list[RawClause], thing_words: frozenset[
     that says how something is (a state word after it), is said of the thing the other
     verb's subject names."""
     for before, clause in zip(clauses, clauses[1:]):
-        index = _main_verb(doc, clause.tokens)
+        index = main_verb(doc, clause.tokens)
         # ("remain off": the verb that says it lasts is read apart, the state is the clause)
         verb = doc[index] if index is not None else doc[clause.tokens[0]].head
         if verb.pos_ != "VERB" or verb.dep_ != "conj" or verb.head.i not in before.tokens or clause.marker \
@@ -925,7 +928,7 @@ def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | No
     one who acts and a modal if it names them ("the robot has to reach", "you must go to")."""
     head = []
     tokens = clause.tokens
-    verb = _main_verb(doc, tokens)
+    verb = main_verb(doc, tokens)
     if verb is not None and all(doc[i].lower_ in (*_WORDS["actors"], *_ADDRESSEE) or doc[i].pos_ in ("DET", "AUX", "PART")
                                 or doc[i].lemma_ in _WORDS["obligation_verbs"] for i in tokens[: tokens.index(verb)]):
         tokens = tokens[tokens.index(verb):]
@@ -1135,13 +1138,12 @@ def _set_aside_indifference(doc: Doc, clauses: list[RawClause], world_words: fro
     'any_order_cues') and "which", says the choice is free; it is no task."""
     for number, clause in enumerate(clauses):
         words = _with_its_opening(doc, clauses, number)
-        said = f" {' '.join(t.lower_ for t in words)} "
         # (the thing chosen may be named: "which corner is not important")
         rest = [t for t in words if not (t.i > 0 and doc[t.i - 1].lower_ in ("which", "whichever"))]
-        if clause.aside or clause.marker or _names_the_world(rest, world_words) or " which " not in said \
+        if clause.aside or clause.marker or _names_the_world(rest, world_words) or not _says_any(words, ["which"]) \
                 or any(t.like_num for t in words):
             continue
-        if any(f" {cue} " in said for cue in _WORDS["any_order_cues"]["indifference"]):
+        if _says_any(words, _WORDS["any_order_cues"]["indifference"]):
             clause.aside = "remark"
 
 
@@ -1227,13 +1229,13 @@ def _from_its_verb(doc: Doc, clause: RawClause) -> str:
     """The clause's words from its verb on, the verb in its plain form: "the robot has to
     check the box", "would you mind checking the box": "check the box" (no verb of
     obligation: "has to")."""
-    verb = _main_verb(doc, clause.tokens)
+    verb = main_verb(doc, clause.tokens)
     if verb is None:
         return ""
     return " ".join(doc[i].lemma_ if i == verb else doc[i].lower_ for i in clause.tokens if i >= verb)
 
 
-def _main_verb(doc: Doc, tokens: list[int]) -> int | None:
+def main_verb(doc: Doc, tokens: list[int]) -> int | None:
     """The first verb among the tokens that is not one of obligation ("has to check": check)."""
     return next((i for i in tokens if doc[i].pos_ == "VERB" and doc[i].lemma_ not in _WORDS["obligation_verbs"]), None)
 

@@ -22,7 +22,7 @@ from dialoguestl.nl.lexicon import Lexicon, lexicon
 from dialoguestl.nl.normalize import InputError, normalize
 from dialoguestl.nl.repair import Repair, Repairer
 from dialoguestl.nl.spelling import Correction, Speller
-from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, split
+from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, main_verb, split
 from dialoguestl.stl import Atom
 
 CONFIDENCE_THRESHOLD = 0.3
@@ -929,7 +929,8 @@ def _restated_tasks(doc, raw: SplitSentence, rankings: list[list[Ranked]], world
     words = [_content_words(doc, c, world_words) for c in clauses]
 
     def verb(clause: RawClause):
-        return next((doc[i] for i in clause.tokens if doc[i].pos_ == "VERB"), None)
+        index = main_verb(doc, clause.tokens)
+        return None if index is None else doc[index]
 
     def names(r: int, e: int) -> bool:
         nouns, task = words[r][1], words[e]
