@@ -24,6 +24,7 @@ USER_ERRORS = {
     "dialoguestl.domain.base": ("DomainError", "DemoError"),
     "dialoguestl.domain.benchmark": "BenchmarkError",
     "dialoguestl.domain.paper.world": "WorldError",
+    "dialoguestl.domain.world.world": "WorldError",
     "dialoguestl.nl.normalize": "InputError",
     "dialoguestl.dialogue.session": "SessionError",
     "dialoguestl.dialogue.users": "AnswerError",
@@ -220,7 +221,8 @@ def _learn_command(args: argparse.Namespace) -> int:
     positives = [load_demo(path) for path in args.demo]
     negatives = [load_demo(path) for path in args.negative or []]
     user = _user(args.user, domain, overrides)
-    result = Session(domain, args.sentence, positives, user, negatives, overrides).run()
+    result = Session(domain, args.sentence, positives, user, negatives, overrides,
+                     untimed=True if args.untimed else None).run()
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
         return 0
@@ -398,6 +400,7 @@ def build_parser() -> argparse.ArgumentParser:
     learn.add_argument("--negative", action="append", help="demo file of a negative demonstration")
     learn.add_argument("--world", help="built-in domain name or world file (default: paper)")
     learn.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override, e.g. lamp=off")
+    learn.add_argument("--untimed", action="store_true", help="no time limits: every bound is [0,inf] (untimed worlds say so themselves)")
     learn.add_argument("--user", default="terminal", help="terminal (default), scripted:FILE or oracle:FORMULA")
     learn.add_argument("--json", action="store_true", help="print the result as JSON")
     learn.set_defaults(run=_learn_command)

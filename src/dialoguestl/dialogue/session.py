@@ -176,6 +176,7 @@ class Session:
         negatives: Sequence[Sequence[str]] = (),
         overrides: dict | None = None,
         language: DomainLanguage | None = None,
+        untimed: bool | None = None,
     ) -> None:
         if not positives:
             raise SessionError("give at least one demonstration of the task")
@@ -184,6 +185,7 @@ class Session:
         self.user = user
         self.overrides = dict(overrides or {})
         self.language = language or language_for(domain)
+        self.untimed = domain.untimed if untimed is None else untimed  # no time limits: every bound is inf
         self.exchanges: list[Exchange] = []
         self.rejected: list[str] = []  # why each candidate the answers ruled out was
         self.inapplicable: set[str] = set()  # the questions answered "does not apply"
@@ -547,6 +549,8 @@ class Session:
 
     def _fill_bounds(self, chosen: Candidate, task: _Task, understanding: Understanding) -> Formula:
         formula = chosen.formula
+        if self.untimed:
+            return simplify(_strip_params(formula))
         values: dict[str, int] = {}
         times = list(understanding.times)
         for node, role, context in _temporal_nodes(formula):

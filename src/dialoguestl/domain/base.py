@@ -40,6 +40,7 @@ class Value:
     symbol: str | int
     english: str
     words: tuple[str, ...] = ()
+    number: int | None = None  # a numbered value ("floor 2"): named by its number beside one of its words
 
 
 @dataclass(frozen=True)
@@ -75,6 +76,7 @@ class Domain(ABC):
 
     name: str
     idle_action: str  # the action that only lets a step pass
+    untimed: bool = False  # its tasks say no time limits: every bound is [0,inf], and none is asked
 
     @property
     @abstractmethod

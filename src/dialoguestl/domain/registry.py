@@ -5,13 +5,18 @@ from __future__ import annotations
 from pathlib import Path
 
 from dialoguestl.domain.base import Domain, DomainError
+from dialoguestl.domain.files import read_json
 from dialoguestl.domain.paper import GridWorld
+from dialoguestl.domain.paper.world import WorldError as PaperWorldError
+from dialoguestl.domain.world import FileWorld, WorldError, read_world
 
-BUILT_IN = {"paper": GridWorld.default}
+BUILT_IN = {"paper": GridWorld.default, "cleanup": lambda: FileWorld.built_in("cleanup"),
+            "drone": lambda: FileWorld.built_in("drone")}
 
 
 def load_domain(name_or_path: str, base: Path | None = None) -> Domain:
-    """A built-in domain (``paper``), or the paper's world read from a file in its format.
+    """A built-in domain (``paper``, ``cleanup``, ``drone``), or a world file: one in the
+    world format (``docs/world-format.md``, it has a ``map``), else one in the paper authors' format.
 
     A relative path is taken relative to ``base`` (the folder of the file naming it).
     """
@@ -22,4 +27,10 @@ def load_domain(name_or_path: str, base: Path | None = None) -> Domain:
         path = base / path
     if not path.exists():
         raise DomainError(f"world {name_or_path!r} is neither a built-in domain ({', '.join(BUILT_IN)}) nor a file")
-    return GridWorld.from_file(path)
+    description = read_json(path, "world", WorldError)
+    if isinstance(description, dict) and "map" in description:
+        return read_world(description, path.stem, where=f"world file {path.name!r}")
+    try:
+        return GridWorld.from_description(description, path.stem)
+    except PaperWorldError as error:
+        raise PaperWorldError(f"{error} (a world in DialogueSTL's own format has a 'map'; see docs/world-format.md)") from None

@@ -15,6 +15,9 @@ from dialoguestl.nl.lexicon import lexicon
 _WORDS = "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True))
 _CELL = re.compile(rf"(?:\b(?:the |a )?(?:{_WORDS}) )?\(\s*(\d+)\s*,\s*(\d+)\s*\)")
 _DETERMINERS = lexicon()["determiners"]
+_ORDINALS = lexicon()["ordinals"]["words"]
+_NUMBER_WORDS = frozenset(lexicon()["ordinals"]["number_words"])
+_GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"],
              *(d for kind in ("any", "every") for d in _DETERMINERS[kind] if " " not in d)}
 
@@ -64,6 +67,19 @@ class Grounder:
             if index:
                 self.word_values[type_name] = index
         self.order = {type_name: [v.symbol for v in values] for type_name, values in domain.values.items()}
+        # numbered values ("floor 2"): the nouns all of a type's values share, and each number's value
+        self.numbered: dict[str, dict[int, object]] = {}
+        self.number_nouns: dict[str, str] = {}  # noun -> its type
+        self.number_noun: dict[str, str] = {}  # type -> the noun its English names use
+        for type_name, values in domain.values.items():
+            numbers = {v.number: v.symbol for v in values if v.number is not None}
+            if not numbers:
+                continue
+            self.numbered[type_name] = numbers
+            shared = set.intersection(*(set(v.words) for v in values))
+            for noun in shared:
+                self.number_nouns[noun] = type_name
+            self.number_noun[type_name] = values[0].english.split()[0]  # "floor" of "floor 1"
         self.places = list(domain.places())
         self.place_words: dict[str, set[int]] = {}  # word -> the places it may name
         for number, place in enumerate(self.places):
@@ -122,7 +138,64 @@ class Grounder:
             i = max(end, i + 1)
         return tuple(found)
 
+    def name_numbers(self, text: str) -> str:
+        """Numbered things in one spelling, "floor 3": "the third floor", "the 3rd floor",
+        "floor number 3", "floor #3", "lm3" (a type's other nouns become the one its names
+        use), and "the second one" after a numbered thing. So no ordinal reads as an order
+        ("first") or a unit ("second")."""
+        if not self.numbered:
+            return text
+        nouns = "|".join(sorted(map(re.escape, self.number_nouns), key=len, reverse=True))
+        ordinals = "|".join(sorted(map(re.escape, _ORDINALS), key=len, reverse=True))
+        numbers = "|".join(sorted(map(re.escape, _NUMBER_WORDS), key=len, reverse=True))
+        pattern = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one)s?\b"
+                             rf"|(?P<named>{nouns})(?: (?:{numbers}))? ?#? ?(?P<number>\d+)\b)")
+        last: list[str] = []
+
+        def spelled(match: re.Match) -> str:
+            noun = match["noun"] or match["named"]
+            if noun == "one":
+                if not last:
+                    return match[0]
+                type_name = last[-1]
+            else:
+                type_name = self.number_nouns[noun]
+            last.append(type_name)
+            number = _ORDINALS[match["ordinal"]] if match["ordinal"] else int(match["number"])
+            return f"{self.number_noun[type_name]} {number}"
+
+        return pattern.sub(spelled, text)
+
+    def _numbered(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
+        """A numbered value by its noun and number: "floor 3", "the third floor", "landmark
+        number 2", "lm2" (a number no value has is left to the plain words: which one?)."""
+        def noun(word: str) -> str | None:
+            found = _stem(word, self.number_nouns)
+            return self.number_nouns[found] if found is not None else None
+
+        def found(type_name: str | None, number: int | None, end: int) -> tuple[int, Mention] | None:
+            symbol = self.numbered.get(type_name, {}).get(number)
+            if symbol is None:
+                return None
+            return end, Mention(type_name, " ".join(tokens[start:end]), (symbol,))
+
+        word = tokens[start]
+        if (glued := _GLUED.match(word)) and noun(glued[1]):
+            return found(noun(glued[1]), int(glued[2]), start + 1)
+        after = tokens[start + 1] if start + 1 < len(tokens) else ""
+        if _number(word) is not None and noun(after):
+            return found(noun(after), _number(word), start + 2)
+        if noun(word):
+            end = start + 1
+            if end < len(tokens) and tokens[end] in _NUMBER_WORDS:
+                end += 1
+            if end < len(tokens) and _number(tokens[end]) is not None and tokens[end] not in _ORDINALS:
+                return found(noun(word), _number(tokens[end]), end + 1)
+        return None
+
     def _mention(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
+        if self.numbered and (numbered := self._numbered(tokens, start)) is not None:
+            return numbered
         for type_name, index in self.word_values.items():
             end = start
             candidates: set | None = None
@@ -134,6 +207,14 @@ class Grounder:
                 ordered = tuple(s for s in self.order[type_name] if s in candidates)
                 return end, Mention(type_name, " ".join(tokens[start:end]), ordered)
         return None
+
+
+def _number(word: str) -> int | None:
+    """The number a word says: "3", "#3", "third", "3rd"."""
+    word = word.lstrip("#")
+    if word.isdigit():
+        return int(word)
+    return _ORDINALS.get(word)
 
 
 def _whichever(before: Sequence[str]) -> bool:

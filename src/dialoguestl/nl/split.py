@@ -1327,6 +1327,10 @@ _APPROACH = re.compile(rf"^(?:{_alternatives(_WORDS['motion_verbs'])})(?: (?:{_a
                        rf"(?: (?:{_alternatives(_WORDS['motion_prepositions'])}))?(?P<place>(?: [a-z]+)*)$")
 
 
+_ALL_DETERMINERS = frozenset(w for kind, words in _WORDS["determiners"].items() if kind != "about"
+                             for phrase in words for w in phrase.split())
+
+
 def _mark_approaches(doc: Doc, clauses: list[RawClause]) -> None:
     """"Walk over to the window and shut it", "head over and open it": going to the thing
     the next clause acts on is part of that act, not a task of its own. The next clause
@@ -1339,9 +1343,9 @@ def _mark_approaches(doc: Doc, clauses: list[RawClause]) -> None:
             continue
         if match["place"].split() == ["there"] and any(_CELL_TEXT.search(c.text) for c in clauses[number - 1: number]):
             continue
-        place = [w for w in match["place"].split() if w != "there"]
-        if place and place[-1] not in after.text.split():
-            continue
+        place = [w for w in match["place"].split() if w != "there" and w not in _ALL_DETERMINERS]
+        if any(w not in after.text.split() for w in place) or _APPROACH.match(after.text):
+            continue  # another place ("go to the green one, then the blue one"), or going on
         clause.aside = "approach"
         after.joiner, after.joiner_text = clause.joiner, clause.joiner_text
         after.connective_unknown = clause.connective_unknown

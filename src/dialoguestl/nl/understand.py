@@ -270,6 +270,7 @@ class DomainLanguage:
 
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)
+        normalized = replace(normalized, text=self.grounder.name_numbers(normalized.text))
         doc = self.model.nlp(normalized.text)
         repairs: list[Repair] = []
         while len(repairs) < MAX_REPAIRS and (repaired := self.model.repairer.repair(doc)) is not None:
@@ -287,6 +288,7 @@ class DomainLanguage:
         self._settle_pronouns(raw, grounded, rankings)
         self._places_said_alone(doc, raw, grounded, rankings)
         self._locate(raw, grounded, rankings)
+        self._there_a_thing(raw, grounded, rankings)
         self._mark_approaches(raw, grounded, rankings)
         self._mark_headers(doc, raw, grounded, rankings)
         raw = _restated_tasks(doc, raw, rankings, self.world_words)
@@ -439,6 +441,28 @@ class DomainLanguage:
                 rankings[i] = [top] + [Ranked(r.label, located[0].probability) if r is rankings[i][0] else r
                                        for r in rankings[i] if r is not located[0]]
 
+    def _there_a_thing(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
+        """"Go to the red room and stay there": "there", in a clause that names nothing, is
+        the thing last named that the robot can be in or at (a value, not a place on the
+        grid); the reading is the likeliest atom about a thing of that type, with the top
+        one's confidence."""
+        last: tuple[str, object] | None = None
+        for i, clause in enumerate(raw.clauses):
+            ground = grounded[i]
+            names_nothing = not (ground.mentions or ground.places or ground.cells)
+            if last is not None and names_nothing and _PLACE_PRONOUNS.search(clause.text):
+                located = [r for r in rankings[i] if r.label != NONE and any(
+                    param.type == last[0] for param in self.domain.atom_specs[r.label].params)]
+                if located and located[0] is not rankings[i][0]:
+                    top = Ranked(located[0].label, rankings[i][0].probability)
+                    rankings[i] = [top] + [Ranked(r.label, located[0].probability) if r is rankings[i][0] else r
+                                           for r in rankings[i] if r is not located[0]]
+            single = [m for m in ground.mentions if len(m.candidates) == 1]
+            if ground.places or ground.cells:
+                last = None
+            elif single:
+                last = (single[-1].type, single[-1].candidates[0])
+
     def _kept_as_it_is(self, doc, made: Clause, clause: RawClause, ground: Grounded, before: Clause | None,
                        before_ground: Grounded | None) -> Clause:
         """"The box should end up in your hand and stay there": a thing that stays, naming
@@ -582,6 +606,10 @@ class DomainLanguage:
             values = [v.symbol for v in self.domain.values[param.type]]
             if param.type in self.grounder.word_values:
                 mention = next((m for m in ground.mentions if m.type == param.type), None)
+                pointed = there.values.get(param.type) if mention is None and there and there.values else None
+                if pointed is not None:  # "stay there", after the red room
+                    slots.append(Slot(param.name, param.type, pointed, "sentence"))
+                    continue
                 candidates = mention.candidates if mention else tuple(values)
                 if mention and len(candidates) > 1 and mention.reference in ("any", "indefinite"):  # "a box": any
                     slots.append(Slot(param.name, param.type, None, "any", candidates))  # a choice among them
@@ -706,6 +734,9 @@ def _location(ground: Grounded, exclude: Sequence[tuple[int, int]] = (), last: b
     for place in reversed(ground.places) if last else ground.places:
         if not any(start <= place.start < end for start, end in exclude):
             return Location(values=place.values, alternatives=place.alternatives)
+    single = [m for m in ground.mentions if len(m.candidates) == 1]
+    if last and single:  # "go to the red room and stay there": the thing named, for "there"
+        return Location(values={single[-1].type: single[-1].candidates[0]})
     return None
 
 

@@ -1,0 +1,645 @@
+"""Worlds written as files: a grid on one or more levels, with rooms, landmarks, items and
+devices, and the atoms that talk about them. The format is documented in
+``docs/world-format.md``; :func:`read_world` checks a description and names the field at
+fault. A robot moves between open cells (a wall or the grid's edge leaves it where it is),
+and between levels with ``ascend`` / ``descend`` onto the same cell of the next level.
+
+Every signal is minus the number of actions still needed before the atom holds (found by
+breadth-first search over the cells), and 1 while it holds, so ``!a`` is false exactly
+where ``a`` holds and the planner's lower bound is the signal itself.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections import deque
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+from functools import cached_property
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
+from dialoguestl.domain.files import read_json
+
+Position = tuple[int, int, int]  # (level, x, y); levels count from 0 here, from 1 in names
+MOVES = {"up": (0, -1), "down": (0, 1), "left": (-1, 0), "right": (1, 0)}
+CLIMBS = {"ascend": 1, "descend": -1}
+WALL, OPEN = "#", "."
+MAX_SIDE = 60
+MAX_LEVELS = 9
+# atom kind -> the parameter type it takes (None: none) and which part of the world it names
+KINDS = {"in_room": "room", "on_level": "level", "at_landmark": "landmark", "holding": "item", "device": None}
+_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+
+
+class WorldError(ValueError):
+    """A world file that cannot be read; names the field at fault."""
+
+
+@dataclass(frozen=True)
+class Thing:
+    """A named part of a world: a room, level, landmark, item or device."""
+
+    name: str  # its symbol in formulas
+    english: str
+    words: tuple[str, ...]
+    colour: str | None = None
+    cells: frozenset[Position] = frozenset()
+    number: int | None = None  # a numbered thing ("floor 2", "landmark 1")
+    states: tuple[str, ...] = ()  # a device's states
+    actions: Mapping[str, str] | None = None  # a device's action -> the state it sets
+    start: str | None = None  # a device's state at the start
+
+
+@dataclass(frozen=True)
+class Layout:
+    width: int
+    height: int
+    levels: int
+    open: frozenset[Position]
+    rooms: tuple[Thing, ...]
+    level_things: tuple[Thing, ...]
+    landmarks: tuple[Thing, ...]
+    items: tuple[Thing, ...]
+    devices: tuple[Thing, ...]
+    start: Position
+
+
+@dataclass(frozen=True)
+class AtomKind:
+    name: str
+    kind: str
+    holds: str
+    fails: str
+    device: str | None = None
+    state: str | None = None
+    phrases: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class WorldState:
+    robot: Position
+    items: tuple[tuple[str, Position | None], ...]  # None: carried
+    devices: tuple[tuple[str, str], ...]
+
+
+class FileWorld(Domain):
+    """A domain read from a world file."""
+
+    idle_action = "wait"
+
+    def __init__(self, layout: Layout, atoms: Sequence[AtomKind], name: str, untimed: bool,
+                 description: Mapping, nouns: Mapping[str, tuple[str, ...]]) -> None:
+        self.name = name
+        self.layout = layout
+        self.atom_kinds = tuple(atoms)
+        self.untimed = untimed
+        self.description = description  # as read: what `dialoguestl world` prints
+        self.nouns = nouns  # parameter type -> the nouns every one of its things answers to
+        self._distances: dict[frozenset[Position], dict[Position, int]] = {}
+
+    @classmethod
+    def from_file(cls, path: str | Path, name: str | None = None) -> FileWorld:
+        description = read_json(path, "world", WorldError)
+        return read_world(description, name or Path(path).stem, where=f"world file {Path(path).name!r}")
+
+    @classmethod
+    def built_in(cls, name: str) -> FileWorld:
+        text = resources.files("dialoguestl.domain.world").joinpath(f"{name}.json").read_text()
+        return read_world(json.loads(text), name, where=f"built-in world {name!r}")
+
+    # Vocabulary ----------------------------------------------------------------------
+
+    @cached_property
+    def _types(self) -> dict[str, tuple[Thing, ...]]:
+        layout = self.layout
+        return {"room": layout.rooms, "level": layout.level_things, "landmark": layout.landmarks,
+                "item": layout.items}
+
+    @cached_property
+    def values(self) -> Mapping[str, Sequence[Value]]:
+        used = {KINDS[kind.kind] for kind in self.atom_kinds} - {None}
+        return {type_name: tuple(Value(t.number if t.number is not None else t.name, t.english, t.words, t.number)
+                                 for t in things)
+                for type_name, things in self._types.items() if type_name in used and things}
+
+    @cached_property
+    def atom_specs(self) -> Mapping[str, AtomSpec]:
+        specs = {}
+        for kind in self.atom_kinds:
+            type_name = KINDS[kind.kind]
+            params = (ParamSpec(type_name, type_name),) if type_name else ()
+            specs[kind.name] = AtomSpec(kind.name, params, kind.holds, kind.fails, self._signal(kind))
+        return specs
+
+    @cached_property
+    def actions(self) -> Sequence[str]:
+        climbs = list(CLIMBS) if self.layout.levels > 1 else []
+        items = [item.name for item in self.layout.items]
+        devices = [action for device in self.layout.devices for action in device.actions]
+        return [*MOVES, *climbs, self.idle_action, *(f"pick:{i}" for i in items), *(f"drop:{i}" for i in items),
+                *devices]
+
+    @cached_property
+    def settings(self) -> Mapping[str, Sequence[str]]:
+        out: dict[str, tuple[str, ...]] = {}
+        if self.layout.rooms:
+            out["room"] = tuple(room.name for room in self.layout.rooms)
+        if self.layout.levels > 1:
+            out["floor"] = tuple(str(n) for n in range(1, self.layout.levels + 1))
+        for device in self.layout.devices:
+            out[device.name] = device.states
+        return out
+
+    # Physics ---------------------------------------------------------------------------
+
+    def initial_state(self, overrides: Mapping[str, str] | None = None) -> WorldState:
+        layout = self.layout
+        robot = layout.start
+        devices = {device.name: device.start for device in layout.devices}
+        overrides = dict(overrides or {})
+        for key, word in overrides.items():
+            if key not in self.settings:
+                known = ", ".join(self.settings) or "none"
+                raise DomainError(f"unknown setting {key!r}; the {self.name} world's settings are {known}")
+            if str(word) not in self.settings[key]:
+                raise DomainError(f"setting {key!r} takes {', '.join(self.settings[key])}, not {word!r}")
+        if "floor" in overrides:
+            level = int(overrides["floor"]) - 1
+            robot = (level, robot[1], robot[2])
+            if robot not in layout.open:
+                robot = min((p for p in layout.open if p[0] == level), key=lambda p: _plane(p, layout.start))
+        if "room" in overrides:
+            room = next(r for r in layout.rooms if r.name == overrides["room"])
+            robot = self._entrance(room.cells, robot[0])
+        for device in layout.devices:
+            if device.name in overrides:
+                devices[device.name] = overrides[device.name]
+        items = tuple((item.name, next(iter(item.cells))) for item in layout.items)
+        return WorldState(robot, items, tuple(devices.items()))
+
+    def _entrance(self, cells: frozenset[Position], level: int) -> Position:
+        """Where a robot set inside a room stands: the room's cell (on ``level`` if the room is
+        there) nearest the start, the way it would have come in."""
+        here = [c for c in cells if c[0] == level] or sorted(cells)
+        start = (level, *self.layout.start[1:])
+        return min(here, key=lambda c: (self.distance(c, frozenset({start})), c))
+
+    def step(self, state: WorldState, action: str) -> WorldState:
+        where = f"at {self.describe_position(state.robot)}"
+        if action in MOVES:
+            dx, dy = MOVES[action]
+            level, x, y = state.robot
+            target = (level, x + dx, y + dy)
+            return replace(state, robot=target) if target in self.layout.open else state
+        if action in CLIMBS and self.layout.levels > 1:
+            level, x, y = state.robot
+            target = (level + CLIMBS[action], x, y)
+            return replace(state, robot=target) if target in self.layout.open else state
+        if action == self.idle_action:
+            return state
+        verb, _, name = action.partition(":")
+        if verb in ("pick", "drop") and name:
+            items = dict(state.items)
+            if name not in items:
+                raise DemoError(f"'{action}' {where}: there is no item {name!r}; items are "
+                                f"{', '.join(items) or 'none'}")
+            if verb == "pick":
+                if items[name] is None:
+                    raise DemoError(f"'{action}' {where}: the robot already holds the {name}")
+                if items[name] != state.robot:
+                    raise DemoError(f"'{action}' {where}: the {name} is at {self.describe_position(items[name])}")
+                items[name] = None
+            else:
+                if items[name] is not None:
+                    raise DemoError(f"'{action}' {where}: the robot does not hold the {name}")
+                items[name] = state.robot
+            return replace(state, items=tuple(items.items()))
+        for device in self.layout.devices:
+            if action in device.actions:
+                if state.robot not in device.cells:
+                    cell = self.describe_position(next(iter(device.cells)))
+                    raise DemoError(f"'{action}' {where}: the {device.english} is at {cell}")
+                devices = dict(state.devices)
+                devices[device.name] = device.actions[action]
+                return replace(state, devices=tuple(devices.items()))
+        raise DemoError(f"unknown action {action!r} {where}; actions are {', '.join(self.actions)}")
+
+    # Signals ---------------------------------------------------------------------------
+
+    def distance(self, position: Position, targets: frozenset[Position]) -> float:
+        """The fewest actions from ``position`` to any of ``targets`` (inf if none is reachable)."""
+        if targets not in self._distances:
+            self._distances[targets] = self._search(targets)
+        return self._distances[targets].get(position, math.inf)
+
+    def _search(self, targets: frozenset[Position]) -> dict[Position, int]:
+        """Breadth-first search backwards from the targets: every move can be undone."""
+        found = {cell: 0 for cell in targets if cell in self.layout.open}
+        queue = deque(found)
+        steps = [(0, dx, dy) for dx, dy in MOVES.values()] + [(d, 0, 0) for d in CLIMBS.values()]
+        while queue:
+            cell = queue.popleft()
+            for dl, dx, dy in steps:
+                near = (cell[0] + dl, cell[1] + dx, cell[2] + dy)
+                if near in self.layout.open and near not in found:
+                    found[near] = found[cell] + 1
+                    queue.append(near)
+        return found
+
+    def _signal(self, kind: AtomKind):
+        layout = self.layout
+
+        def reach(position: Position, cells: frozenset[Position]) -> float:
+            return 1.0 if position in cells else -self.distance(position, cells)
+
+        if kind.kind == "in_room":
+            cells = {room.name: room.cells for room in layout.rooms}
+            return lambda state, room: reach(state.robot, cells[room])
+        if kind.kind == "on_level":
+            cells = {thing.number: thing.cells for thing in layout.level_things}
+            return lambda state, level: reach(state.robot, cells[level])
+        if kind.kind == "at_landmark":
+            cells = {mark.number if mark.number is not None else mark.name: mark.cells for mark in layout.landmarks}
+            return lambda state, mark: reach(state.robot, cells[mark])
+
+        if kind.kind == "holding":
+            def holding(state: WorldState, item: str) -> float:
+                cell = dict(state.items)[item]
+                return 1.0 if cell is None else -self.distance(state.robot, frozenset({cell})) - 1.0
+
+            return holding
+        device = next(d for d in layout.devices if d.name == kind.device)
+
+        def in_state(state: WorldState) -> float:
+            if dict(state.devices)[device.name] == kind.state:
+                return 1.0
+            return -self.distance(state.robot, device.cells) - 1.0
+
+        return in_state
+
+    def relevant_part(self, state: WorldState, atoms) -> tuple:
+        """The robot's cell, the items the atoms name and the devices they name: an item
+        moves only when picked up or dropped, a device changes only by its own actions."""
+        items = {atom.args[0] for atom in atoms if self._kind(atom.name).kind == "holding"}
+        devices = {self._kind(atom.name).device for atom in atoms}
+        return (state.robot, tuple(p for p in state.items if p[0] in items),
+                tuple(p for p in state.devices if p[0] in devices))
+
+    def _kind(self, name: str) -> AtomKind:
+        return next(kind for kind in self.atom_kinds if kind.name == name)
+
+    def steps_to_hold(self, atom, state: WorldState) -> int:
+        """The signal below 0 is the actions still needed (see the module's docstring)."""
+        value = self.signal(atom, state)
+        return 0 if value >= 0 else (10**6 if math.isinf(value) else math.ceil(-value))
+
+    # Settings, keys, learning --------------------------------------------------------
+
+    def settings_of(self, state: WorldState) -> dict[str, str]:
+        out = {}
+        room = next((r.name for r in self.layout.rooms if state.robot in r.cells), None)
+        if room is not None:
+            out["room"] = room
+        if self.layout.levels > 1:
+            out["floor"] = str(state.robot[0] + 1)
+        out.update(dict(state.devices))
+        return out
+
+    @property
+    def keys(self) -> Mapping[str, Sequence[str]]:
+        items = [item.name for item in self.layout.items]
+        keys: dict[str, tuple[str, ...]] = {
+            "ArrowUp": ("up",), "ArrowDown": ("down",), "ArrowLeft": ("left",), "ArrowRight": ("right",),
+            "w": (self.idle_action,)}
+        if self.layout.levels > 1:
+            keys |= {"PageUp": ("ascend",), "PageDown": ("descend",), "+": ("ascend",), "-": ("descend",)}
+        if items:
+            keys |= {"p": tuple(f"pick:{i}" for i in items), "d": tuple(f"drop:{i}" for i in items)}
+        for device in self.layout.devices:
+            key = next((c for c in device.name.lower() if c.isalpha() and c not in keys and c not in "pdw"), None)
+            if key is not None:
+                keys[key] = tuple(device.actions)
+        return keys
+
+    @cached_property
+    def _cells(self) -> list[Position]:
+        return sorted(self.layout.open)
+
+    def features(self, state: WorldState) -> np.ndarray:
+        """The robot's cell one-hot and as coordinates, each item's cell and whether it is
+        carried, each device's state one-hot."""
+        layout = self.layout
+        index = {cell: number for number, cell in enumerate(self._cells)}
+        one_hot = np.zeros(len(self._cells))
+        one_hot[index[state.robot]] = 1.0
+        scale = (max(layout.levels - 1, 1), max(layout.width - 1, 1), max(layout.height - 1, 1))
+        values = [*one_hot, *(c / s for c, s in zip(state.robot, scale))]
+        for _, cell in state.items:
+            here = cell if cell is not None else state.robot
+            values += [*(c / s for c, s in zip(here, scale)), float(cell is None)]
+        devices = dict(state.devices)
+        for device in layout.devices:
+            values += [float(devices[device.name] == s) for s in device.states]
+        return np.array(values, dtype=np.float32)
+
+    def randomize(self, state: WorldState, rng: np.random.Generator) -> WorldState:
+        """The robot on a random open cell."""
+        return replace(state, robot=self._cells[int(rng.integers(len(self._cells)))])
+
+    def training_phrases(self) -> Mapping[str, Sequence[str]]:
+        """Each atom's phrases: the file's own, and the templates of its kind
+        (``phrases.json``), each said of every thing it can name."""
+        templates = json.loads(resources.files("dialoguestl.domain.world").joinpath("phrases.json").read_text())
+        out: dict[str, list[str]] = {}
+        for kind in self.atom_kinds:
+            type_name = KINDS[kind.kind]
+            if kind.kind == "device":
+                device = next(d for d in self.layout.devices if d.name == kind.device)
+                said = [t.format(device=device.english, state=kind.state) for t in templates["device"]]
+                said += [p.format(device=device.english) for p in kind.phrases]
+            else:
+                things = self._types[type_name]
+                said = [template.format(**{type_name: _name_of(thing, number, self.nouns[type_name])})
+                        for number, template in enumerate([*templates[kind.kind], *kind.phrases])
+                        for thing in things[number % len(things): number % len(things) + 1]]
+            out[kind.name] = list(dict.fromkeys(said))
+        out["none"] = list(templates["none"])
+        return out
+
+    # Messages and pictures -------------------------------------------------------------
+
+    def describe_position(self, position: Position) -> str:
+        level, x, y = position
+        cell = f"({x}, {y})"
+        return f"{cell} on {self.layout.level_things[level].english}" if self.layout.levels > 1 else cell
+
+    def describe(self, state: WorldState) -> str:
+        where = self.describe_position(state.robot)
+        room = next((r.english for r in self.layout.rooms if state.robot in r.cells), None)
+        return f"robot at {where}" + (f", in the {room}" if room else "")
+
+    def picture(self, trace: Sequence[WorldState], current: bool = False):
+        from dialoguestl.domain.world.render import draw
+
+        return draw(self, trace, current)
+
+    def ascii_art(self, trace: Sequence[WorldState]) -> str:
+        from dialoguestl.domain.world.render import ascii_art
+
+        return ascii_art(self, trace)
+
+
+def _plane(a: Position, b: Position) -> int:
+    return abs(a[1] - b[1]) + abs(a[2] - b[2])
+
+
+ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth")
+
+
+def _name_of(thing: Thing, number: int, nouns: Sequence[str]) -> str:
+    """One of the ways to name a thing, varied with ``number``: "the red room", "the red
+    area"; "floor 2", "the second floor", "level 2"."""
+    noun = nouns[number % len(nouns)] if nouns else None
+    if thing.number is not None:
+        noun = noun or thing.english.split()[0]
+        return (f"{noun} {thing.number}", f"the {ORDINALS[thing.number - 1]} {noun}")[number % 2]
+    words = thing.english.split()
+    if noun and number % 3 == 2 and len(words) > 1 and words[-1] in nouns:
+        words[-1] = noun
+    return "the " + " ".join(words)
+
+
+# Reading a world description ---------------------------------------------------------
+
+def read_world(description: object, name: str, where: str = "world") -> FileWorld:
+    """The domain a world description gives, or a :class:`WorldError` naming the field."""
+    return _Reader(where).world(description, name)
+
+
+class _Reader:
+    def __init__(self, where: str) -> None:
+        self.where = where
+
+    def fail(self, path: str, message: str):
+        raise WorldError(f"{self.where}: {path}: {message}")
+
+    def need(self, mapping: Mapping, key: str, path: str, kind: type | tuple, default=...):
+        if key not in mapping:
+            if default is not ...:
+                return default
+            self.fail(path or "the top level", f"has no field {key!r}")
+        value = mapping[key]
+        kinds = kind if isinstance(kind, tuple) else (kind,)
+        if not isinstance(value, kinds) or (isinstance(value, bool) and bool not in kinds):
+            names = " or ".join({int: "a number", str: "text", list: "a list", dict: "an object",
+                                 bool: "true or false"}[k] for k in kinds)
+            self.fail(f"{path}.{key}" if path else key, f"must be {names}, not {json.dumps(value)}")
+        return value
+
+    def words(self, entry: Mapping, path: str) -> tuple[str, ...]:
+        words = self.need(entry, "words", path, list, [])
+        for number, word in enumerate(words):
+            if not isinstance(word, str) or not word.strip():
+                self.fail(f"{path}.words[{number}]", f"must be a word, not {json.dumps(word)}")
+        return tuple(w.lower().strip() for w in words)
+
+    def world(self, description: object, name: str) -> FileWorld:
+        if not isinstance(description, Mapping):
+            self.fail("the top level", "must be an object")
+        for key in description:
+            if key not in ("format", "name", "about", "untimed", "levels", "map", "nouns", "rooms", "landmarks",
+                           "items", "devices", "start", "atoms", "level_words"):
+                self.fail(key, "is not a field of a world file (see docs/world-format.md)")
+        untimed = self.need(description, "untimed", "", bool, False)
+        maps = self.need(description, "map", "", list)
+        levels = self.need(description, "levels", "", int, 1)
+        if not 1 <= levels <= MAX_LEVELS:
+            self.fail("levels", f"must be between 1 and {MAX_LEVELS}, not {levels}")
+        if maps and all(isinstance(row, str) for row in maps):
+            maps = [maps] * levels  # one plan for every level
+        elif len(maps) != levels:
+            self.fail("map", f"must be one list of rows, or {levels} of them (one per level)")
+        marks: dict[str, str] = {}
+        rooms_in = self.need(description, "rooms", "", list, [])
+        for number, entry in enumerate(rooms_in):
+            path = f"rooms[{number}]"
+            if not isinstance(entry, Mapping):
+                self.fail(path, "must be an object")
+            mark = self.need(entry, "mark", path, str)
+            if len(mark) != 1 or mark in (WALL, OPEN):
+                self.fail(f"{path}.mark", f"must be one character other than {WALL!r} and {OPEN!r}, not {mark!r}")
+            if mark in marks:
+                self.fail(f"{path}.mark", f"{mark!r} already marks room {marks[mark]!r}")
+            marks[mark] = self.need(entry, "name", path, str)
+        width, height, open_cells, room_cells = self.plan(maps, marks)
+        nouns_in = self.need(description, "nouns", "", dict, {})
+        nouns = {}
+        for type_name in ("room", "level", "landmark", "item"):
+            listed = self.need(nouns_in, type_name, "nouns", list, [])
+            nouns[type_name] = tuple(str(w).lower() for w in listed)
+        rooms = []
+        for number, entry in enumerate(rooms_in):
+            path = f"rooms[{number}]"
+            room = self.name(entry, path)
+            cells = room_cells.get(entry["mark"], set())
+            if not cells:
+                self.fail(f"{path}.mark", f"{entry['mark']!r} is on no cell of the map")
+            english = self.need(entry, "english", path, str, f"{room} room")
+            colour = self.need(entry, "colour", path, str, None)
+            words = (*self.words(entry, path), *english.lower().split(), *nouns["room"])
+            rooms.append(Thing(room, english.lower(), tuple(dict.fromkeys(words)), colour, frozenset(cells)))
+        level_noun = (nouns["level"] or ("level",))[0]
+        named = self.need(description, "level_words", "", dict, {})
+        for key in named:
+            if not (key.isdigit() and 1 <= int(key) <= levels):
+                self.fail("level_words", f"{key!r} is not a level (1 to {levels})")
+        level_things = tuple(
+            Thing(str(n + 1), f"{level_noun} {n + 1}",
+                  (*self.words({"words": named.get(str(n + 1), [])}, f"level_words.{n + 1}"), *nouns["level"]),
+                  cells=frozenset(c for c in open_cells if c[0] == n), number=n + 1)
+            for n in range(levels))
+        landmarks = tuple(self.point(entry, f"landmarks[{number}]", open_cells, levels, nouns["landmark"], numbered=True)
+                          for number, entry in enumerate(self.need(description, "landmarks", "", list, [])))
+        items = tuple(self.point(entry, f"items[{number}]", open_cells, levels, nouns["item"])
+                      for number, entry in enumerate(self.need(description, "items", "", list, [])))
+        devices = tuple(self.device(entry, f"devices[{number}]", open_cells, levels)
+                        for number, entry in enumerate(self.need(description, "devices", "", list, [])))
+        self.unique([*rooms], "rooms")
+        self.unique([*landmarks], "landmarks")
+        self.unique([*items, *devices], "items and devices")
+        start_in = self.need(description, "start", "", dict)
+        start = self.cell(start_in, "start", open_cells, levels)
+        layout = Layout(width, height, levels, frozenset(open_cells), tuple(rooms), level_things, landmarks, items,
+                        devices, start)
+        atoms = self.atoms(self.need(description, "atoms", "", dict), layout)
+        world_name = self.need(description, "name", "", str, name)
+        return FileWorld(layout, atoms, world_name, untimed, description, nouns)
+
+    def plan(self, maps: list, marks: Mapping[str, str]):
+        width = height = None
+        open_cells: set[Position] = set()
+        room_cells: dict[str, set[Position]] = {}
+        for level, rows in enumerate(maps):
+            path = f"map[{level}]" if len(maps) > 1 else "map"
+            if not isinstance(rows, list) or not rows or not all(isinstance(r, str) for r in rows):
+                self.fail(path, "must be a list of rows of text, one character per cell")
+            if height is None:
+                height, width = len(rows), len(rows[0])
+            if not (1 <= width <= MAX_SIDE and 1 <= height <= MAX_SIDE):
+                self.fail(path, f"must be between 1 and {MAX_SIDE} cells on each side")
+            if len(rows) != height:
+                self.fail(path, f"has {len(rows)} rows; the first level has {height}")
+            for y, row in enumerate(rows):
+                if len(row) != width:
+                    self.fail(f"{path}[{y}]", f"has {len(row)} cells; the first row has {width}")
+                for x, mark in enumerate(row):
+                    if mark == WALL:
+                        continue
+                    if mark != OPEN and mark not in marks:
+                        self.fail(f"{path}[{y}]", f"column {x}: {mark!r} is neither {WALL!r}, {OPEN!r} nor a room's mark")
+                    open_cells.add((level, x, y))
+                    if mark != OPEN:
+                        room_cells.setdefault(mark, set()).add((level, x, y))
+        return width, height, open_cells, room_cells
+
+    def name(self, entry: Mapping, path: str) -> str:
+        symbol = self.need(entry, "name", path, (str, int))
+        if isinstance(symbol, str) and not _NAME.match(symbol) and not symbol.isdigit():
+            self.fail(f"{path}.name", f"must be a letter then letters, digits or '_', not {symbol!r}")
+        return str(symbol)
+
+    def cell(self, entry: Mapping, path: str, open_cells: set[Position], levels: int) -> Position:
+        at = self.need(entry, "at", path, list)
+        if len(at) not in (2, 3) or not all(isinstance(v, int) and not isinstance(v, bool) for v in at):
+            self.fail(f"{path}.at", f"must be [x, y] or [x, y, level], not {json.dumps(at)}")
+        level = at[2] if len(at) == 3 else 1
+        if not 1 <= level <= levels:
+            self.fail(f"{path}.at", f"level {level} is not one of 1 to {levels}")
+        position = (level - 1, at[0], at[1])
+        if position not in open_cells:
+            self.fail(f"{path}.at", f"{json.dumps(at)} is a wall or off the map")
+        return position
+
+    def point(self, entry: object, path: str, open_cells, levels: int, nouns: tuple, numbered: bool = False) -> Thing:
+        if not isinstance(entry, Mapping):
+            self.fail(path, "must be an object")
+        symbol = self.name(entry, path)
+        number = int(symbol) if numbered and symbol.isdigit() else None
+        noun = nouns[0] if nouns else path.split("[")[0].rstrip("s")
+        english = self.need(entry, "english", path, str, f"{noun} {symbol}" if number is not None else symbol)
+        words = (*self.words(entry, path), *english.lower().split(), *nouns)
+        if number is not None:
+            words = tuple(w for w in words if not w.isdigit())
+        return Thing(symbol, english.lower(), tuple(dict.fromkeys(words)),
+                     cells=frozenset({self.cell(entry, path, open_cells, levels)}), number=number)
+
+    def device(self, entry: object, path: str, open_cells, levels: int) -> Thing:
+        point = self.point(entry, path, open_cells, levels, ())
+        states = self.need(entry, "states", path, list)
+        if len(states) < 2 or not all(isinstance(s, str) and _NAME.match(s) for s in states):
+            self.fail(f"{path}.states", "must list at least two states, each a word")
+        actions = self.need(entry, "actions", path, dict)
+        for action, state in actions.items():
+            if not _NAME.match(action) or action in (*MOVES, *CLIMBS, "wait"):
+                self.fail(f"{path}.actions", f"{action!r} cannot name an action")
+            if state not in states:
+                self.fail(f"{path}.actions.{action}", f"{state!r} is not one of the states {', '.join(states)}")
+        start = self.need(entry, "state", path, str, states[0])
+        if start not in states:
+            self.fail(f"{path}.state", f"{start!r} is not one of the states {', '.join(states)}")
+        return replace(point, states=tuple(states), actions=dict(actions), start=start)
+
+    def unique(self, things: Sequence[Thing], path: str) -> None:
+        seen = set()
+        for thing in things:
+            if thing.name in seen:
+                self.fail(path, f"two are named {thing.name!r}")
+            seen.add(thing.name)
+
+    def atoms(self, entries: Mapping, layout: Layout) -> list[AtomKind]:
+        if not entries:
+            self.fail("atoms", "must name at least one atom")
+        parts = {"in_room": layout.rooms, "on_level": layout.level_things if layout.levels > 1 else (),
+                 "at_landmark": layout.landmarks, "holding": layout.items}
+        out = []
+        for atom, entry in entries.items():
+            path = f"atoms.{atom}"
+            if not _NAME.match(atom):
+                self.fail("atoms", f"{atom!r} cannot name an atom")
+            if not isinstance(entry, Mapping):
+                self.fail(path, "must be an object")
+            kind = self.need(entry, "kind", path, str)
+            if kind not in KINDS:
+                self.fail(f"{path}.kind", f"{kind!r} is not one of {', '.join(KINDS)}")
+            holds = self.need(entry, "holds", path, str)
+            fails = self.need(entry, "fails", path, str)
+            phrases = tuple(self.need(entry, "phrases", path, list, []))
+            device = state = None
+            if kind == "device":
+                device = self.need(entry, "device", path, str)
+                found = next((d for d in layout.devices if d.name == device), None)
+                if found is None:
+                    self.fail(f"{path}.device", f"there is no device {device!r}")
+                state = self.need(entry, "state", path, str)
+                if state not in found.states:
+                    self.fail(f"{path}.state", f"{state!r} is not one of {device}'s states {', '.join(found.states)}")
+            elif not parts[kind]:
+                self.fail(f"{path}.kind", f"{kind} needs {KINDS[kind]}s, and the world has none")
+            type_name = KINDS[kind]
+            for text, key in ((holds, "holds"), (fails, "fails"), *((p, "phrases") for p in phrases)):
+                if not isinstance(text, str):
+                    self.fail(f"{path}.{key}", f"must be text, not {json.dumps(text)}")
+                placeholder = "{device}" if kind == "device" else f"{{{type_name}}}"
+                allowed = {placeholder} if key == "phrases" or kind != "device" else set()
+                for found_placeholder in re.findall(r"\{[^}]*\}", text):
+                    if found_placeholder not in allowed:
+                        self.fail(f"{path}.{key}", f"{found_placeholder} is not a placeholder here"
+                                  + (f" (use {placeholder})" if allowed else ""))
+            out.append(AtomKind(atom, kind, holds, fails, device, state, phrases))
+        return out
