@@ -421,7 +421,13 @@ class Session:
         if any(not negated[i] for i in others) or kept_off & set(free):
             # "get the key without touching the stove": a negated task beside a goal is most
             # likely a constraint; the demonstrations and the answers may still say otherwise
-            task.optional_constraints |= {i for i in others if negated[i]}
+            beside = {i for i in others if negated[i]}
+            if self.untimed:  # no time question can tell it apart from a later "not A": a constraint,
+                # unless the sentence times it against another task ("not A before B")
+                timed = {i for r in task.relations if r.kind in ("before", "after", "until", "once") for i in (r.first, r.second)}
+                task.constraints |= beside - timed
+            else:
+                task.optional_constraints |= beside
         else:
             task.constraints |= {i for i in others if negated[i]}  # only negated tasks: all constraints
         held = {t.clause for t in understanding.times if t.kind == "for" and t.clause is not None}

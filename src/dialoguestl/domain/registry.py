@@ -16,7 +16,7 @@ BUILT_IN = {"paper": GridWorld.default, "cleanup": lambda: FileWorld.built_in("c
 
 def load_domain(name_or_path: str, base: Path | None = None) -> Domain:
     """A built-in domain (``paper``, ``cleanup``, ``drone``), or a world file: one in the
-    world format (``docs/world-format.md``, it has a ``map``), else one in the paper authors' format.
+    world format (``docs/world-format.md``), or one in the paper authors' format (it has a ``width``).
 
     A relative path is taken relative to ``base`` (the folder of the file naming it).
     """
@@ -28,9 +28,9 @@ def load_domain(name_or_path: str, base: Path | None = None) -> Domain:
     if not path.exists():
         raise DomainError(f"world {name_or_path!r} is neither a built-in domain ({', '.join(BUILT_IN)}) nor a file")
     description = read_json(path, "world", WorldError)
-    if isinstance(description, dict) and "map" in description:
+    if not isinstance(description, dict) or not {"width", "objects_on_floor"} & set(description):
         return read_world(description, path.stem, where=f"world file {path.name!r}")
     try:
         return GridWorld.from_description(description, path.stem)
     except PaperWorldError as error:
-        raise PaperWorldError(f"{error} (a world in DialogueSTL's own format has a 'map'; see docs/world-format.md)") from None
+        raise PaperWorldError(f"{error} (the paper authors' format; DialogueSTL's own is in docs/world-format.md)") from None

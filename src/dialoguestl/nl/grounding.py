@@ -17,6 +17,7 @@ _CELL = re.compile(rf"(?:\b(?:the |a )?(?:{_WORDS}) )?\(\s*(\d+)\s*,\s*(\d+)\s*\
 _DETERMINERS = lexicon()["determiners"]
 _ORDINALS = lexicon()["ordinals"]["words"]
 _NUMBER_WORDS = frozenset(lexicon()["ordinals"]["number_words"])
+_QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"],
              *(d for kind in ("any", "every") for d in _DETERMINERS[kind] if " " not in d)}
@@ -139,7 +140,7 @@ class Grounder:
         return tuple(found)
 
     def name_numbers(self, text: str) -> str:
-        """Numbered things in one spelling, "floor 3": "the third floor", "the 3rd floor",
+        """Numbered things in one spelling, "the floor 3": "the third floor", "the 3rd floor",
         "floor number 3", "floor #3", "lm3" (a type's other nouns become the one its names
         use), and "the second one" after a numbered thing. So no ordinal reads as an order
         ("first") or a unit ("second")."""
@@ -162,9 +163,32 @@ class Grounder:
                 type_name = self.number_nouns[noun]
             last.append(type_name)
             number = _ORDINALS[match["ordinal"]] if match["ordinal"] else int(match["number"])
-            return f"{self.number_noun[type_name]} {number}"
+            before = match.string[: match.start()].split()
+            article = "" if before and before[-1] in _ARTICLES else "the "  # (a noun then: "go to the landmark 1")
+            return f"{article}{self.number_noun[type_name]} {number}"
 
         return pattern.sub(spelled, text)
+
+    def qualify(self, text: str) -> str:
+        """"The green room on floor 3": a thing named beside another of another type by a
+        preposition of place is where both hold at once, "the green room while on floor 3"."""
+        tokens = text.split(" ")
+        clean = [t.strip(",.;:!?") for t in tokens]
+        i = 0
+        while i < len(tokens):
+            first = self._mention(clean, i) if clean[i] else None
+            if first is None:
+                i += 1
+                continue
+            end, mention = first
+            if end + 1 < len(tokens) and tokens[end - 1] == clean[end - 1] and clean[end] in _QUALIFYING:
+                at = end + 1 + (clean[end + 1] in _ARTICLES)
+                second = self._mention(clean, at) if at < len(clean) else None
+                if (second is not None and second[1].type != mention.type and len(mention.candidates) == 1
+                        and len(second[1].candidates) == 1):
+                    tokens[end] = "while " + ("on" if clean[end] == "@" else tokens[end])
+            i = end
+        return " ".join(tokens)
 
     def _numbered(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
         """A numbered value by its noun and number: "floor 3", "the third floor", "landmark

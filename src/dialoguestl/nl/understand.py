@@ -270,7 +270,7 @@ class DomainLanguage:
 
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)
-        normalized = replace(normalized, text=self.grounder.name_numbers(normalized.text))
+        normalized = replace(normalized, text=self.grounder.qualify(self.grounder.name_numbers(normalized.text)))
         doc = self.model.nlp(normalized.text)
         repairs: list[Repair] = []
         while len(repairs) < MAX_REPAIRS and (repaired := self.model.repairer.repair(doc)) is not None:
@@ -911,11 +911,12 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         # "light on and keep it on, then take the key": kept until the next task, an until
         # (not "sit down and stay seated, no standing up": that says again that it lasts)
         by_index = {c.index: c for c in clauses}
+        # (not kept until a thing never to be done: "stay there, never entering the hall")
         kept_until = lasts and b.persists and not neighbours_only(a, b) and not any(
             k.first == drop and k.second > drop and same_state(a, by_index[k.second]) for k in connectives)
         connectives = tuple(
             replace(k, kind="until", operator=until_operator) if kept_until and k.first == drop and k.second > drop
-            and k.kind in ("then", "and") else k for k in connectives)
+            and k.kind in ("then", "and") and not by_index[k.second].negated else k for k in connectives)
         lasting = {k.first for k in connectives if k.kind in ("until", "while")}
         # a state said to last until something: the until says so, it is not kept a while
         persists = a.persists or (b.persists and b.index not in lasting)

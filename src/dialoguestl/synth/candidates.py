@@ -474,7 +474,7 @@ _PRIORS = {
     "any order": {"Fa&Fb": 3, "a&Fb": 1, "b&Fa": 1, "a&b": 1},
     "and": {"a&Fb": 1.5, "b&Fa": 1.5, "a&b": 1.2, "Fa&Fb": 1.0},
     "while": {"a&b": 2},
-    "before": {"aUb": 2, "a&Fb": 1, "!bUa": 2},
+    "before": {"aUb": 2, "aUb@top": 2, "a&Fb": 1, "!bUa": 2},
     "until": {"aUb": 2, "aUb@top": 2.2, "a&Fb": 1},
     "if": {"a->Fb": 2, "a->b": 1},
     "else": {"a->Fb": 2, "a->b": 1},

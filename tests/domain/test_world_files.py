@@ -1,0 +1,161 @@
+"""Worlds read from files: the format's checks, the two built-in worlds, their physics and
+signals, and a copy edited by hand (a room added) that the whole pipeline picks up."""
+
+import json
+from importlib import resources
+
+import numpy as np
+import pytest
+
+from dialoguestl.cli import main
+from dialoguestl.dialogue import OracleUser, Session
+from dialoguestl.domain import load_domain
+from dialoguestl.domain.world import WorldError, read_world
+from dialoguestl.rl.planner import plan
+from dialoguestl.stl import Atom, canonical, parse, satisfies
+
+
+def shipped(name: str) -> dict:
+    return json.loads(resources.files("dialoguestl.domain.world").joinpath(f"{name}.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def cleanup():
+    return load_domain("cleanup")
+
+
+@pytest.fixture(scope="module")
+def drone():
+    return load_domain("drone")
+
+
+def test_the_built_in_worlds_have_the_atoms_the_published_work_names(cleanup, drone):
+    colours = ["blue", "green", "red", "yellow"]
+    assert list(cleanup.atom_specs) == ["robotIn"]
+    assert [v.symbol for v in cleanup.values["room"]] == colours
+    assert list(drone.atom_specs) == ["robotIn", "robotOnFloor", "robotAtLandmark"]
+    assert [v.symbol for v in drone.values["room"]] == ["blue", "green", "orange", "purple", "red", "yellow"]
+    assert [v.symbol for v in drone.values["level"]] == [1, 2, 3]
+    assert [v.symbol for v in drone.values["landmark"]] == [1, 2, 3]
+    assert cleanup.untimed and drone.untimed
+    assert "ascend" in drone.actions and "ascend" not in cleanup.actions
+
+
+def test_the_robot_starts_in_no_room_and_a_setting_puts_it_in_one(cleanup, drone):
+    for world in (cleanup, drone):
+        start = world.initial_state()
+        assert all(world.signal(Atom("robotIn", (c,)), start) < 0 for c in world.settings["room"])
+    assert drone.settings_of(drone.initial_state()) == {"floor": "1"}
+    inside = cleanup.initial_state({"room": "red"})
+    assert cleanup.signal(Atom("robotIn", ("red",)), inside) == 1.0
+    upstairs = drone.initial_state({"floor": "3", "room": "purple"})
+    assert drone.settings_of(upstairs) == {"room": "purple", "floor": "3"}
+    with pytest.raises(ValueError, match="setting 'floor' takes 1, 2, 3, not '4'"):
+        drone.initial_state({"floor": "4"})
+    with pytest.raises(ValueError, match="unknown setting 'floor'; the cleanup world's settings are room"):
+        cleanup.initial_state({"floor": "2"})
+
+
+def test_the_red_room_is_reached_only_through_the_blue_room(cleanup):
+    walk = plan(cleanup, parse("F[0,inf](robotIn(red))")).actions
+    trace = cleanup.replay(list(walk))
+    rooms = [next((c for c in ("blue", "green", "red", "yellow") if cleanup.signal(Atom("robotIn", (c,)), s) > 0), None)
+             for s in trace]
+    assert rooms[0] is None and rooms[-1] == "red" and "blue" in rooms
+    assert plan(cleanup, parse("F[0,inf](robotIn(red)) & G[0,inf](!robotIn(blue))")).actions is None
+
+
+def test_walls_block_and_floors_are_climbed(drone):
+    start = drone.initial_state()
+    assert drone.step(start, "ascend").robot == (1, *start.robot[1:])
+    assert drone.step(start, "descend") == start  # no floor below the first
+    corner = drone.replay(["up", "up", "up", "left", "left"])  # into the green room, then its west wall
+    assert corner[-1].robot == corner[-2].robot
+
+
+def test_each_signal_is_minus_the_actions_still_needed(drone):
+    """No action changes a signal by more than one, and the planner's count of actions
+    to make an atom hold is its signal: the lower bound the planner relies on is exact."""
+    rng = np.random.default_rng(0)
+    atoms = [Atom(spec, (v.symbol,)) for spec, type_ in (("robotIn", "room"), ("robotOnFloor", "level"),
+                                                          ("robotAtLandmark", "landmark"))
+             for v in drone.values[type_]]
+    state = drone.initial_state()
+    for _ in range(300):
+        after = drone.step(state, drone.actions[int(rng.integers(len(drone.actions)))])
+        for atom in atoms:
+            before_value, after_value = drone.signal(atom, state), drone.signal(atom, after)
+            if before_value < 0 and after_value < 0:
+                assert abs(before_value - after_value) <= 1
+        state = after
+    for atom in atoms[::3]:
+        walk = plan(drone, parse(f"F[0,inf]({atom})")).actions
+        assert len(walk) == drone.steps_to_hold(atom, drone.initial_state())
+
+
+def test_every_landmark_lies_inside_a_room(drone):
+    for mark in drone.layout.landmarks:
+        cell = next(iter(mark.cells))
+        assert any(cell in room.cells for room in drone.layout.rooms)
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda d: d.pop("map"), "has no field 'map'"),
+    (lambda d: d.update(colour="red"), "colour: is not a field of a world file"),
+    (lambda d: d["map"].__setitem__(1, "#RRR#BBBBX#"), "map[1]: column 9: 'X' is neither '#', '.' nor a room's mark"),
+    (lambda d: d["map"].__setitem__(2, "#RRRBBBBB#"), "map[2]: has 10 cells; the first row has 11"),
+    (lambda d: d["rooms"][0].update(mark="."), "rooms[0].mark: must be one character other than '#' and '.'"),
+    (lambda d: d["rooms"].append({"name": "pink", "mark": "K"}), "rooms[4].mark: 'K' is on no cell of the map"),
+    (lambda d: d["start"].update(at=[0, 0]), "start.at: [0, 0] is a wall or off the map"),
+    (lambda d: d["atoms"]["robotIn"].update(kind="inside"), "atoms.robotIn.kind: 'inside' is not one of in_room"),
+    (lambda d: d["atoms"]["robotIn"].update(holds="in {place}"), "atoms.robotIn.holds: {place} is not a placeholder"),
+    (lambda d: d["atoms"].update(robotAtLandmark={"kind": "at_landmark", "holds": "a", "fails": "b"}),
+     "atoms.robotAtLandmark.kind: at_landmark needs landmarks, and the world has none"),
+    (lambda d: d.update(untimed="yes"), "untimed: must be true or false, not \"yes\""),
+])
+def test_a_malformed_world_names_the_field(tmp_path, capsys, edit, message):
+    description = shipped("cleanup")
+    edit(description)
+    with pytest.raises(WorldError, match=None) as error:
+        read_world(description, "mine")
+    assert message in str(error.value) and "\n" not in str(error.value)
+    path = tmp_path / "mine.json"
+    path.write_text(json.dumps(description))
+    assert main(["plan", "F[0,inf](robotIn(red))", "--world", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err and "world file 'mine.json'" in err
+
+
+def test_a_copy_with_a_room_added_runs_through_the_whole_pipeline(tmp_path):
+    """A user copies the CleanUp world, cuts a door in the green room's south wall and
+    adds a purple room behind it; the language, the planner, the dialogue and the
+    pictures all know the new room."""
+    description = shipped("cleanup")
+    description["map"][-1] = "########G##"
+    description["map"] += ["#######PPP#", "###########"]
+    description["rooms"].append({"name": "purple", "mark": "P", "english": "purple room", "colour": "#9b59b6",
+                                 "words": ["violet"]})
+    path = tmp_path / "bigger.json"
+    path.write_text(json.dumps(description))
+    world = load_domain(str(path))
+    target = parse("F[0,inf](robotIn(green) & F[0,inf](robotIn(purple)))")
+    walk = list(plan(world, target).actions)
+    trace = world.replay(walk)
+    assert satisfies(target, world.signals(trace, target))
+    result = Session(world, "go to the violet room through the green room", [walk], OracleUser(target, world)).run()
+    assert canonical(result.formula) == canonical(target)
+    assert all(e.question.kind != "time" for e in result.exchanges)
+    assert world.picture(trace).size[1] > load_domain("cleanup").picture([world.initial_state()]).size[1]
+
+
+def test_an_edited_copy_is_read_by_every_command(tmp_path, capsys):
+    description = shipped("drone")
+    description["levels"] = 4
+    path = tmp_path / "tower.json"
+    path.write_text(json.dumps(description))
+    assert main(["plan", "F[0,inf](robotOnFloor(4))", "--world", str(path)]) == 0
+    assert "3 actions: ascend ascend ascend" in capsys.readouterr().out
+    demo = tmp_path / "demo.json"
+    demo.write_text(json.dumps(["ascend", "ascend", "ascend"]))
+    assert main(["render", "--world", str(path), "--demo", str(demo), "--output", str(tmp_path / "t.png")]) == 0
+    assert (tmp_path / "t.png").stat().st_size > 0
