@@ -235,8 +235,8 @@ def test_policy_trains_and_writes_model_and_pictures(capsys, tmp_path):
 
 def test_serve_refuses_an_unknown_world_in_one_line(capsys):
     assert main(["serve", "--world", "nowhere.json"]) == 2
-    assert capsys.readouterr().err == ("dialoguestl: world 'nowhere.json' is neither a built-in domain (paper) "
-                                       "nor a file\n")
+    assert capsys.readouterr().err == ("dialoguestl: world 'nowhere.json' is neither a built-in domain (paper, "
+                                       "cleanup, drone) nor a file\n")
 
 
 def test_commands_that_need_no_language_or_learning_do_not_load_them():

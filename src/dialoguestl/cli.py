@@ -145,6 +145,26 @@ def _check_command(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def _world_command(args: argparse.Namespace) -> int:
+    domain = load_domain(args.world, Path.cwd())
+    description = getattr(domain, "description", None)
+    if args.json:
+        if description is None:
+            raise UsageError(f"world {args.world!r} is not in the world-file format (docs/world-format.md)")
+        print(json.dumps(description, indent=1, ensure_ascii=False))
+        return 0
+    print(f"world       {domain.name}{' (untimed: no time limits)' if domain.untimed else ''}")
+    for type_name, values in domain.values.items():
+        if all(value.words for value in values):
+            print(f"{type_name:<11} {', '.join(value.english for value in values)}")
+    print(f"atoms       {', '.join(domain.atom_specs)}")
+    print(f"actions     {' '.join(domain.actions)}")
+    settings = "; ".join(f"{name}={'|'.join(words)}" for name, words in domain.settings.items())
+    print(f"settings    {settings or 'none'}")
+    print(domain.ascii_art([domain.initial_state()]))
+    return 0
+
+
 def _render_command(args: argparse.Namespace) -> int:
     if not args.output and not args.ascii:
         raise UsageError("render: give -o OUT.png, or --ascii for the terminal")
@@ -440,6 +460,11 @@ def build_parser() -> argparse.ArgumentParser:
     check = commands.add_parser("check", help="replay every demonstration of a benchmark file against its targets")
     check.add_argument("benchmark", help="benchmark JSON file")
     check.set_defaults(run=_check_command)
+
+    world = commands.add_parser("world", help="what a world holds; --json prints a built-in world's file to copy and edit")
+    world.add_argument("world", help="built-in domain name or world file")
+    world.add_argument("--json", action="store_true", help="print the world file (e.g. > mine.json, then edit it)")
+    world.set_defaults(run=_world_command)
 
     render = commands.add_parser("render", help="draw the world, and a demonstration's path over it")
     render.add_argument("--world", help="built-in domain name or world file (default: paper)")

@@ -52,3 +52,15 @@ def test_an_invariants_greedy_policy_takes_no_useless_action():
     assert result.success_rate == 1.0
     for action, before, after in zip(result.actions, result.trace, result.trace[1:]):
         assert action == world.idle_action or after != before, action
+
+
+def test_dqn_learns_an_untimed_task_in_a_world_file():
+    """An untimed task's episode is as long as the world is wide, not the safety cap, so
+    a few thousand steps teach the way to the red room through the blue one."""
+    world = load_domain("cleanup")
+    task = parse("F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))")
+    env = make_env(world, task)
+    assert env.unwrapped.horizon == world.reach_steps() * 3
+    training = train_dqn(world, task, steps=4_000, seed=0, stop_length=4)
+    result = evaluate(greedy_policy(training.model, env), env)
+    assert result.success_rate == 1.0 and len(result.actions) == 4

@@ -267,3 +267,24 @@ def test_a_server_restart_is_said_and_training_can_be_retried(tmp_path):
             sync_api.expect(page.locator("#learn")).to_have_text("Learn again")
     finally:
         server.kill()
+
+
+def test_teach_a_task_in_the_drone_world_from_its_file(tmp_path):
+    """The page on a world file: its settings (the drone starts in no room), its floors in
+    one picture, flying up with PageUp, and a dialogue with no time question."""
+    from dialoguestl.domain import load_domain
+    from dialoguestl.nl import language_for
+
+    drone = load_domain("drone")
+    running = Server(tmp_path / "sessions.sqlite3", drone, language_for(drone)).start()
+    try:
+        with browser(running.url) as page:
+            assert page.locator("#setting-room option:checked").inner_text() == "(none, as it starts)"
+            assert page.locator("#setting-floor option:checked").inner_text() == "1 (as it starts)"
+            page.fill("#sentence", "fly up to the second floor")
+            demonstrate(page, ["ArrowUp", "PageUp"])
+            page.click("#start")
+            sync_api.expect(page.locator("#formula")).to_have_text("F[0,inf](robotOnFloor(2))")
+            assert page.locator(".message.question").count() == 0
+    finally:
+        running.stop()

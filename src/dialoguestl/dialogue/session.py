@@ -411,10 +411,17 @@ class Session:
         clauses = understanding.clauses
         free = [i for i, c in enumerate(clauses) if i not in task.conditions]
         # "eventually A, and from then on always A": reached, then kept (not a constraint)
-        reached_kept = {i for i in free if {"F", "G"} <= set(clauses[i].adverbs) and not negated[i]}
+        # (untimed, "get there and stay forever" too: kept, the "forever" says for how long;
+        # with time bounds, what the time questions answer tells the two apart)
+        reached_kept = {i for i in free if not negated[i] and (
+            {"F", "G"} <= set(clauses[i].adverbs) or (
+                self.untimed and "G" in clauses[i].adverbs and clauses[i].persists and not clauses[i].held_on))}
         always = {i for i in free if "G" in clauses[i].adverbs} - reached_kept
         task.constraints = {i for i in always if negated[i]}  # "never A": throughout, whatever else
         task.optional_constraints = always - task.constraints  # "always A": a constraint, or a response
+        if self.untimed:  # "stay on floor 2 and reach landmark 2": kept from the start, if it holds there
+            until = {r.first for r in task.relations if r.kind in ("until", "while")}  # (kept until: the until says)
+            task.optional_constraints |= {i for i in free if clauses[i].held_on and not negated[i]} - reached_kept - until
         # "stay out of the rug until you sit": what is kept off until something is no constraint
         kept_off = {r.first for r in task.relations if r.kind == "until"}
         others = [i for i in free if i not in always and i not in kept_off]
@@ -444,6 +451,7 @@ class Session:
         )
         return [
             Candidate(fill(c.formula, task.literals), c.size, c.prior) for c in enumerate_candidates(problem)
+            if not (self.untimed and _eventual_until(c.formula))
         ]
 
     def _order(self, understanding: Understanding, task: _Task, candidates: list[Candidate]) -> list[tuple]:
@@ -686,6 +694,15 @@ class Session:
                 f"most {MAX_STEPS_PAST_DONE} more)" if example is not None and example.prefix else "")
         return (f"no formula fits both the sentence and the demonstrations: the closest, {closest.formula}, "
                 f"is ruled out by {why}{hint}")
+
+
+def _eventual_until(formula: Formula) -> bool:
+    """Whether an until stands right under an eventually: without time bounds "eventually
+    (A until B)" is only "eventually B", and the until says nothing."""
+    if isinstance(formula, Eventually) and any(isinstance(part, Until) for part in (
+            formula.arg.args if isinstance(formula.arg, And) else (formula.arg,))):
+        return True  # (or beside other parts: the until may be met the moment B holds)
+    return any(_eventual_until(child) for child in children(formula))
 
 
 def _conditions(understanding: Understanding) -> set[int]:

@@ -136,6 +136,11 @@ class Domain(ABC):
         The planner merges such states. The default, the whole state, is always safe."""
         return state
 
+    def reach_steps(self) -> int | None:
+        """At most how many actions it takes to get from anywhere to anywhere that can be
+        reached (an episode's length for an untimed task), if the domain knows."""
+        return None
+
     def steps_to_hold(self, atom: Atom, state: State) -> int:
         """A lower bound on the actions after which ``atom`` can hold, from ``state`` (0 if
         it holds). The planner's heuristic; 0, the default, is always safe."""

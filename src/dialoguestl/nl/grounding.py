@@ -18,6 +18,7 @@ _DETERMINERS = lexicon()["determiners"]
 _ORDINALS = lexicon()["ordinals"]["words"]
 _NUMBER_WORDS = frozenset(lexicon()["ordinals"]["number_words"])
 _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
+_ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"],
              *(d for kind in ("any", "every") for d in _DETERMINERS[kind] if " " not in d)}
@@ -104,8 +105,9 @@ class Grounder:
             end, mention = found
             before = out[-1] if out else None
             reference = next((kind for kind in ("indefinite", "other") if before in _DETERMINERS[kind]), "definite")
+            counted = out[:-1] if out and out[-1].isdigit() else out  # "all 3 landmarks"
             for kind in ("any", "every"):  # "any box", "one of the boxes": whichever; "both boxes": each
-                if _said_last(out, _DETERMINERS[kind]):
+                if _said_last(counted, _DETERMINERS[kind]):
                     reference = kind
             mention = replace(mention, reference=reference)
             mentions.append(mention)
@@ -171,7 +173,8 @@ class Grounder:
 
     def qualify(self, text: str) -> str:
         """"The green room on floor 3": a thing named beside another of another type by a
-        preposition of place is where both hold at once, "the green room while on floor 3"."""
+        preposition of place is where both hold at once, "the green room while on floor 3";
+        "the orange room thru the red room": the other is passed on the way, before."""
         tokens = text.split(" ")
         clean = [t.strip(",.;:!?") for t in tokens]
         i = 0
@@ -181,7 +184,11 @@ class Grounder:
                 i += 1
                 continue
             end, mention = first
-            if end + 1 < len(tokens) and tokens[end - 1] == clean[end - 1] and clean[end] in _QUALIFYING:
+            if end + 1 < len(tokens) and tokens[end - 1] == clean[end - 1] and clean[end] in _ON_THE_WAY:
+                at = end + 1 + (clean[end + 1] in _ARTICLES)
+                if at < len(clean) and self._mention(clean, at) is not None:  # "landmark 2 thru the green room"
+                    tokens[end] = "after going " + tokens[end]
+            elif end + 1 < len(tokens) and tokens[end - 1] == clean[end - 1] and clean[end] in _QUALIFYING:
                 at = end + 1 + (clean[end + 1] in _ARTICLES)
                 second = self._mention(clean, at) if at < len(clean) else None
                 if (second is not None and second[1].type != mention.type and len(mention.candidates) == 1
@@ -207,8 +214,8 @@ class Grounder:
         if (glued := _GLUED.match(word)) and noun(glued[1]):
             return found(noun(glued[1]), int(glued[2]), start + 1)
         after = tokens[start + 1] if start + 1 < len(tokens) else ""
-        if _number(word) is not None and noun(after):
-            return found(noun(after), _number(word), start + 2)
+        if word in _ORDINALS and noun(after):  # ("3 landmarks" counts them: no number of one)
+            return found(noun(after), _ORDINALS[word], start + 2)
         if noun(word):
             end = start + 1
             if end < len(tokens) and tokens[end] in _NUMBER_WORDS:

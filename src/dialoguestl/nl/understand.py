@@ -82,6 +82,7 @@ class Clause:
     bare: bool = False  # names a thing without a verb ("the window first"): which state, the demonstrations say
     persists: bool = False  # "stay there", "don't let go of it": kept a while once reached
     locative: bool = False  # negated as a place to keep away from ("stay out of the rug")
+    held_on: bool = False  # says only to keep a state ("stay on floor 2"), not to bring it about first
 
     @property
     def top(self) -> AtomChoice:
@@ -579,7 +580,7 @@ class DomainLanguage:
         return Clause(
             index, clause.text, clause.span, ground.masked, clause.negated,
             tuple(a.rstrip("!") for a in clause.adverbs), clause.first,
-            tuple(choices), top_slots, unclear, clause.bare, clause.persists, clause.locative,
+            tuple(choices), top_slots, unclear, clause.bare, clause.persists, clause.locative, clause.persists,
         )
 
     def _slots(self, atom_name: str, ground: Grounded, there: Location | None = None,
@@ -925,7 +926,10 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
                 and b.index not in lasting:
             # "put out the stove, and do not let it be on again at any point": reached, then kept
             persists, adverbs = True, tuple(x for x in adverbs if x != "G")
-        kept = [replace(c, persists=persists, adverbs=adverbs) if c.index == keep else c
+        # held on as the one kept says ("go there and stay" is reached), or as the one said
+        # of a thing named alone ("the hatch, leave it shut")
+        held_on = a.held_on or (a.bare and b.held_on)
+        kept = [replace(c, persists=persists, adverbs=adverbs, held_on=held_on) if c.index == keep else c
                 for c in clauses if c.index != drop]
         renumber = {c.index: i for i, c in enumerate(kept)}
         renumber[drop] = renumber[keep]

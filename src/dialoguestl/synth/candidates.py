@@ -303,9 +303,11 @@ def _goal_formulas(problem: Problem, goals: tuple[int, ...], slots: list[Formula
                 if conditions and not _conditions_lead(formula, conditions):
                     continue
                 yield formula, m
-    for r in relations:  # "do not B until A": B kept off until A, from the start
-        if r.denied and set(goals) == {r.first, r.second}:
-            formula = Until(Interval(), Not(slots[r.second]), slots[r.first])
+    for r in relations:  # "do not B until A": B kept off until A, from the start (beside the other goals)
+        if r.denied and {r.first, r.second} <= set(goals):
+            kept = Until(Interval(), Not(slots[r.second]), slots[r.first])
+            others = tuple(Eventually(Interval(), slots[g]) for g in goals if g not in (r.first, r.second))
+            formula = And((kept, *others)) if others else kept
             yield formula, size(formula) + negations
 
 
@@ -474,7 +476,7 @@ _PRIORS = {
     "any order": {"Fa&Fb": 3, "a&Fb": 1, "b&Fa": 1, "a&b": 1},
     "and": {"a&Fb": 1.5, "b&Fa": 1.5, "a&b": 1.2, "Fa&Fb": 1.0},
     "while": {"a&b": 2},
-    "before": {"aUb": 2, "aUb@top": 2, "a&Fb": 1, "!bUa": 2},
+    "before": {"aUb": 2, "aUb@top": 1.9, "a&Fb": 1, "!bUa": 2},  # (an eventual until is read first)
     "until": {"aUb": 2, "aUb@top": 2.2, "a&Fb": 1},
     "if": {"a->Fb": 2, "a->b": 1},
     "else": {"a->Fb": 2, "a->b": 1},
@@ -498,6 +500,8 @@ def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:
         match node:
             case Until(_, left, right) if a in _kept_parts(left) and right == b:
                 return "aUb"
+            case Until(_, left, right) if Not(b) in _kept_parts(left) and right == a:
+                return "!bUa"  # (beside other goals: "not B until A, and C")
             case Implies(left, right) if left == a and (right == b or right == Eventually(right.interval, b)
                                                            if isinstance(right, Eventually) else right == b):
                 return "a->Fb" if isinstance(right, Eventually) else "a->b"
@@ -512,8 +516,10 @@ def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:
                     return "a&Fb"
                 if b in args and any(isinstance(x, Eventually) and _contains(x, a) for x in args):
                     return "b&Fa"
-                if any(isinstance(x, Eventually) and _contains(x, a) and not _contains(x, b) for x in args) and any(
-                        isinstance(y, Eventually) and _contains(y, b) and not _contains(y, a) for y in args):
+                # (an until brings about what it waits for: "not B until A, and C" reaches A and C apart)
+                if any(isinstance(x, (Eventually, Until)) and _contains(x, a) and not _contains(x, b) for x in args) \
+                        and any(isinstance(y, (Eventually, Until)) and _contains(y, b) and not _contains(y, a)
+                                for y in args):
                     return "Fa&Fb"
                 if any(isinstance(x, Implies) and _contains(x, a) and not _contains(x, b) for x in args) and any(
                         isinstance(y, Implies) and _contains(y, b) and not _contains(y, a) for y in args):

@@ -68,10 +68,6 @@ def draw(world: FileWorld, trace: Sequence[WorldState], current: bool = False) -
             cells = sorted((c for c in room.cells if c[0] == level), key=lambda c: (c[2], c[1]))
             x0, y0, _, _ = _box(world, cells[0])
             pen.text((x0 + 3, y0 + 2), room.name, fill=tuple(c * 11 // 20 for c in _tint(room.colour, 1.0)), font=font)
-    for mark in layout.landmarks:
-        cell = next(iter(mark.cells))
-        pen.regular_polygon((*_centre(world, cell), CELL // 2 - 5), 5, fill=(255, 255, 255), outline=(40, 40, 40))
-        pen.text(_centre(world, cell), mark.name, fill=(20, 20, 20), font=big, anchor="mm")
     devices = dict(state.devices)
     for device in layout.devices:
         cell = next(iter(device.cells))
@@ -83,6 +79,10 @@ def draw(world: FileWorld, trace: Sequence[WorldState], current: bool = False) -
             pen.rectangle(_box(world, cell, 11), fill=(120, 80, 40), outline=(40, 40, 40))
             pen.text(_centre(world, cell), name[:2], fill=(255, 255, 255), font=font, anchor="mm")
     _path(world, pen, trace)
+    for mark in layout.landmarks:  # over the path, so its number shows
+        cell = next(iter(mark.cells))
+        pen.regular_polygon((*_centre(world, cell), CELL // 2 - 8), 5, fill=(255, 255, 255), outline=(40, 40, 40))
+        pen.text(_centre(world, cell), mark.name, fill=(20, 20, 20), font=big, anchor="mm")
     pen.ellipse(_box(world, state.robot, 9), fill=ROBOT)
     return image
 

@@ -291,6 +291,10 @@ class FileWorld(Domain):
         return (state.robot, tuple(p for p in state.items if p[0] in items),
                 tuple(p for p in state.devices if p[0] in devices))
 
+    def reach_steps(self) -> int:
+        """Twice the farthest any open cell is from the start (every move can be undone)."""
+        return 2 * max(d for d in self._search(frozenset({self.layout.start})).values())
+
     def _kind(self, name: str) -> AtomKind:
         return next(kind for kind in self.atom_kinds if kind.name == name)
 

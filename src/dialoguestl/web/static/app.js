@@ -71,7 +71,7 @@ function showError(where, message) {  // in view, beside what it is about
 function settings() {  // the settings that differ from the world's start
   const chosen = {};
   for (const select of document.querySelectorAll("#settings select")) {
-    if (select.value !== page.world.start[select.name]) chosen[select.name] = select.value;
+    if (select.value && select.value !== page.world.start[select.name]) chosen[select.name] = select.value;
   }
   return chosen;
 }
@@ -137,8 +137,9 @@ function buildControls() {
     select.name = name;
     select.id = `setting-${name}`;
     const start = page.world.start[name];  // shown, and chosen until the person changes it
-    select.innerHTML = words.map((w) => `<option value="${w}">${w}${w === start ? " (as it starts)" : ""}</option>`).join("");
-    select.value = start || words[0];
+    const none = start === undefined ? `<option value="">(none, as it starts)</option>` : "";  // in no room, say
+    select.innerHTML = none + words.map((w) => `<option value="${w}">${w}${w === start ? " (as it starts)" : ""}</option>`).join("");
+    select.value = start || "";
     select.addEventListener("change", () => { page.actions = []; showRecording(); });
     label.append(`${name} `, select);
     box.append(label);
@@ -285,7 +286,7 @@ function openView(view, restoreInput = true) {
 function restore(view) {  // the task, its start state and its demonstrations, as the session has them
   $("sentence").value = view.sentence;
   for (const select of document.querySelectorAll("#settings select")) {
-    select.value = view.settings[select.name] || page.world.start[select.name];
+    select.value = view.settings[select.name] || page.world.start[select.name] || "";
   }
   page.demos = view.demos.map((d) => ({ ...d }));
   page.actions = [];
@@ -521,7 +522,7 @@ function newSession() {
   page.actions = [];
   history.replaceState(null, "", location.pathname);
   $("sentence").value = "";
-  for (const select of document.querySelectorAll("#settings select")) select.value = page.world.start[select.name];
+  for (const select of document.querySelectorAll("#settings select")) select.value = page.world.start[select.name] || "";
   $("chat").innerHTML = '<p class="hint">The questions appear here once you start.</p>';
   $("answer").replaceChildren();
   $("result").hidden = true;

@@ -1,0 +1,103 @@
+"""The language layer on worlds read from files: their things by name, colour and number,
+and the commands of the published natural-language-to-LTL work ("via", "through", "stay
+there", "the green room on the top floor"), learned from the files alone."""
+
+import pytest
+
+from dialoguestl.domain import load_domain
+from dialoguestl.nl import language_for
+from dialoguestl.nl.grounding import Grounder
+
+
+@pytest.fixture(scope="module")
+def drone():
+    return load_domain("drone")
+
+
+@pytest.fixture(scope="module")
+def cleanup_read():
+    return language_for(load_domain("cleanup")).understand
+
+
+@pytest.fixture(scope="module")
+def drone_read(drone):
+    return language_for(drone).understand
+
+
+def atoms(result):
+    return [clause.top.text for clause in result.clauses]
+
+
+@pytest.mark.parametrize("said, spelled", [
+    ("go to the third floor", "go to the floor 3"),
+    ("fly up to the 2nd level", "fly up to the floor 2"),
+    ("reach landmark number 3", "reach the landmark 3"),
+    ("visit landmark #2", "visit the landmark 2"),
+    ("lm1 then lm3", "the landmark 1 then the landmark 3"),
+    ("go to the first landmark, then the second one", "go to the landmark 1, then the landmark 2"),
+    ("visit 3 landmarks", "visit 3 landmarks"),  # counted, not numbered
+    ("first go to the red room", "first go to the red room"),  # an order word, not a floor
+])
+def test_numbered_things_have_one_spelling(drone, said, spelled):
+    assert Grounder(drone).name_numbers(said) == spelled
+
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("fly to the top floor", ["robotOnFloor(3)"]),
+    ("go to the ground floor", ["robotOnFloor(1)"]),
+    ("head to landmark two", ["robotAtLandmark(2)"]),
+    ("lm3", ["robotAtLandmark(3)"]),
+    ("Please fly into a purple area", ["robotIn(purple)"]),
+])
+def test_the_worlds_things_by_name_colour_and_number(drone_read, sentence, expected):
+    assert atoms(drone_read(sentence)) == expected
+
+
+def test_a_thing_on_a_floor_is_both_at_once(drone_read):
+    result = drone_read("go to the green room on the third floor")
+    assert atoms(result) == ["robotIn(green)", "robotOnFloor(3)"]
+    assert [(k.kind, k.first, k.second) for k in result.connectives] == [("while", 0, 1)]
+
+
+@pytest.mark.parametrize("sentence", [
+    "go to the red room via the blue room",
+    "red via blue",
+    "go to the red room, passing through the blue room on the way",
+    "reach the red room by going through the blue room",
+    "go to the red room through the blue room",
+    "go to red room thru blue room",
+])
+def test_a_place_on_the_way_comes_first(cleanup_read, sentence):
+    result = cleanup_read(sentence)
+    assert atoms(result) == ["robotIn(red)", "robotIn(blue)"]
+    assert result.order == ((1, 0),)
+
+
+@pytest.mark.parametrize("sentence, atom", [
+    ("go to the red room and stay there", "robotIn(red)"),
+    ("green, stay there", "robotIn(green)"),
+])
+def test_stay_there_keeps_the_room_named(cleanup_read, sentence, atom):
+    result = cleanup_read(sentence)
+    assert atoms(result) == [atom] and result.clauses[0].persists
+
+
+def test_going_to_one_room_then_another_is_two_trips(cleanup_read):
+    result = cleanup_read("go to the green room then go to the blue room")
+    assert atoms(result) == ["robotIn(green)", "robotIn(blue)"]
+    assert result.order == ((0, 1),)
+
+
+def test_a_bang_denies(cleanup_read):
+    result = cleanup_read("!blue until green")  # "not blue until green": blue kept off until green
+    assert atoms(result) == ["robotIn(blue)", "robotIn(green)"]
+    assert [(k.kind, k.first, k.second, k.denied) for k in result.connectives] == [("before", 1, 0, True)]
+
+
+@pytest.mark.parametrize("sentence, negated", [
+    ("blue/green then yellow", [False, False, False]),
+    ("go to landmark 3 avoid red rooms", [False, True]),
+])
+def test_typed_shorthand(cleanup_read, drone_read, sentence, negated):
+    read = drone_read if "landmark" in sentence else cleanup_read
+    assert [c.negated for c in read(sentence).clauses] == negated

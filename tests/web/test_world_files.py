@@ -1,0 +1,45 @@
+"""The web app on a world read from a file: the drone world's floors, drawn side by side,
+its settings, and a dialogue that asks no time question."""
+
+import io
+
+import pytest
+from PIL import Image
+from fastapi.testclient import TestClient
+
+from dialoguestl.domain import load_domain
+from dialoguestl.nl import language_for
+from dialoguestl.rl.planner import plan
+from dialoguestl.stl import parse
+from dialoguestl.web import create_app
+
+
+@pytest.fixture(scope="module")
+def drone():
+    return load_domain("drone")
+
+
+@pytest.fixture
+def client(tmp_path, drone):
+    with TestClient(create_app(tmp_path / "sessions.sqlite3", drone, language_for(drone))) as client:
+        yield client
+
+
+def test_the_world_its_settings_and_its_floors_side_by_side(client, drone):
+    world = client.get("/api/world").json()
+    assert world["name"] == "drone"
+    assert world["settings"]["floor"] == ["1", "2", "3"] and "purple" in world["settings"]["room"]
+    assert world["start"] == {"floor": "1"} and world["keys"]["PageUp"] == ["ascend"]
+    picture = client.post("/api/world/picture", json={"settings": {"floor": "2"}, "actions": ["ascend"]})
+    image = Image.open(io.BytesIO(picture.content))
+    assert image.size[0] > 2.5 * image.size[1]  # three floor plans in a row
+
+
+def test_a_dialogue_in_an_untimed_world_asks_no_time_question(client, drone):
+    target = parse("F[0,inf](robotOnFloor(2) & F[0,inf](robotAtLandmark(2)))")
+    body = {"sentence": "fly up to the second floor, then go to landmark 2",
+            "demos": [{"actions": list(plan(drone, target).actions), "positive": True}], "settings": {}}
+    view = client.post("/api/sessions", json=body).json()
+    assert view["status"] == "done", view
+    assert view["result"]["formula"] == str(target)
+    assert view["exchanges"] == []
