@@ -101,3 +101,24 @@ def test_a_bang_denies(cleanup_read):
 def test_typed_shorthand(cleanup_read, drone_read, sentence, negated):
     read = drone_read if "landmark" in sentence else cleanup_read
     assert [c.negated for c in read(sentence).clauses] == negated
+
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("visit all three landmarks in any order", ["robotAtLandmark(1)", "robotAtLandmark(2)", "robotAtLandmark(3)"]),
+    ("never enter all the rooms", None),  # (six: each named, each denied)
+])
+def test_every_thing_of_a_kind_is_each_of_them(drone_read, sentence, expected):
+    result = drone_read(sentence)
+    if expected is None:
+        assert len(result.clauses) == 6 and all(c.negated for c in result.clauses)
+    else:
+        assert atoms(result) == expected and result.any_order
+
+
+def test_a_count_that_is_not_theirs_lists_nothing(read):
+    assert read("Both things: lamp on, fire out").normalized.startswith("both things")
+
+
+def test_wanting_someone_to_act_is_an_order(drone_read):
+    result = drone_read("so I need you to get to an orange room and a purple room, doesn't matter which first")
+    assert atoms(result) == ["robotIn(orange)", "robotIn(purple)"] and result.any_order

@@ -40,7 +40,7 @@ from dialoguestl.stl import (
     parameters,
     to_english,
 )
-from dialoguestl.stl.ast import children
+from dialoguestl.stl.ast import children, map_children
 from dialoguestl.synth.candidates import (
     Candidate, Problem, Relation, enumerate_candidates, fill, precedes, respects, unrespected,
 )
@@ -564,7 +564,7 @@ class Session:
     def _fill_bounds(self, chosen: Candidate, task: _Task, understanding: Understanding) -> Formula:
         formula = chosen.formula
         if self.untimed:
-            return simplify(_strip_params(formula))
+            return _states_first(simplify(_strip_params(formula)))
         values: dict[str, int] = {}
         times = list(understanding.times)
         for node, role, context in _temporal_nodes(formula):
@@ -694,6 +694,16 @@ class Session:
                 f"most {MAX_STEPS_PAST_DONE} more)" if example is not None and example.prefix else "")
         return (f"no formula fits both the sentence and the demonstrations: the closest, {closest.formula}, "
                 f"is ruled out by {why}{hint}")
+
+
+def _states_first(formula: Formula) -> Formula:
+    """The formula with each conjunction's states before its temporal parts, as it is said:
+    "F(blue & F(red))", the blue room and eventually after that the red room."""
+    formula = map_children(formula, _states_first)
+    if isinstance(formula, And):
+        timed = (Eventually, Always, Until)
+        return And(tuple(sorted(formula.args, key=lambda part: isinstance(part, timed))))
+    return formula
 
 
 def _eventual_until(formula: Formula) -> bool:

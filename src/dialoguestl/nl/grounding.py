@@ -18,6 +18,7 @@ _DETERMINERS = lexicon()["determiners"]
 _ORDINALS = lexicon()["ordinals"]["words"]
 _NUMBER_WORDS = frozenset(lexicon()["ordinals"]["number_words"])
 _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
+_EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"],
@@ -170,6 +171,40 @@ class Grounder:
             return f"{article}{self.number_noun[type_name]} {number}"
 
         return pattern.sub(spelled, text)
+
+    def list_every(self, text: str, english: Mapping[str, Mapping[object, str]]) -> str:
+        """"Visit all 3 landmarks", "every room": each of them, named in a list ("the
+        landmark 1, the landmark 2 and the landmark 3"), so each is a task of its own; not
+        when a number said is not theirs ("both things", of three). ``english`` names each
+        value of each type."""
+        tokens = text.split(" ")
+        out, i = [], 0
+        while i < len(tokens):
+            word = tokens[i].strip(",.;:!?")
+            if word not in _EVERY:
+                out.append(tokens[i])
+                i += 1
+                continue
+            at = i + 1
+            while at < len(tokens) and (tokens[at] in ("the", "of") or tokens[at].isdigit()):
+                at += 1
+            clean = [t.strip(",.;:!?") for t in tokens]
+            found = self._mention(clean, at) if at < len(tokens) and tokens[i] == word else None
+            if found is None or len(found[1].candidates) < 2:
+                out.append(tokens[i])
+                i += 1
+                continue
+            end, mention = found
+            counted = [int(t) for t in tokens[i + 1: at] if t.isdigit()] or ([2] if word == "both" else [])
+            if counted and counted[0] != len(mention.candidates):  # "both things" of three: not these
+                out.append(tokens[i])
+                i += 1
+                continue
+            names = [f"the {english[mention.type][c]}" for c in mention.candidates]
+            listed = ", ".join(names[:-1]) + " and " + names[-1]
+            out.append(listed + tokens[end - 1][len(clean[end - 1]):])  # (the punctuation after it)
+            i = end
+        return " ".join(out)
 
     def qualify(self, text: str) -> str:
         """"The green room on floor 3": a thing named beside another of another type by a

@@ -1106,10 +1106,14 @@ def _opens_purpose(doc: Doc, piece: Piece) -> bool:
 
 
 def _obliges(doc: Doc, tokens: list[int]) -> bool:
-    """"..., so you must shut it": a modal or "has to" makes a clause an order, whatever opens it."""
+    """"..., so you must shut it": a modal or "has to" makes a clause an order, whatever opens it;
+    so does a wish for someone to act ("so i need you to get to the hall")."""
     future = _WORDS["remarks"]["future"]
+    wishes = _WORDS["remarks"]["wish_verbs"]
     return any(doc[i].tag_ == "MD" and doc[i].lower_ not in future or doc[i].lemma_ in _WORDS["obligation_verbs"]
-               and i + 1 < len(doc) and doc[i + 1].lower_ == "to" for i in tokens)
+               and i + 1 < len(doc) and doc[i + 1].lower_ == "to"
+               or doc[i].lemma_ in wishes and i + 2 < len(doc) and doc[i + 1].pos_ == "PRON" and doc[i + 2].lower_ == "to"
+               for i in tokens)
 
 
 def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> None:

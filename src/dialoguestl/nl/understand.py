@@ -241,6 +241,7 @@ class DomainLanguage:
             examples[label] = [self._prepare(text) for text in texts]
         prepared = (self._prepare(t) for t in filler if len(t) > 3)
         examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [t for t in prepared if t is not None]))
+        self._english = {t: {v.symbol: v.english for v in values} for t, values in domain.values.items()}
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: self._words(phrases))
         self.action_verbs = self.predictor.extras["verbs"]
         # the nouns that name its things: the last word of each name ("box" of "red box")
@@ -271,7 +272,8 @@ class DomainLanguage:
 
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)
-        normalized = replace(normalized, text=self.grounder.qualify(self.grounder.name_numbers(normalized.text)))
+        text = self.grounder.list_every(self.grounder.name_numbers(normalized.text), self._english)
+        normalized = replace(normalized, text=self.grounder.qualify(text))
         doc = self.model.nlp(normalized.text)
         repairs: list[Repair] = []
         while len(repairs) < MAX_REPAIRS and (repaired := self.model.repairer.repair(doc)) is not None:

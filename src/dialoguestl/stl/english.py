@@ -61,7 +61,8 @@ class _English:
         lo, hi = interval.lo, interval.hi
         anchor = "after that" if nested else "from now"
         if hi == INF:
-            return "eventually" if lo == 0 else f"at some point at least {self.span(lo)} {anchor}"
+            return ("eventually after that" if nested else "eventually") if lo == 0 else (
+                f"at some point at least {self.span(lo)} {anchor}")
         if lo == 0:
             return f"within {self.span(hi)}" + (" after that" if nested else "")
         if lo == hi:
