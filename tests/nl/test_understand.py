@@ -856,9 +856,11 @@ def test_an_order_said_with_a_subject_is_no_remark(read, sentence):
 
 
 def test_not_touching_both_of_them_is_touching_neither(read):
-    result = read("Leave both blocks alone")
-    assert result.clauses[0].negated
-    assert result.clauses[0].slots[0].source == "any"
+    result = read("Leave both blocks alone")  # each named in turn, each left alone
+    assert [c.top.text for c in result.clauses] == ["itemOnRobot(purpleCube)", "itemOnRobot(greenCube)"]
+    assert all(c.negated for c in result.clauses)
+    result = read("do not touch either block")
+    assert result.clauses[0].negated and result.clauses[0].slots[0].source == "any"
     assert set(result.clauses[0].slots[0].choices) == {"purpleCube", "greenCube"}
 
 
