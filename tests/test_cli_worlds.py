@@ -60,3 +60,27 @@ def test_a_timed_world_can_be_told_its_task_is_untimed(tmp_path, capsys):
     assert main(["learn", "put out the fire", "--demo", str(demo), "--untimed", "--user", "oracle:F[0,inf](fireOff)"]) == 0
     out = capsys.readouterr().out
     assert "formula       F[0,inf](fireOff)" in out and "interactions  0" in out
+
+
+def test_world_says_what_a_world_holds_and_prints_its_file(capsys):
+    assert main(["world", "drone"]) == 0
+    out = capsys.readouterr().out
+    assert "atoms       robotIn, robotOnFloor, robotAtLandmark" in out
+    assert "settings    room=blue|green|orange|purple|red|yellow; floor=1|2|3" in out
+    assert main(["world", "cleanup", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["atoms"]["robotIn"]["kind"] == "in_room"
+    assert main(["world", "paper", "--json"]) == 2
+    assert "not in the world-file format" in capsys.readouterr().err
+
+
+def test_a_reader_that_stops_early_is_no_error():
+    import os
+    import subprocess
+    import sys
+
+    read, write = os.pipe()
+    os.close(read)  # the reader is gone before anything is written
+    done = subprocess.run([sys.executable, "-m", "dialoguestl", "world", "drone"], stdout=write, capture_output=False,
+                          stderr=subprocess.PIPE, text=True)
+    os.close(write)
+    assert done.returncode == 0 and done.stderr == ""

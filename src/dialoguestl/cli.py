@@ -491,7 +491,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.threads is not None:
         os.environ[threads.VARIABLE] = str(args.threads)
     try:
-        return args.run(args)
+        code = args.run(args)
+        sys.stdout.flush()  # (here, so a reader that stopped early is met below)
+        return code
+    except BrokenPipeError:  # the reader stopped early ("dialoguestl world drone | head"): nothing is wrong
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # (so the exit's flush does not fail again)
+        return 0
     except stl.ParseError as error:
         caret = "\n".join("  " + line for line in error.caret().splitlines())
         print(f"dialoguestl: formula: {error}\n{caret}", file=sys.stderr)
