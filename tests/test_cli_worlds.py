@@ -21,6 +21,8 @@ CASES = [
     ("cleanup", "go to the blue room or the green room, then the yellow room",
      "F[0,inf]((robotIn(blue) | robotIn(green)) & F[0,inf](robotIn(yellow)))"),
     ("cleanup", "stay out of the red room until you reach the blue room", "!robotIn(red) U[0,inf] robotIn(blue)"),
+    ("cleanup", "go to red and blue", "F[0,inf](robotIn(red)) & F[0,inf](robotIn(blue))"),  # neither first, says the oracle
+    ("cleanup", "end up in yellow and stay, never go blue", "F[0,inf](G[0,inf](robotIn(yellow))) & G[0,inf](!robotIn(blue))"),
     ("drone", "fly to the third floor", "F[0,inf](robotOnFloor(3))"),
     ("drone", "visit landmark 1, then landmark 2", "F[0,inf](robotAtLandmark(1) & F[0,inf](robotAtLandmark(2)))"),
     ("drone", "reach landmark two without ever entering a red room",

@@ -112,6 +112,8 @@ def test_every_landmark_lies_inside_a_room(drone):
     (lambda d: d["atoms"].update(robotAtLandmark={"kind": "at_landmark", "holds": "a", "fails": "b"}),
      "atoms.robotAtLandmark.kind: at_landmark needs landmarks, and the world has none"),
     (lambda d: d.update(untimed="yes"), "untimed: must be true or false, not \"yes\""),
+    (lambda d: d["rooms"][1].update(color="green"), "rooms[1].color: is not a field here; the fields are name, mark"),
+    (lambda d: d["atoms"]["robotIn"].update(phrase=["go to {room}"]), "atoms.robotIn.phrase: is not a field here"),
 ])
 def test_a_malformed_world_names_the_field(tmp_path, capsys, edit, message):
     description = shipped("cleanup")
@@ -159,3 +161,33 @@ def test_an_edited_copy_is_read_by_every_command(tmp_path, capsys):
     demo.write_text(json.dumps(["ascend", "ascend", "ascend"]))
     assert main(["render", "--world", str(path), "--demo", str(demo), "--output", str(tmp_path / "t.png")]) == 0
     assert (tmp_path / "t.png").stat().st_size > 0
+
+
+WORKSHOP = {
+    "name": "workshop", "untimed": True,
+    "map": ["#######", "#.....#", "#######"],
+    "nouns": {"item": ["thing", "object"]},
+    "items": [{"name": "key", "at": [1, 1], "english": "key", "words": ["key"]}],
+    "devices": [{"name": "lamp", "at": [5, 1], "english": "lamp", "words": ["lamp", "light"],
+                 "states": ["off", "on"], "actions": {"lampOn": "on", "lampOff": "off"}}],
+    "start": {"at": [3, 1]},
+    "atoms": {
+        "itemOnRobot": {"kind": "holding", "holds": "the robot holds the {item}", "fails": "the robot does not hold the {item}"},
+        "lampOn": {"kind": "device", "device": "lamp", "state": "on", "holds": "the lamp is on", "fails": "the lamp is off",
+                   "phrases": ["turn on the {device}", "switch the {device} on", "light the {device}"]},
+    },
+}
+
+
+def test_items_and_devices_from_a_file():
+    world = read_world(WORKSHOP, "workshop")
+    assert world.actions == ["up", "down", "left", "right", "wait", "pick:key", "drop:key", "lampOn", "lampOff"]
+    assert world.settings == {"lamp": ("off", "on")}
+    with pytest.raises(ValueError, match="'lampOn' at \\(3, 1\\): the lamp is at \\(5, 1\\)"):
+        world.replay(["lampOn"])
+    target = parse("F[0,inf](itemOnRobot(key) & F[0,inf](lampOn))")
+    walk = list(plan(world, target).actions)
+    assert walk == ["left", "left", "pick:key", "right", "right", "right", "right", "lampOn"]
+    assert world.signal(Atom("lampOn", ()), world.initial_state({"lamp": "on"})) == 1.0
+    result = Session(world, "take the key, then turn on the light", [walk], OracleUser(target, world)).run()
+    assert canonical(result.formula) == canonical(target) and not result.exchanges

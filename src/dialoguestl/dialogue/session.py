@@ -190,6 +190,7 @@ class Session:
         self.rejected: list[str] = []  # why each candidate the answers ruled out was
         self.inapplicable: set[str] = set()  # the questions answered "does not apply"
         self.answered: dict[str, int | float] = {}  # time question -> the answer, for the next reading
+        self.unordered: list[tuple] = []  # literal pairs the person said neither comes before the other
         check_demos(domain, positives, negatives, self.overrides)
         self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
         self.positives = [tuple(d) for d in positives]
@@ -227,6 +228,9 @@ class Session:
             enumerated += len(candidates)
             order = self._order(understanding, task, candidates)
             ordered = [c for c in candidates if respects(c.formula, order)] or candidates
+            # neither first, the person said: not one that puts either first (if any does not)
+            ordered = [c for c in ordered if not any(precedes(c.formula, a, b) is not None
+                                                     for a, b in self.unordered)] or ordered
             survivors, notes = self._survivors(ordered), []
             if not survivors:
                 survivors, notes = self._survivors_past_done(ordered)
@@ -476,6 +480,8 @@ class Session:
             elif self.ask(Question("order", f"Should '{phrase_b}' happen before '{phrase_a}'?",
                                    about=(phrase_b, phrase_a), first=b, second=a)):
                 pairs.append((b, a))
+            else:
+                self.unordered.append((a, b))
         return pairs
 
     def _phrase(self, task: _Task, literal: int) -> str:

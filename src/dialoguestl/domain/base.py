@@ -71,6 +71,27 @@ class AtomSpec:
     signal: Callable[..., float] = field(compare=False, repr=False)
 
 
+def carry(items: Mapping[str, Hashable | None], robot: Hashable, action: str, where: str,
+          place: Callable[[Hashable], str] = str) -> dict[str, Hashable | None]:
+    """The items' places after ``pick:NAME`` (on the item's place) or ``drop:NAME`` (where the
+    robot stands); ``None`` is carried. Raises :class:`DemoError` saying why it cannot."""
+    verb, _, item = action.partition(":")
+    items = dict(items)
+    if item not in items:
+        raise DemoError(f"'{action}' {where}: there is no item {item!r}; items are {', '.join(items) or 'none'}")
+    if verb == "pick":
+        if items[item] is None:
+            raise DemoError(f"'{action}' {where}: the robot already holds the {item}")
+        if items[item] != robot:
+            raise DemoError(f"'{action}' {where}: the {item} is at {place(items[item])}")
+        items[item] = None
+    else:
+        if items[item] is not None:
+            raise DemoError(f"'{action}' {where}: the robot does not hold the {item}")
+        items[item] = robot
+    return items
+
+
 class Domain(ABC):
     """A world the robot acts in. Subclasses fill in the abstract parts."""
 

@@ -425,6 +425,9 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                     clause.negated = True
             elif piece.kind == "first":
                 clause.first = True
+            elif piece.kind == "persist" and clauses and piece.end < len(doc) and doc[piece.end].is_punct \
+                    and doc[piece.end].lower_ in (",", ";", ".") and not clauses[-1].negated:
+                clauses[-1].persists = True  # "end up in the hall and stay, never ...": the stay ends the one before
             elif piece.kind == "persist" and piece.label != "at" and _places_a_thing(doc, clause):
                 clause.text = f"{words.lower()} {clause.text}"  # "leave the key there": put it there
                 clause.own_verb = True

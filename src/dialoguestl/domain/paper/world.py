@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Place, Value
+from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Place, Value, carry
 from dialoguestl.domain.files import read_json
 
 Cell = tuple[int, int]
@@ -180,20 +180,7 @@ class GridWorld(Domain):
             return replace(state, **{field: value})
         verb, _, item = action.partition(":")
         if verb in ("pick", "drop") and item:
-            items = dict(state.items)
-            if item not in items:
-                raise DemoError(f"'{action}' {where}: there is no item {item!r}; items are {', '.join(items)}")
-            if verb == "pick":
-                if items[item] is None:
-                    raise DemoError(f"'{action}' {where}: the robot already holds the {item}")
-                if items[item] != state.robot:
-                    raise DemoError(f"'{action}' {where}: the {item} is at {items[item]}")
-                items[item] = None
-            else:
-                if items[item] is not None:
-                    raise DemoError(f"'{action}' {where}: the robot does not hold the {item}")
-                items[item] = state.robot
-            return replace(state, items=tuple(items.items()))
+            return replace(state, items=tuple(carry(dict(state.items), state.robot, action, where).items()))
         if action == "sit":
             self._require_on(state, "chair", action)
             if state.chair_occupied:

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value
+from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value, carry
 from dialoguestl.domain.files import read_json
 
 Position = tuple[int, int, int]  # (level, x, y); levels count from 0 here, from 1 in names
@@ -205,20 +205,7 @@ class FileWorld(Domain):
             return state
         verb, _, name = action.partition(":")
         if verb in ("pick", "drop") and name:
-            items = dict(state.items)
-            if name not in items:
-                raise DemoError(f"'{action}' {where}: there is no item {name!r}; items are "
-                                f"{', '.join(items) or 'none'}")
-            if verb == "pick":
-                if items[name] is None:
-                    raise DemoError(f"'{action}' {where}: the robot already holds the {name}")
-                if items[name] != state.robot:
-                    raise DemoError(f"'{action}' {where}: the {name} is at {self.describe_position(items[name])}")
-                items[name] = None
-            else:
-                if items[name] is not None:
-                    raise DemoError(f"'{action}' {where}: the robot does not hold the {name}")
-                items[name] = state.robot
+            items = carry(dict(state.items), state.robot, action, where, self.describe_position)
             return replace(state, items=tuple(items.items()))
         for device in self.layout.devices:
             if action in device.actions:
@@ -446,6 +433,12 @@ class _Reader:
             self.fail(f"{path}.{key}" if path else key, f"must be {names}, not {json.dumps(value)}")
         return value
 
+    def known(self, entry: Mapping, path: str, fields: tuple[str, ...]) -> None:
+        """No field but these (a misspelt one would be silently ignored)."""
+        for key in entry:
+            if key not in fields:
+                self.fail(f"{path}.{key}", f"is not a field here; the fields are {', '.join(fields)}")
+
     def words(self, entry: Mapping, path: str) -> tuple[str, ...]:
         words = self.need(entry, "words", path, list, [])
         for number, word in enumerate(words):
@@ -475,6 +468,7 @@ class _Reader:
             path = f"rooms[{number}]"
             if not isinstance(entry, Mapping):
                 self.fail(path, "must be an object")
+            self.known(entry, path, ("name", "mark", "english", "words", "colour"))
             mark = self.need(entry, "mark", path, str)
             if len(mark) != 1 or mark in (WALL, OPEN):
                 self.fail(f"{path}.mark", f"must be one character other than {WALL!r} and {OPEN!r}, not {mark!r}")
@@ -483,6 +477,7 @@ class _Reader:
             marks[mark] = self.need(entry, "name", path, str)
         width, height, open_cells, room_cells = self.plan(maps, marks)
         nouns_in = self.need(description, "nouns", "", dict, {})
+        self.known(nouns_in, "nouns", ("room", "level", "landmark", "item"))
         nouns = {}
         for type_name in ("room", "level", "landmark", "item"):
             listed = self.need(nouns_in, type_name, "nouns", list, [])
@@ -518,6 +513,7 @@ class _Reader:
         self.unique([*landmarks], "landmarks")
         self.unique([*items, *devices], "items and devices")
         start_in = self.need(description, "start", "", dict)
+        self.known(start_in, "start", ("at",))
         start = self.cell(start_in, "start", open_cells, levels)
         layout = Layout(width, height, levels, frozenset(open_cells), tuple(rooms), level_things, landmarks, items,
                         devices, start)
@@ -573,6 +569,8 @@ class _Reader:
     def point(self, entry: object, path: str, open_cells, levels: int, nouns: tuple, numbered: bool = False) -> Thing:
         if not isinstance(entry, Mapping):
             self.fail(path, "must be an object")
+        device = path.startswith("devices")
+        self.known(entry, path, ("name", "at", "english", "words", *(("states", "state", "actions") if device else ())))
         symbol = self.name(entry, path)
         number = int(symbol) if numbered and symbol.isdigit() else None
         noun = nouns[0] if nouns else path.split("[")[0].rstrip("s")
@@ -618,6 +616,7 @@ class _Reader:
                 self.fail("atoms", f"{atom!r} cannot name an atom")
             if not isinstance(entry, Mapping):
                 self.fail(path, "must be an object")
+            self.known(entry, path, ("kind", "holds", "fails", "phrases", "device", "state"))
             kind = self.need(entry, "kind", path, str)
             if kind not in KINDS:
                 self.fail(f"{path}.kind", f"{kind!r} is not one of {', '.join(KINDS)}")
