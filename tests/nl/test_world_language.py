@@ -96,23 +96,27 @@ def test_a_bang_denies(cleanup_read):
 
 @pytest.mark.parametrize("sentence, negated", [
     ("blue/green then yellow", [False, False, False]),
-    ("go to landmark 3 avoid red rooms", [False, True]),
+    ("blue / never yellow", [False, True]),
 ])
-def test_typed_shorthand(cleanup_read, drone_read, sentence, negated):
-    read = drone_read if "landmark" in sentence else cleanup_read
-    assert [c.negated for c in read(sentence).clauses] == negated
+def test_typed_shorthand(cleanup_read, sentence, negated):
+    assert [c.negated for c in cleanup_read(sentence).clauses] == negated
 
 
-@pytest.mark.parametrize("sentence, expected", [
-    ("visit all three landmarks in any order", ["robotAtLandmark(1)", "robotAtLandmark(2)", "robotAtLandmark(3)"]),
-    ("never enter all the rooms", None),  # (six: each named, each denied)
-])
-def test_every_thing_of_a_kind_is_each_of_them(drone_read, sentence, expected):
-    result = drone_read(sentence)
-    if expected is None:
-        assert len(result.clauses) == 6 and all(c.negated for c in result.clauses)
-    else:
-        assert atoms(result) == expected and result.any_order
+def test_avoid_typed_without_a_comma_starts_an_order(drone_read):
+    result = drone_read("go to landmark 3 avoid red rooms")
+    assert atoms(result) == ["robotAtLandmark(3)", "robotIn(red)"]
+    assert [c.negated for c in result.clauses] == [False, True]
+
+
+def test_every_thing_of_a_kind_is_each_of_them(drone_read):
+    result = drone_read("visit all three landmarks in any order")
+    assert atoms(result) == ["robotAtLandmark(1)", "robotAtLandmark(2)", "robotAtLandmark(3)"] and result.any_order
+
+
+def test_every_thing_denied_is_each_denied(drone_read):
+    result = drone_read("never enter all the rooms")
+    assert atoms(result) == [f"robotIn({c})" for c in ("blue", "green", "orange", "purple", "red", "yellow")]
+    assert all(c.negated for c in result.clauses)
 
 
 def test_a_count_that_is_not_theirs_lists_nothing(read):

@@ -20,6 +20,7 @@ _NUMBER_WORDS = frozenset(lexicon()["ordinals"]["number_words"])
 _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
 _EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
+_BETWEEN = _QUALIFYING | _ON_THE_WAY
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"],
              *(d for kind in ("any", "every") for d in _DETERMINERS[kind] if " " not in d)}
@@ -83,6 +84,13 @@ class Grounder:
             for noun in shared:
                 self.number_nouns[noun] = type_name
             self.number_noun[type_name] = values[0].english.split()[0]  # "floor" of "floor 1"
+        self.english = {type_name: {v.symbol: v.english for v in values} for type_name, values in domain.values.items()}
+        if self.numbered:  # "the third floor", "floor number 3", "lm3": see name_numbers
+            nouns = "|".join(sorted(map(re.escape, self.number_nouns), key=len, reverse=True))
+            ordinals = "|".join(sorted(map(re.escape, _ORDINALS), key=len, reverse=True))
+            numbers = "|".join(sorted(map(re.escape, _NUMBER_WORDS), key=len, reverse=True))
+            self.numbered_name = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one)s?\b"
+                                            rf"|(?P<named>{nouns})(?: (?:{numbers}))? ?#? ?(?P<number>\d+)\b)")
         self.places = list(domain.places())
         self.place_words: dict[str, set[int]] = {}  # word -> the places it may name
         for number, place in enumerate(self.places):
@@ -149,11 +157,6 @@ class Grounder:
         ("first") or a unit ("second")."""
         if not self.numbered:
             return text
-        nouns = "|".join(sorted(map(re.escape, self.number_nouns), key=len, reverse=True))
-        ordinals = "|".join(sorted(map(re.escape, _ORDINALS), key=len, reverse=True))
-        numbers = "|".join(sorted(map(re.escape, _NUMBER_WORDS), key=len, reverse=True))
-        pattern = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one)s?\b"
-                             rf"|(?P<named>{nouns})(?: (?:{numbers}))? ?#? ?(?P<number>\d+)\b)")
         last: list[str] = []
 
         def spelled(match: re.Match) -> str:
@@ -170,17 +173,17 @@ class Grounder:
             article = "" if before and before[-1] in _ARTICLES else "the "  # (a noun then: "go to the landmark 1")
             return f"{article}{self.number_noun[type_name]} {number}"
 
-        return pattern.sub(spelled, text)
+        return self.numbered_name.sub(spelled, text)
 
-    def list_every(self, text: str, english: Mapping[str, Mapping[object, str]]) -> str:
+    def list_every(self, text: str) -> str:
         """"Visit all 3 landmarks", "every room": each of them, named in a list ("the
         landmark 1, the landmark 2 and the landmark 3"), so each is a task of its own; not
-        when a number said is not theirs ("both things", of three). ``english`` names each
-        value of each type."""
+        when a number said is not theirs ("both things", of three)."""
         tokens = text.split(" ")
+        clean = [t.strip(",.;:!?") for t in tokens]
         out, i = [], 0
         while i < len(tokens):
-            word = tokens[i].strip(",.;:!?")
+            word = clean[i]
             if word not in _EVERY:
                 out.append(tokens[i])
                 i += 1
@@ -188,7 +191,6 @@ class Grounder:
             at = i + 1
             while at < len(tokens) and (tokens[at] in ("the", "of") or tokens[at].isdigit()):
                 at += 1
-            clean = [t.strip(",.;:!?") for t in tokens]
             found = self._mention(clean, at) if at < len(tokens) and tokens[i] == word else None
             if found is None or len(found[1].candidates) < 2:
                 out.append(tokens[i])
@@ -200,7 +202,7 @@ class Grounder:
                 out.append(tokens[i])
                 i += 1
                 continue
-            names = [f"the {english[mention.type][c]}" for c in mention.candidates]
+            names = [f"the {self.english[mention.type][c]}" for c in mention.candidates]
             listed = ", ".join(names[:-1]) + " and " + names[-1]
             out.append(listed + tokens[end - 1][len(clean[end - 1]):])  # (the punctuation after it)
             i = end
@@ -219,17 +221,18 @@ class Grounder:
                 i += 1
                 continue
             end, mention = first
-            if end + 1 < len(tokens) and tokens[end - 1] == clean[end - 1] and clean[end] in _ON_THE_WAY:
-                at = end + 1 + (clean[end + 1] in _ARTICLES)
-                if at < len(clean) and self._mention(clean, at) is not None:  # "landmark 2 thru the green room"
-                    tokens[end] = "after going " + tokens[end]
-            elif end + 1 < len(tokens) and tokens[end - 1] == clean[end - 1] and clean[end] in _QUALIFYING:
-                at = end + 1 + (clean[end + 1] in _ARTICLES)
-                second = self._mention(clean, at) if at < len(clean) else None
-                if (second is not None and second[1].type != mention.type and len(mention.candidates) == 1
-                        and len(second[1].candidates) == 1):
-                    tokens[end] = "while " + ("on" if clean[end] == "@" else tokens[end])
             i = end
+            if end + 1 >= len(tokens) or tokens[end - 1] != clean[end - 1] or clean[end] not in _BETWEEN:
+                continue  # (nor punctuation between them)
+            at = end + 1 + (clean[end + 1] in _ARTICLES)
+            second = self._mention(clean, at) if at < len(clean) else None
+            if second is None:
+                continue
+            if clean[end] in _ON_THE_WAY:  # "landmark 2 thru the green room"
+                tokens[end] = "after going " + tokens[end]
+            elif (clean[end] in _QUALIFYING and second[1].type != mention.type and len(mention.candidates) == 1
+                  and len(second[1].candidates) == 1):
+                tokens[end] = "while " + ("on" if clean[end] == "@" else tokens[end])
         return " ".join(tokens)
 
     def _numbered(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
@@ -255,8 +258,8 @@ class Grounder:
             end = start + 1
             if end < len(tokens) and tokens[end] in _NUMBER_WORDS:
                 end += 1
-            if end < len(tokens) and _number(tokens[end]) is not None and tokens[end] not in _ORDINALS:
-                return found(noun(word), _number(tokens[end]), end + 1)
+            if end < len(tokens) and tokens[end].lstrip("#").isdigit():
+                return found(noun(word), int(tokens[end].lstrip("#")), end + 1)
         return None
 
     def _mention(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
@@ -273,14 +276,6 @@ class Grounder:
                 ordered = tuple(s for s in self.order[type_name] if s in candidates)
                 return end, Mention(type_name, " ".join(tokens[start:end]), ordered)
         return None
-
-
-def _number(word: str) -> int | None:
-    """The number a word says: "3", "#3", "third", "3rd"."""
-    word = word.lstrip("#")
-    if word.isdigit():
-        return int(word)
-    return _ORDINALS.get(word)
 
 
 def _whichever(before: Sequence[str]) -> bool:

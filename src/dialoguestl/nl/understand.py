@@ -241,7 +241,6 @@ class DomainLanguage:
             examples[label] = [self._prepare(text) for text in texts]
         prepared = (self._prepare(t) for t in filler if len(t) > 3)
         examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [t for t in prepared if t is not None]))
-        self._english = {t: {v.symbol: v.english for v in values} for t, values in domain.values.items()}
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: self._words(phrases))
         self.action_verbs = self.predictor.extras["verbs"]
         # the nouns that name its things: the last word of each name ("box" of "red box")
@@ -272,7 +271,7 @@ class DomainLanguage:
 
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)
-        text = self.grounder.list_every(self.grounder.name_numbers(normalized.text), self._english)
+        text = self.grounder.list_every(self.grounder.name_numbers(normalized.text))
         normalized = replace(normalized, text=self.grounder.qualify(text))
         doc = self.model.nlp(normalized.text)
         repairs: list[Repair] = []
@@ -439,10 +438,7 @@ class DomainLanguage:
                 continue
             located = [r for r in rankings[i] if r.label != NONE and self._place_named(r.label, grounded[i]) and all(
                 param.type not in self.grounder.word_values for param in self.domain.atom_specs[r.label].params)]
-            if located and located[0] is not rankings[i][0]:
-                top = Ranked(located[0].label, rankings[i][0].probability)
-                rankings[i] = [top] + [Ranked(r.label, located[0].probability) if r is rankings[i][0] else r
-                                       for r in rankings[i] if r is not located[0]]
+            rankings[i] = _put_first(rankings[i], located)
 
     def _there_a_thing(self, raw: SplitSentence, grounded: list[Grounded], rankings: list[list[Ranked]]) -> None:
         """"Go to the red room and stay there": "there", in a clause that names nothing, is
@@ -456,10 +452,7 @@ class DomainLanguage:
             if last is not None and names_nothing and _PLACE_PRONOUNS.search(clause.text):
                 located = [r for r in rankings[i] if r.label != NONE and any(
                     param.type == last[0] for param in self.domain.atom_specs[r.label].params)]
-                if located and located[0] is not rankings[i][0]:
-                    top = Ranked(located[0].label, rankings[i][0].probability)
-                    rankings[i] = [top] + [Ranked(r.label, located[0].probability) if r is rankings[i][0] else r
-                                           for r in rankings[i] if r is not located[0]]
+                rankings[i] = _put_first(rankings[i], located)
             single = [m for m in ground.mentions if len(m.candidates) == 1]
             if ground.places or ground.cells:
                 last = None
@@ -582,7 +575,8 @@ class DomainLanguage:
         return Clause(
             index, clause.text, clause.span, ground.masked, clause.negated,
             tuple(a.rstrip("!") for a in clause.adverbs), clause.first,
-            tuple(choices), top_slots, unclear, clause.bare, clause.persists, clause.locative, clause.persists,
+            tuple(choices), top_slots, unclear, clause.bare, clause.persists, clause.locative,
+            held_on=clause.persists,  # (merging it with a clause that reaches the state says otherwise)
         )
 
     def _slots(self, atom_name: str, ground: Grounded, there: Location | None = None,
@@ -727,6 +721,16 @@ class _Blank(dict):
 
     def __missing__(self, key: str) -> str:
         return ""
+
+
+def _put_first(ranking: list[Ranked], fitting: list[Ranked]) -> list[Ranked]:
+    """The ranking with the likeliest of ``fitting`` first, with the top one's confidence
+    (the two swap confidences), when the words say it must be one of them."""
+    if not fitting or fitting[0] is ranking[0]:
+        return ranking
+    top = Ranked(fitting[0].label, ranking[0].probability)
+    return [top] + [Ranked(r.label, fitting[0].probability) if r is ranking[0] else r
+                    for r in ranking if r is not fitting[0]]
 
 
 def _location(ground: Grounded, exclude: Sequence[tuple[int, int]] = (), last: bool = False) -> Location | None:

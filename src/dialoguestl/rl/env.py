@@ -84,10 +84,10 @@ class STLEnv(gym.Env):
         self.random_start = random_start
         self.render_mode = render_mode
         self.atoms = atoms(formula)
-        limit = horizon(formula)
-        if limit == INF and domain.reach_steps() is not None:
+        limit, reach = horizon(formula), domain.reach_steps()
+        if limit == INF and reach is not None:
             # untimed: an episode as long as reaching every goal in turn can take, from anywhere
-            limit = domain.reach_steps() * (1 + sum(isinstance(n, (Eventually, Until)) for n in _temporal(formula)))
+            limit = reach * (1 + sum(isinstance(n, (Eventually, Until)) for n in _temporal(formula)))
         self.horizon = int(min(limit, max_steps))
         self.max_steps = max_steps
         self.nodes = list(_temporal(formula))

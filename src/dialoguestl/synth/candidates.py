@@ -494,14 +494,12 @@ def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:
     """How ``a`` and ``b`` are combined where they meet."""
     if isinstance(formula, Until) and a in _kept_parts(formula.left) and formula.right == b:
         return "aUb@top"  # from the start
-    if isinstance(formula, Until) and Not(b) in _kept_parts(formula.left) and formula.right == a:
-        return "!bUa"  # b kept off until a
     for node in _nodes(formula):
         match node:
             case Until(_, left, right) if a in _kept_parts(left) and right == b:
                 return "aUb"
             case Until(_, left, right) if Not(b) in _kept_parts(left) and right == a:
-                return "!bUa"  # (beside other goals: "not B until A, and C")
+                return "!bUa"  # b kept off until a (from the start, or beside other goals)
             case Implies(left, right) if left == a and (right == b or right == Eventually(right.interval, b)
                                                            if isinstance(right, Eventually) else right == b):
                 return "a->Fb" if isinstance(right, Eventually) else "a->b"

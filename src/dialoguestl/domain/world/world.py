@@ -19,12 +19,10 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import cached_property
 from importlib import resources
-from pathlib import Path
 
 import numpy as np
 
 from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value, carry
-from dialoguestl.domain.files import read_json
 
 Position = tuple[int, int, int]  # (level, x, y); levels count from 0 here, from 1 in names
 MOVES = {"up": (0, -1), "down": (0, 1), "left": (-1, 0), "right": (1, 0)}
@@ -54,6 +52,11 @@ class Thing:
     states: tuple[str, ...] = ()  # a device's states
     actions: Mapping[str, str] | None = None  # a device's action -> the state it sets
     start: str | None = None  # a device's state at the start
+
+    @property
+    def symbol(self) -> str | int:
+        """Its argument in formulas: the number of a numbered thing, else its name."""
+        return self.number if self.number is not None else self.name
 
 
 @dataclass(frozen=True)
@@ -104,11 +107,6 @@ class FileWorld(Domain):
         self._distances: dict[frozenset[Position], dict[Position, int]] = {}
 
     @classmethod
-    def from_file(cls, path: str | Path, name: str | None = None) -> FileWorld:
-        description = read_json(path, "world", WorldError)
-        return read_world(description, name or Path(path).stem, where=f"world file {Path(path).name!r}")
-
-    @classmethod
     def built_in(cls, name: str) -> FileWorld:
         text = resources.files("dialoguestl.domain.world").joinpath(f"{name}.json").read_text()
         return read_world(json.loads(text), name, where=f"built-in world {name!r}")
@@ -124,8 +122,7 @@ class FileWorld(Domain):
     @cached_property
     def values(self) -> Mapping[str, Sequence[Value]]:
         used = {KINDS[kind.kind] for kind in self.atom_kinds} - {None}
-        return {type_name: tuple(Value(t.number if t.number is not None else t.name, t.english, t.words, t.number)
-                                 for t in things)
+        return {type_name: tuple(Value(t.symbol, t.english, t.words, t.number) for t in things)
                 for type_name, things in self._types.items() if type_name in used and things}
 
     @cached_property
@@ -221,12 +218,13 @@ class FileWorld(Domain):
 
     def distance(self, position: Position, targets: frozenset[Position]) -> float:
         """The fewest actions from ``position`` to any of ``targets`` (inf if none is reachable)."""
-        if targets not in self._distances:
-            self._distances[targets] = self._search(targets)
-        return self._distances[targets].get(position, math.inf)
+        return self._search(targets).get(position, math.inf)
 
     def _search(self, targets: frozenset[Position]) -> dict[Position, int]:
-        """Breadth-first search backwards from the targets: every move can be undone."""
+        """Each cell's fewest actions to the targets, by breadth-first search backwards from
+        them (every move can be undone); kept for the next call."""
+        if targets in self._distances:
+            return self._distances[targets]
         found = {cell: 0 for cell in targets if cell in self.layout.open}
         queue = deque(found)
         steps = [(0, dx, dy) for dx, dy in MOVES.values()] + [(d, 0, 0) for d in CLIMBS.values()]
@@ -237,6 +235,7 @@ class FileWorld(Domain):
                 if near in self.layout.open and near not in found:
                     found[near] = found[cell] + 1
                     queue.append(near)
+        self._distances[targets] = found
         return found
 
     def _signal(self, kind: AtomKind):
@@ -252,7 +251,7 @@ class FileWorld(Domain):
             cells = {thing.number: thing.cells for thing in layout.level_things}
             return lambda state, level: reach(state.robot, cells[level])
         if kind.kind == "at_landmark":
-            cells = {mark.number if mark.number is not None else mark.name: mark.cells for mark in layout.landmarks}
+            cells = {mark.symbol: mark.cells for mark in layout.landmarks}
             return lambda state, mark: reach(state.robot, cells[mark])
 
         if kind.kind == "holding":
@@ -273,8 +272,8 @@ class FileWorld(Domain):
     def relevant_part(self, state: WorldState, atoms) -> tuple:
         """The robot's cell, the items the atoms name and the devices they name: an item
         moves only when picked up or dropped, a device changes only by its own actions."""
-        items = {atom.args[0] for atom in atoms if self._kind(atom.name).kind == "holding"}
-        devices = {self._kind(atom.name).device for atom in atoms}
+        items = {atom.args[0] for atom in atoms if self._kinds[atom.name].kind == "holding"}
+        devices = {self._kinds[atom.name].device for atom in atoms}
         return (state.robot, tuple(p for p in state.items if p[0] in items),
                 tuple(p for p in state.devices if p[0] in devices))
 
@@ -282,8 +281,9 @@ class FileWorld(Domain):
         """Twice the farthest any open cell is from the start (every move can be undone)."""
         return 2 * max(d for d in self._search(frozenset({self.layout.start})).values())
 
-    def _kind(self, name: str) -> AtomKind:
-        return next(kind for kind in self.atom_kinds if kind.name == name)
+    @cached_property
+    def _kinds(self) -> dict[str, AtomKind]:
+        return {kind.name: kind for kind in self.atom_kinds}
 
     def steps_to_hold(self, atom, state: WorldState) -> int:
         """The signal below 0 is the actions still needed (see the module's docstring)."""
@@ -322,13 +322,16 @@ class FileWorld(Domain):
     def _cells(self) -> list[Position]:
         return sorted(self.layout.open)
 
+    @cached_property
+    def _cell_index(self) -> dict[Position, int]:
+        return {cell: number for number, cell in enumerate(self._cells)}
+
     def features(self, state: WorldState) -> np.ndarray:
         """The robot's cell one-hot and as coordinates, each item's cell and whether it is
         carried, each device's state one-hot."""
         layout = self.layout
-        index = {cell: number for number, cell in enumerate(self._cells)}
         one_hot = np.zeros(len(self._cells))
-        one_hot[index[state.robot]] = 1.0
+        one_hot[self._cell_index[state.robot]] = 1.0
         scale = (max(layout.levels - 1, 1), max(layout.width - 1, 1), max(layout.height - 1, 1))
         values = [*one_hot, *(c / s for c, s in zip(state.robot, scale))]
         for _, cell in state.items:
@@ -355,10 +358,10 @@ class FileWorld(Domain):
                 said = [t.format(device=device.english, state=kind.state) for t in templates["device"]]
                 said += [p.format(device=device.english) for p in kind.phrases]
             else:
-                things = self._types[type_name]
-                said = [template.format(**{type_name: _name_of(thing, number, self.nouns[type_name])})
-                        for number, template in enumerate([*templates[kind.kind], *kind.phrases])
-                        for thing in things[number % len(things): number % len(things) + 1]]
+                things = self._types[type_name]  # each template said of one of them, in turn
+                said = [template.format(**{type_name: _name_of(things[n % len(things)], n, self.nouns[type_name],
+                                                               templates["ordinals"])})
+                        for n, template in enumerate([*templates[kind.kind], *kind.phrases])]
             out[kind.name] = list(dict.fromkeys(said))
         out["none"] = list(templates["none"])
         return out
@@ -390,16 +393,13 @@ def _plane(a: Position, b: Position) -> int:
     return abs(a[1] - b[1]) + abs(a[2] - b[2])
 
 
-ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth")
-
-
-def _name_of(thing: Thing, number: int, nouns: Sequence[str]) -> str:
+def _name_of(thing: Thing, number: int, nouns: Sequence[str], ordinals: Sequence[str]) -> str:
     """One of the ways to name a thing, varied with ``number``: "the red room", "the red
     area"; "floor 2", "the second floor", "level 2"."""
     noun = nouns[number % len(nouns)] if nouns else None
     if thing.number is not None:
         noun = noun or thing.english.split()[0]
-        return (f"{noun} {thing.number}", f"the {ORDINALS[thing.number - 1]} {noun}")[number % 2]
+        return (f"{noun} {thing.number}", f"the {ordinals[thing.number - 1]} {noun}")[number % 2]
     words = thing.english.split()
     if noun and number % 3 == 2 and len(words) > 1 and words[-1] in nouns:
         words[-1] = noun
