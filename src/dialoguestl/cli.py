@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 import argparse
+import errno
 import json
 import os
 import sys
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 
 from dialoguestl import __version__, stl, threads
-from dialoguestl.domain import check_task, load_benchmark, load_demo, load_domain
+from dialoguestl.domain import DomainError, check_task, load_benchmark, load_demo, load_domain
 from dialoguestl.domain.files import read_json
 from dialoguestl.domain.files import short as _short
 
@@ -29,6 +31,7 @@ USER_ERRORS = {
     "dialoguestl.dialogue.session": "SessionError",
     "dialoguestl.dialogue.users": "AnswerError",
     "dialoguestl.threads": "ThreadsError",
+    "dialoguestl.web.store": "StoreError",
 }
 
 
@@ -52,7 +55,25 @@ def _output(path: str, option: str, suffixes: tuple[str, ...]) -> Path:
         raise UsageError(f"{option} {shown!r} is a folder")
     if not os.access(folder, os.W_OK):
         raise UsageError(f"{option} {shown!r}: the folder {_short(folder)!r} may not be written")
+    existed = out.exists()
+    try:  # a folder may pass every check and still take no new file (/proc)
+        with open(out, "ab"):
+            pass
+    except OSError as error:
+        raise UsageError(f"{option} {shown!r} cannot be written: {error.strerror or error}") from None
+    if not existed:
+        out.unlink()
     return out
+
+
+@contextmanager
+def _writing(path: Path, option: str):
+    """Writing an output file that passed :func:`_output`: a failure the checks could not
+    foresee (a folder such as /proc that takes no new files, a full disk) in one line."""
+    try:
+        yield
+    except OSError as error:
+        raise UsageError(f"{option} {_short(path)!r} cannot be written: {error.strerror or error}") from None
 
 
 def _count(low: int, high: int):
@@ -67,6 +88,13 @@ def _count(low: int, high: int):
         return value
 
     return read
+
+
+def _text(value: str) -> str:
+    """An argparse type: a file or a name, never empty (an empty one would be read as none given)."""
+    if not value.strip():
+        raise argparse.ArgumentTypeError("expected a file or a name, not an empty text")
+    return value
 
 
 class _Parser(argparse.ArgumentParser):
@@ -96,6 +124,10 @@ def _formula_command(args: argparse.Namespace) -> int:
         if not isinstance(data, dict) or not isinstance(data.get("signals"), dict):
             raise UsageError(f"signals file {args.signals!r} needs an object field 'signals' (atom -> samples)")
         signals = data["signals"]
+        for atom, samples in signals.items():
+            if not isinstance(samples, list) or any(isinstance(sample, (list, dict)) for sample in samples):
+                raise UsageError(f"signals file {_short(args.signals)!r}: signal {_short(atom)!r} must be a list of "
+                                 "samples, one per step")
         phrases = data.get("phrases", {})
         if not isinstance(phrases, dict) or not all(isinstance(v, str) for v in phrases.values()):
             raise UsageError(f"signals file {args.signals!r}: field 'phrases' must be an object of atom -> English text")
@@ -119,6 +151,16 @@ def _formula_command(args: argparse.Namespace) -> int:
         print(f"robustness  {steps}")
         print(f"satisfied   {'yes' if report['satisfied'] else 'no'} (robustness {report['robustness_at_0']:g} at t=0)")
     return 0
+
+
+def _concrete(text: str, command: str) -> stl.Formula:
+    """A formula with numbers for all its bounds and arguments: what can be planned or learned."""
+    formula = stl.parse(text)
+    unbound = [p.name for p in stl.parameters(formula)]
+    if unbound:
+        raise UsageError(f"{command}: the formula has parameters ({', '.join(unbound)}); give a number for each, "
+                         "e.g. F[0,10](...)")
+    return formula
 
 
 def _overrides(pairs: list[str]) -> dict[str, str]:
@@ -175,7 +217,8 @@ def _render_command(args: argparse.Namespace) -> int:
     if args.ascii:
         print(domain.ascii_art(trace))
     if output:
-        domain.picture(trace).save(output)
+        with _writing(output, "render -o"):
+            domain.picture(trace).save(output)
         if not args.ascii:
             print(f"wrote {args.output}")
     return 0
@@ -228,7 +271,12 @@ def _user(spec: str, domain, overrides):
     if kind == "scripted" and rest:
         return ScriptedUser.from_file(rest)
     if kind == "oracle" and rest:
-        return OracleUser(stl.parse(rest), domain, overrides)
+        target = stl.parse(rest)
+        try:
+            domain.signals([domain.initial_state(overrides)], target)  # every atom must be the world's
+        except DomainError as error:
+            raise UsageError(f"--user oracle: {error}") from None
+        return OracleUser(target, domain, overrides)
     raise UsageError(f"--user {spec!r}: expected terminal, scripted:FILE or oracle:FORMULA")
 
 
@@ -271,9 +319,11 @@ def _bench_command(args: argparse.Namespace) -> int:
     report = run_benchmark(load_benchmark(args.benchmark))
     print(text_table(report))
     if json_out:
-        json_out.write_text(json.dumps(report, indent=2) + "\n")
+        with _writing(json_out, "bench --json"):
+            json_out.write_text(json.dumps(report, indent=2) + "\n")
     if markdown_out:
-        markdown_out.write_text(markdown_table(report))
+        with _writing(markdown_out, "bench --markdown"):
+            markdown_out.write_text(markdown_table(report))
     return 0
 
 
@@ -282,11 +332,11 @@ def _policy_command(args: argparse.Namespace) -> int:
     from dialoguestl.rl.planner import plan
     from dialoguestl.rl.train import STABLE, evaluate, greedy_policy, make_env, train_dqn
 
+    formula = _concrete(args.formula, "policy")
     output = _output(args.output, "policy -o", (".zip",))
     stem = output.with_suffix("")
     curve_png = _output(f"{stem}_curve.png", "policy -o (its learning curve)", (".png",))
     path_png = _output(f"{stem}_path.png", "policy -o (its picture)", (".png",))
-    formula = stl.parse(args.formula)
     domain = load_domain(args.world or "paper", Path.cwd())
     overrides = _overrides(args.state)
     domain.signals([domain.initial_state(overrides)], formula)  # every atom must be the domain's
@@ -307,9 +357,10 @@ def _policy_command(args: argparse.Namespace) -> int:
                          stop_length=target if early else None,
                          stable=STABLE if early and target is None else None)
     greedy = evaluate(greedy_policy(training.model, env), env)
-    training.model.save(output)
-    learning_curve(training.curve.points, curve_png, f"DQN on {formula}")
-    domain.picture(greedy.trace).save(path_png)
+    with _writing(output, "policy -o"):
+        training.model.save(output)
+        learning_curve(training.curve.points, curve_png, f"DQN on {formula}")
+        domain.picture(greedy.trace).save(path_png)
     report = {
         "formula": str(formula),
         "satisfied": greedy.success_rate == 1.0,
@@ -345,7 +396,7 @@ def _policy_command(args: argparse.Namespace) -> int:
 def _plan_command(args: argparse.Namespace) -> int:
     from dialoguestl.rl.planner import plan
 
-    formula = stl.parse(args.formula)
+    formula = _concrete(args.formula, "plan")
     domain = load_domain(args.world or "paper", Path.cwd())
     overrides = _overrides(args.state)
     domain.signals([domain.initial_state(overrides)], formula)
@@ -371,13 +422,26 @@ def _searching(explored: int, bound: int) -> None:
 
 
 def _serve_command(args: argparse.Namespace) -> int:
+    import socket
+
     import uvicorn
 
     from dialoguestl.web import create_app
-    from dialoguestl.web.app import default_db
+    from dialoguestl.web.app import LOCAL_HOSTS, default_db
 
     db = Path(args.db) if args.db else default_db()
-    app = create_app(db, load_domain(args.world or "paper", Path.cwd()))
+    domain = load_domain(args.world or "paper", Path.cwd())
+    try:  # before the models load: a port in use is said at once, not after them
+        with socket.create_server((args.host, args.port)):
+            pass
+    except OSError as error:
+        reason = "is in use (another server?)" if error.errno == errno.EADDRINUSE else f"cannot be used: {error.strerror}"
+        raise UsageError(f"serve: port {args.port} on {args.host} {reason}; give another with --port") from None
+    # as a Host header names them: an IPv6 address in brackets
+    hosts = {f"[{name}]" if ":" in name else name for name in (args.host, *(args.allow_host or []))} | set(LOCAL_HOSTS)
+    if args.host in ("0.0.0.0", "::"):  # every address of this machine: its own names too
+        hosts |= {socket.gethostname(), socket.getfqdn()}
+    app = create_app(db, domain, hosts=sorted(hosts))
     print(f"DialogueSTL: loading the language models (sessions in {db}) ...", file=sys.stderr, flush=True)
 
     class Announcing(uvicorn.Server):
@@ -401,39 +465,39 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True)
     formula = commands.add_parser("formula", help="parse a formula; print it, its canonical form, English, robustness")
     formula.add_argument("formula", help='STL text, e.g. "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"')
-    formula.add_argument("--signals", help="JSON file: {'signals': {atom: [samples]}, 'phrases': {atom: English}}")
-    formula.add_argument("--demo", help="demo file: the signals come from replaying it in the world")
-    formula.add_argument("--world", help="built-in domain name or world file (default with --demo: paper)")
+    formula.add_argument("--signals", type=_text, help="JSON file: {'signals': {atom: [samples]}, 'phrases': {atom: English}}")
+    formula.add_argument("--demo", type=_text, help="demo file: the signals come from replaying it in the world")
+    formula.add_argument("--world", type=_text, help="built-in domain name or world file (default with --demo: paper)")
     formula.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override, e.g. lamp=off")
     formula.add_argument("--json", action="store_true", help="print the report as JSON")
     formula.set_defaults(run=_formula_command)
 
     parse = commands.add_parser("parse", help="what the language layer reads in a sentence")
     parse.add_argument("sentence", help='e.g. "Turn on the lamp before picking up the purple cube"')
-    parse.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    parse.add_argument("--world", type=_text, help="built-in domain name or world file (default: paper)")
     parse.add_argument("--json", action="store_true", help="print the result as JSON")
     parse.set_defaults(run=_parse_command)
 
     learn = commands.add_parser("learn", help="the dialogue: a sentence and demonstrations in, an STL formula out")
     learn.add_argument("sentence", help='e.g. "Turn on the lamp, then pick up the purple cube"')
-    learn.add_argument("--demo", action="append", required=True, help="demo file of a positive demonstration")
-    learn.add_argument("--negative", action="append", help="demo file of a negative demonstration")
-    learn.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    learn.add_argument("--demo", type=_text, action="append", required=True, help="demo file of a positive demonstration")
+    learn.add_argument("--negative", type=_text, action="append", help="demo file of a negative demonstration")
+    learn.add_argument("--world", type=_text, help="built-in domain name or world file (default: paper)")
     learn.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override, e.g. lamp=off")
     learn.add_argument("--untimed", action="store_true", help="no time limits: every bound is [0,inf] (untimed worlds say so themselves)")
-    learn.add_argument("--user", default="terminal", help="terminal (default), scripted:FILE or oracle:FORMULA")
+    learn.add_argument("--user", type=_text, default="terminal", help="terminal (default), scripted:FILE or oracle:FORMULA")
     learn.add_argument("--json", action="store_true", help="print the result as JSON")
     learn.set_defaults(run=_learn_command)
 
     bench = commands.add_parser("bench", help="every sentence of a benchmark file with the oracle user")
     bench.add_argument("benchmark", help="benchmark JSON file")
-    bench.add_argument("--json", help="write the full report here")
-    bench.add_argument("--markdown", help="write the summary table here")
+    bench.add_argument("--json", type=_text, help="write the full report here")
+    bench.add_argument("--markdown", type=_text, help="write the summary table here")
     bench.set_defaults(run=_bench_command)
 
     policy = commands.add_parser("policy", help="learn a policy for a formula with deep Q-learning")
     policy.add_argument("formula")
-    policy.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    policy.add_argument("--world", type=_text, help="built-in domain name or world file (default: paper)")
     policy.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override")
     policy.add_argument("--steps", type=_count(1, 10_000_000), default=30_000, help="training steps (default 30000)")
     policy.add_argument("--seed", type=_count(0, 2**32 - 1), default=0)
@@ -444,13 +508,13 @@ def build_parser() -> argparse.ArgumentParser:
                              "several evaluations in a row)")
     policy.add_argument("--plan-seconds", type=_count(1, 86_400), default=60,
                         help="time for the planner's optimum (default 60); past it, training goes on without it")
-    policy.add_argument("-o", "--output", required=True, help="model file (.zip); pictures are written beside it")
+    policy.add_argument("-o", "--output", type=_text, required=True, help="model file (.zip); pictures are written beside it")
     policy.add_argument("--json", action="store_true", help="print the figures as JSON")
     policy.set_defaults(run=_policy_command)
 
     plan = commands.add_parser("plan", help="the shortest action sequence that satisfies a formula")
     plan.add_argument("formula")
-    plan.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    plan.add_argument("--world", type=_text, help="built-in domain name or world file (default: paper)")
     plan.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override")
     plan.add_argument("--seconds", type=_count(1, 86_400), default=600,
                       help="give up after this many seconds (default 600)")
@@ -467,18 +531,21 @@ def build_parser() -> argparse.ArgumentParser:
     world.set_defaults(run=_world_command)
 
     render = commands.add_parser("render", help="draw the world, and a demonstration's path over it")
-    render.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    render.add_argument("--world", type=_text, help="built-in domain name or world file (default: paper)")
     render.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override, e.g. fire=on")
-    render.add_argument("--demo", help="demo file: a JSON list of action tokens")
-    render.add_argument("-o", "--output", help="PNG file to write")
+    render.add_argument("--demo", type=_text, help="demo file: a JSON list of action tokens")
+    render.add_argument("-o", "--output", type=_text, help="PNG file to write")
     render.add_argument("--ascii", action="store_true", help="print the picture as text")
     render.set_defaults(run=_render_command)
 
     serve = commands.add_parser("serve", help="the web page: type, demonstrate, answer, watch the robot learn")
-    serve.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
+    serve.add_argument("--host", type=_text, default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
     serve.add_argument("--port", type=_count(1, 65535), default=8000)
-    serve.add_argument("--db", help="SQLite file for the sessions (default ~/.local/share/dialoguestl/sessions.sqlite3)")
-    serve.add_argument("--world", help="built-in domain name or world file (default: paper)")
+    serve.add_argument("--db", type=_text, help="SQLite file for the sessions (default ~/.local/share/dialoguestl/sessions.sqlite3)")
+    serve.add_argument("--world", type=_text, help="built-in domain name or world file (default: paper)")
+    serve.add_argument("--allow-host", type=_text, action="append", metavar="NAME",
+                       help="a host name the page may be reached by besides this machine's own (e.g. behind a proxy); "
+                            "requests for any other name are refused")
     serve.set_defaults(run=_serve_command)
     return parser
 
@@ -499,12 +566,19 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     except stl.ParseError as error:
         caret = "\n".join("  " + line for line in error.caret().splitlines())
-        print(f"dialoguestl: formula: {error}\n{caret}", file=sys.stderr)
+        print(f"dialoguestl: formula: {_cut(str(error))}\n{caret}", file=sys.stderr)
     except Exception as error:
         if not isinstance(error, (UsageError, *_user_errors())):
             raise
-        print(f"dialoguestl: {error}", file=sys.stderr)
+        print(f"dialoguestl: {_cut(str(error))}", file=sys.stderr)
     return 2
+
+
+def _cut(message: str, word: int = 100, line: int = 1_000) -> str:
+    """An error line of sensible length whatever it quotes (a key of 500,000 characters):
+    each overlong word, then the line, cut in the middle."""
+    message = " ".join(_short(part, word) for part in message.split(" "))
+    return _short(message, line)
 
 
 def _user_errors() -> tuple[type[Exception], ...]:

@@ -52,8 +52,9 @@ def test_parse_answer():
             parse_answer(Question("time", "?"), not_ascii)
     with pytest.raises(AnswerError, match="at most 100,000 seconds"):
         parse_answer(Question("time", "?"), "9" * 11)
-    with pytest.raises(AnswerError, match="whole number"):
-        parse_answer(Question("time", "?"), "9" * 500)
+    for too_long in ("9" * 13, "9" * 500):  # a whole number, only too large: say so
+        with pytest.raises(AnswerError, match="at most 100,000 seconds"):
+            parse_answer(Question("time", "?"), too_long)
     assert parse_answer(Question("time", "?"), "7 s") == 7
     which = Question("argument", "?", choices=("purpleCube", "greenCube"), choice_names=("purple cube", "green cube"))
     assert parse_answer(which, "green") == "greenCube"

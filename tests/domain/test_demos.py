@@ -3,13 +3,8 @@ import json
 import numpy as np
 import pytest
 
-from dialoguestl.domain import DemoError, delayed_variants, load_demo, load_domain, strict_prefixes
+from dialoguestl.domain import DemoError, delayed_variants, load_demo, load_domain
 from dialoguestl.stl import parse, satisfies
-
-
-def test_strict_prefixes():
-    assert strict_prefixes(["a", "b", "c"]) == [["a"], ["a", "b"]]
-    assert strict_prefixes(["a"]) == []
 
 
 def test_delayed_variants_insert_idle_steps_in_every_gap():

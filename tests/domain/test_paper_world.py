@@ -103,7 +103,7 @@ def test_bad_settings_and_atoms(world):
         world.initial_state({"weather": "rain"})
     with pytest.raises(DomainError, match="unknown atom 'flying'"):
         world.signal(Atom("flying"), world.initial_state())
-    with pytest.raises(DomainError, match="'banana' is not a item"):
+    with pytest.raises(DomainError, match="'banana' is not an item"):
         world.signal(Atom("itemOnRobot", ("banana",)), world.initial_state())
     with pytest.raises(DomainError, match="takes 2 argument"):
         world.signal(Atom("robotAt", (1,)), world.initial_state())

@@ -163,6 +163,21 @@ def test_an_edited_copy_is_read_by_every_command(tmp_path, capsys):
     assert (tmp_path / "t.png").stat().st_size > 0
 
 
+
+def test_a_landmark_numbered_past_nine_is_named_planned_learned_and_drawn(tmp_path, capsys):
+    """There are ordinals to "ninth"; "landmark 12" is said with its number."""
+    description = shipped("drone")
+    description["landmarks"][0]["name"] = 12
+    path = tmp_path / "twelve.json"
+    path.write_text(json.dumps(description))
+    world = load_domain(str(path))
+    target = parse("F[0,inf](robotAtLandmark(12))")
+    walk = list(plan(world, target).actions)
+    result = Session(world, "fly to landmark 12", [walk], OracleUser(target, world)).run()
+    assert result.formula == target
+    assert main(["render", "--world", str(path), "-o", str(tmp_path / "t.png")]) == 0
+
+
 WORKSHOP = {
     "name": "workshop", "untimed": True,
     "map": ["#######", "#.....#", "#######"],

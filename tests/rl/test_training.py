@@ -64,3 +64,18 @@ def test_dqn_learns_an_untimed_task_in_a_world_file():
     training = train_dqn(world, task, steps=4_000, seed=0, stop_length=4)
     result = evaluate(greedy_policy(training.model, env), env)
     assert result.success_rate == 1.0 and len(result.actions) == 4
+
+
+def test_a_no_limit_task_in_the_paper_world_trains_to_the_planners_optimum():
+    """"No limit" gives F[0,inf] in a timed world: its episode is as long as the grid is
+    wide (not the 2,000-step safety cap), so DQN finds the planner's 7 steps at once."""
+    from dialoguestl.rl.planner import plan
+
+    world = load_domain("paper")
+    task = parse("F[0,inf](itemOnRobot(purpleCube))")
+    env = make_env(world, task)
+    assert env.unwrapped.horizon == world.reach_steps() * 2 < 100
+    optimum = plan(world, task)
+    training = train_dqn(world, task, steps=5_000, seed=0, stop_length=len(optimum.actions))
+    result = evaluate(greedy_policy(training.model, env), env)
+    assert result.success_rate == 1.0 and result.done_at == len(optimum.actions) == 7

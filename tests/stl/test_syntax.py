@@ -6,7 +6,7 @@ from hypothesis import strategies as st
 
 from dialoguestl.stl import Atom, Eventually, Interval, Not, ParseError, Until, parse
 from dialoguestl.stl.ast import And, Implies, Or, Param
-from dialoguestl.stl.syntax import MAX_LENGTH
+from dialoguestl.stl.syntax import MAX_LENGTH, MAX_TEXT
 from tests.stl.strategies import formulas
 
 
@@ -80,7 +80,9 @@ def test_parameters_in_bounds_and_arguments():
         ("G", "formula ends early", 1),
         ("U & a", "reserved word", 0),
         ("", "empty formula", 0),
-        ("a" * (MAX_LENGTH + 1), "longer than", MAX_LENGTH),
+        ("a" * (MAX_TEXT + 1), "longer than", MAX_TEXT),
+        ("a" * (MAX_LENGTH + 1), f"formula is {MAX_LENGTH + 1:,} characters long as printed; at most", 0),
+        ("F a & " * 12_000 + "a", "characters long as printed; at most", 0),  # 72,001 typed, 144,001 printed
         ("!" * 300 + "a", "nests deeper than", 0),
         ("!" * 9000 + "a", "nests deeper than", 0),
         ("robotAt(" + "1" * 5000 + ",1)", "a number has at most 12 digits, not 5000", 8),
@@ -111,3 +113,11 @@ def test_caret_of_a_long_line_is_a_window_around_the_fault():
 def test_parse_rejects_non_text():
     with pytest.raises(TypeError):
         parse(42)
+
+
+@pytest.mark.parametrize("text", ["a&" * 4999 + "a", "Fa&" * 9000 + "a", "a" * MAX_LENGTH, "G[0,5](!" * 90 + "a" + ")" * 90])
+def test_the_printed_form_of_every_formula_parsed_parses_back_at_any_size(text):
+    """Printing lengthens a formula (spaces, intervals, parentheses), so the limit is on
+    the printed form: whatever is read, its printed form is read back to the same tree."""
+    formula = parse(text)
+    assert parse(str(formula)) == formula

@@ -13,6 +13,7 @@ from dialoguestl.nl import language_for
 from dialoguestl.web import create_app
 
 CUBE = ["up", "up", "up", "up", "up", "right", "pick:purpleCube"]
+LOCAL = "http://127.0.0.1"  # a host name the app answers to (not TestClient's "testserver")
 
 
 @pytest.fixture(scope="session")
@@ -32,7 +33,7 @@ def db(tmp_path):
 
 @pytest.fixture
 def client(db, world, language):
-    with TestClient(create_app(db, world, language)) as client:
+    with TestClient(create_app(db, world, language), base_url=LOCAL) as client:
         yield client
 
 

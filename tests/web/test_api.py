@@ -4,7 +4,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from dialoguestl.web import create_app
-from tests.web.conftest import CUBE
+from tests.web.conftest import CUBE, LOCAL
 
 FIRE = ["left", "left", "fireOff"]
 
@@ -120,12 +120,12 @@ def test_an_answer_can_be_taken_back(client):
 
 
 def test_a_restarted_server_continues_where_the_person_left_off(db, world, language):
-    with TestClient(create_app(db, world, language)) as first:
+    with TestClient(create_app(db, world, language), base_url=LOCAL) as first:
         number = start(first, "Turn on the lamp, then pick up the purple cube", settings={"lamp": "off"},
                        demos=[{"actions": ["up"] * 5 + ["left"] * 3 + ["lampOn"] + ["right"] * 4 + ["pick:purpleCube"]}]
                        ).json()["id"]
         asked = answer(first, number, "15").json()
-    with TestClient(create_app(db, world, language)) as second:
+    with TestClient(create_app(db, world, language), base_url=LOCAL) as second:
         again = second.get(f"/api/sessions/{number}").json()
         assert again["exchanges"] == asked["exchanges"] and again["question"] == asked["question"]
         while again["status"] == "asking":
@@ -234,5 +234,137 @@ def test_taking_back_one_of_several_answers_is_stored(client, db, world, languag
                    ).json()["id"]
     answer(client, number, "15")
     assert take_back(client, number).json()["status"] == "asking"
-    with TestClient(create_app(db, world, language)) as again:
+    with TestClient(create_app(db, world, language), base_url=LOCAL) as again:
         assert again.get(f"/api/sessions/{number}").json()["exchanges"] == []
+
+
+def test_a_paraphrase_not_understood_is_asked_again_then_the_session_fails_and_stays_open(client):
+    """The answer is stored before anything else: a session it cannot be replayed with
+    must still open (as failed, saying why), so that the answer can be taken back."""
+    number = start(client, "bop the flurble").json()["id"]
+    again = answer(client, number, "blah blah").json()
+    assert again["question"]["kind"] == "paraphrase"
+    assert again["question"]["text"].startswith("I don't understand 'blah blah' either.")
+    failed = answer(client, number, "12").json()
+    assert failed["status"] == "failed" and failed["error"] == (
+        "I could not understand 'bop the flurble' (nor 'blah blah', '12'); say the task in other words")
+    assert client.get(f"/api/sessions/{number}").status_code == 200
+    assert take_back(client, number).json()["question"]["text"].startswith("I don't understand 'blah blah'")
+    assert answer(client, number, "pick up the purple cube").json()["question"]["kind"] == "time"
+
+
+def test_a_defect_while_replaying_fails_the_session_instead_of_every_view(client, monkeypatch):
+    from dialoguestl.dialogue import Session
+
+    number = start(client).json()["id"]
+    answer(client, number, "12")
+
+    def broken(self):
+        raise TypeError("not a formula: None")
+
+    monkeypatch.setattr(Session, "run", broken)
+    client.app.state.outcomes.clear()  # (as after a restart)
+    view = client.get(f"/api/sessions/{number}")
+    assert view.status_code == 200 and view.json()["status"] == "failed"
+    assert view.json()["error"].startswith("internal error (TypeError) while replaying the answers")
+    assert take_back(client, number).status_code == 200
+
+
+def test_a_view_replays_the_dialogue_once_for_each_list_of_answers(client, monkeypatch):
+    from dialoguestl.dialogue import Session
+
+    runs = []
+    run = Session.run
+    monkeypatch.setattr(Session, "run", lambda self: runs.append(self.sentence) or run(self))
+    number = start(client).json()["id"]
+    for _ in range(3):
+        assert client.get(f"/api/sessions/{number}").json()["question"]["kind"] == "time"
+    assert len(runs) == 1
+    answer(client, number, "12")
+    assert client.get(f"/api/sessions/{number}").json()["status"] == "done"
+    assert len(runs) == 2
+
+
+def test_the_policy_of_a_session_that_never_trained_is_not_found(client):
+    number = start(client).json()["id"]
+    response = client.get(f"/api/sessions/{number}/policy")
+    assert response.status_code == 404
+    assert response.json() == {"error": f"session {number} has no policy yet (POST /api/sessions/{number}/policy "
+                                        "trains one)"}
+
+
+def test_a_failed_session_is_not_told_to_answer_its_questions(client):
+    number = start(client, "Turn off the fire").json()["id"]  # the demonstration fetches the cube
+    response = client.post(f"/api/sessions/{number}/policy", json={})
+    assert response.status_code == 409
+    assert response.json()["error"].startswith("this session found no formula (no formula fits both the sentence")
+    assert response.json()["error"].endswith("take back an answer, or edit the task and start again")
+
+
+def test_an_answer_from_a_tab_left_behind_is_shown_how_the_session_ended(client):
+    number = start(client).json()["id"]
+    answer(client, number, "12", question=1)  # the other tab
+    stale = answer(client, number, "20", question=1)
+    assert stale.status_code == 409
+    assert stale.json()["error"] == ("this session has no open question; it is done: "
+                                     "F[0,12](itemOnRobot(purpleCube))")
+    assert stale.json()["session"]["result"]["formula"] == "F[0,12](itemOnRobot(purpleCube))"
+
+
+def test_head_is_answered_as_get_without_a_body(client):
+    for path in ("/", "/api/world", "/api/sessions", "/static/app.js"):
+        head, get = client.head(path), client.get(path)
+        assert head.status_code == 200 == get.status_code, path
+        assert head.content == b"" and head.headers["content-type"] == get.headers["content-type"]
+
+
+def test_the_sessions_come_a_page_at_a_time_newest_first(client):
+    numbers = [start(client).json()["id"] for _ in range(5)]
+    first = client.get("/api/sessions?limit=2").json()
+    assert [s["id"] for s in first] == numbers[:-3:-1]
+    older = client.get(f"/api/sessions?limit=2&before={first[-1]['id']}").json()
+    assert [s["id"] for s in older] == numbers[-3:-5:-1]
+    assert client.get("/api/sessions?limit=101").json()["error"] == "query.limit: input should be less than or equal to 100"
+
+
+def test_requests_for_another_host_name_are_refused(db, world, language):
+    """A page on another site that points its own name at this machine (DNS rebinding)
+    must not read or make sessions: only the names the server was started for answer."""
+    with TestClient(create_app(db, world, language), base_url="http://attacker.example") as client:
+        assert client.get("/api/sessions").status_code == 400
+        assert client.post("/api/sessions", json={"sentence": "x", "demos": [{"actions": CUBE}]}).status_code == 400
+    for host in ("http://localhost:8000", "http://127.0.0.1:8000", "http://[::1]:8000"):
+        with TestClient(create_app(db, world, language), base_url=host) as client:
+            assert client.get("/api/sessions").status_code == 200, host
+    with TestClient(create_app(db, world, language, hosts=["robot.lab"]), base_url="http://robot.lab") as client:
+        assert client.get("/api/world").status_code == 200
+
+
+def test_a_finished_training_frees_its_learner_without_waiting_for_the_cycle_collector(client, monkeypatch):
+    """DQN, its replay buffer and its environments form reference cycles; the server grew
+    by a replay buffer per training until a full collection came (which, with the language
+    models loaded, may take many trainings)."""
+    import gc
+    import weakref
+
+    from dialoguestl.web import training
+
+    learners = []
+    train = training.train_dqn
+
+    def recording(*args, **kwargs):
+        trained = train(*args, **kwargs)
+        learners.append(weakref.ref(trained.model))
+        return trained
+
+    monkeypatch.setattr(training, "train_dqn", recording)
+    number = start(client, "Turn off the fire", [{"actions": FIRE}]).json()["id"]
+    answer(client, number, "5")
+    gc.disable()
+    try:
+        client.post(f"/api/sessions/{number}/policy", json={})
+        client.app.state.trainer.wait(number, timeout=120)
+        assert client.get(f"/api/sessions/{number}/policy").json()["status"] == "done"
+        assert learners and learners[0]() is None
+    finally:
+        gc.enable()

@@ -21,10 +21,11 @@ def test_ids_past_sqlites_range_are_no_session(client, route):
 
 def test_an_answer_that_only_looks_like_digits_keeps_the_question(client):
     view = start(client).json()
-    for text in ("²", "١٢", "9" * 500):
+    for text, hint in (("²", "please give a whole number of seconds"), ("١٢", "please give a whole number of seconds"),
+                       ("9" * 500, "please give at most 100,000 seconds")):
         response = answer(client, view["id"], text)
         assert response.status_code == 422, response.text
-        assert "please give a whole number of seconds" in response.json()["error"]
+        assert hint in response.json()["error"]
     assert client.get(f"/api/sessions/{view['id']}").json()["exchanges"] == []
 
 

@@ -286,5 +286,57 @@ def test_teach_a_task_in_the_drone_world_from_its_file(tmp_path):
             page.click("#start")
             sync_api.expect(page.locator("#formula")).to_have_text("F[0,inf](robotOnFloor(2))")
             assert page.locator(".message.question").count() == 0
+            # the three floors side by side are drawn large enough to read, not shrunk into one column
+            shown, natural = page.evaluate("() => [document.getElementById('world').width, "
+                                           "document.getElementById('world').naturalWidth]")
+            assert shown >= 0.7 * natural, (shown, natural)
+            ticks = page.evaluate("() => [...document.querySelectorAll('#plots svg text')].map((t) => t.textContent)")
+            assert "0.5" not in ticks and {"0", "1", "2"} <= set(ticks)  # whole steps only
+            assert page.locator("#ruled-out-untimed").is_visible() and page.locator("#ruled-out-timed").is_hidden()
+            assert "tau" not in page.locator("#ruled-out ul").inner_text()
+    finally:
+        running.stop()
+
+
+def test_a_time_question_takes_no_limit_typed_or_pressed(page):
+    page.fill("#sentence", "Pick up the purple cube")
+    demonstrate(page, ["ArrowUp"] * 5 + ["ArrowRight", "p"])
+    page.click("#start")
+    sync_api.expect(page.locator("#answer button", has_text="does not apply")).to_be_visible()
+    page.fill("#answer-input", "no limit")  # the box takes words, which its hint offers
+    page.keyboard.press("Enter")
+    sync_api.expect(page.locator("#formula")).to_have_text("F[0,inf](itemOnRobot(purpleCube))")
+    page.click("#new-session")
+    page.fill("#sentence", "Turn off the fire")
+    demonstrate(page, ["ArrowLeft", "ArrowLeft", "f"])
+    page.click("#start")
+    page.locator("#answer button", has_text="no limit").click()
+    sync_api.expect(page.locator("#formula")).to_have_text("F[0,inf](fireOff)")
+
+
+def test_reconnecting_keeps_what_was_edited_while_the_server_was_away(tmp_path, world, language):
+    running = Server(tmp_path / "sessions.sqlite3", world, language).start()
+    try:
+        with browser(running.url) as page:
+            page.fill("#sentence", "Pick up the purple cube")
+            demonstrate(page, ["ArrowUp"] * 5 + ["ArrowRight", "p"])
+            page.click("#save-positive")
+            page.click("#start")
+            page.fill("#answer-input", "12")
+            page.keyboard.press("Enter")
+            sync_api.expect(page.locator("#formula")).to_have_text("F[0,12](itemOnRobot(purpleCube))")
+            running.stop()
+            page.click("#learn")  # no answer: the page says the server is away
+            sync_api.expect(page.locator("#offline")).to_be_visible(timeout=10_000)
+            page.fill("#sentence", "Pick up the green cube")  # edited meanwhile
+            page.select_option("#setting-lamp", "on")
+            page.locator("#demos li button", has_text="Remove").click()
+            running.start()
+            sync_api.expect(page.locator("#offline")).to_be_hidden(timeout=10_000)
+            page.wait_for_timeout(500)  # the session view the reconnect fetches is shown by now
+            assert page.input_value("#sentence") == "Pick up the green cube"
+            assert page.input_value("#setting-lamp") == "on"
+            sync_api.expect(page.locator("#demos li")).to_have_count(0)
+            sync_api.expect(page.locator("#formula")).to_have_text("F[0,12](itemOnRobot(purpleCube))")
     finally:
         running.stop()

@@ -12,6 +12,7 @@ from dialoguestl.nl import language_for
 from dialoguestl.rl.planner import plan
 from dialoguestl.stl import parse
 from dialoguestl.web import create_app
+from tests.web.conftest import LOCAL
 
 
 @pytest.fixture(scope="module")
@@ -21,7 +22,7 @@ def drone():
 
 @pytest.fixture
 def client(tmp_path, drone):
-    with TestClient(create_app(tmp_path / "sessions.sqlite3", drone, language_for(drone))) as client:
+    with TestClient(create_app(tmp_path / "sessions.sqlite3", drone, language_for(drone)), base_url=LOCAL) as client:
         yield client
 
 

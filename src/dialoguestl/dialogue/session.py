@@ -23,6 +23,7 @@ from dialoguestl.dialogue.questions import Exchange, Question
 from dialoguestl.dialogue.users import NO_LIMIT, NOT_APPLICABLE, User
 from dialoguestl.domain import DemoError, Domain
 from dialoguestl.nl import Understanding, language_for
+from dialoguestl.nl.normalize import InputError
 from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
 from dialoguestl.stl import (
     INF,
@@ -51,7 +52,9 @@ SHOWN = 6  # candidates named in "ruled out"
 MAX_STEPS_PAST_DONE = 3  # a demonstration may go on this many steps after the task is done
 MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
 MAX_READINGS = 3  # readings the answers may rule out before the session gives up
+MAX_PARAPHRASES = 2  # a phrase not understood is asked again once, in other words, then the session stops
 BEAM = 12
+MAX_PROBE_PLACES = 120  # where a behaviour to label may differ from the demonstrations, at most
 
 
 class SessionError(ValueError):
@@ -263,17 +266,10 @@ class Session:
         choice = clause.top
         slots = clause.slots
         if clause.unclear:
-            grounded = tuple(c.top.atom for c in understanding.clauses if not c.unclear and c.top.atom is not None)
-            answer = self.ask(Question(
-                "paraphrase", f"I don't understand '{clause.text}'. Could you say it another way? "
-                "(or 'not part of the task')",
-                about=(clause.text,), grounded=grounded,
-            ))
-            if answer == NOT_APPLICABLE:
+            reread = self._paraphrased(clause, understanding)
+            if reread is None:
                 return None
-            reread = self.language.understand(str(answer))
-            if reread.clauses:
-                choice, slots = reread.clauses[0].top, reread.clauses[0].slots
+            choice, slots = reread.top, reread.slots
         if choice.atom is None and slots:
             beside = self._said_beside(clause, understanding, choice, slots)
             if beside is not None:
@@ -300,6 +296,31 @@ class Session:
                 (*args[:whichever], value, *args[whichever + 1:]) for value in slots[whichever].choices)
             choice = AtomChoice(choice.name, choice.probability, tuple(args), alternatives)
         return choice
+
+    def _paraphrased(self, clause: Clause, understanding: Understanding) -> Clause | None:
+        """The clause as the person says it again, asked until it is understood (at most
+        MAX_PARAPHRASES times); None if they answer that it is not part of the task."""
+        grounded = tuple(c.top.atom for c in understanding.clauses if not c.unclear and c.top.atom is not None)
+        said = [clause.text]
+        for _ in range(MAX_PARAPHRASES):
+            if len(said) == 1:
+                text = f"I don't understand '{clause.text}'. Could you say it another way? (or 'not part of the task')"
+            else:
+                text = (f"I don't understand '{said[-1]}' either. Could you say '{clause.text}' in other words? "
+                        "(or 'not part of the task')")
+            answer = self.ask(Question("paraphrase", text, about=(clause.text,), grounded=grounded))
+            if answer == NOT_APPLICABLE:
+                return None
+            said.append(str(answer))
+            try:
+                reread = self.language.understand(said[-1])
+            except InputError:  # no words in it ("12", "!!")
+                continue
+            first = next(iter(reread.clauses), None)
+            if first is not None and (first.top.atom is not None or first.slots):
+                return first
+        tried = ", ".join(f"'{text}'" for text in said[1:])
+        raise SessionError(f"I could not understand '{clause.text}' (nor {tried}); say the task in other words")
 
     def _said_beside(self, clause: Clause, understanding: Understanding, choice: AtomChoice,
                      slots) -> AtomChoice | None:
@@ -543,14 +564,17 @@ class Session:
         """A behaviour near a demonstration (one action inserted) on which the candidates
         disagree most evenly, with each candidate's verdict."""
         pool = []
-        for demo in self.positives:
-            for position, action in itertools.product(range(1, len(demo)), self.domain.actions):
-                variant = demo[:position] + (action,) + demo[position:]
-                try:
-                    trace = self.domain.replay(list(variant), self.overrides)
-                except DemoError:
-                    continue
-                pool.append((variant, trace))
+        places = [(number, position) for number, demo in enumerate(self.positives) for position in range(1, len(demo))]
+        if len(places) > MAX_PROBE_PLACES:  # long demonstrations: places spread evenly over them
+            places = [places[round(i * (len(places) - 1) / (MAX_PROBE_PLACES - 1))] for i in range(MAX_PROBE_PLACES)]
+        for (number, position), action in itertools.product(places, self.domain.actions):
+            demo = self.positives[number]
+            variant = demo[:position] + (action,) + demo[position:]
+            try:
+                trace = self.domain.replay(list(variant), self.overrides)
+            except DemoError:
+                continue
+            pool.append((variant, trace))
         if not pool:
             return None
         probe = Examples(self.domain, self.overrides)
@@ -682,9 +706,9 @@ class Session:
                 if len(shown) == SHOWN:
                     break
                 if index is not None:
-                    shown.append((str(candidate.formula), self.examples.items[index].description))
+                    shown.append((self._shown(candidate.formula), self.examples.items[index].description))
                 elif (pair := unrespected(candidate.formula, order)) is not None:
-                    shown.append((str(candidate.formula), f"the order: {pair[0]} before {pair[1]}"))
+                    shown.append((self._shown(candidate.formula), f"the order: {pair[0]} before {pair[1]}"))
             start, batch = start + batch, batch * 2
         return shown
 
@@ -698,8 +722,15 @@ class Session:
         why = example.description if example is not None else "the examples"
         hint = (f": it already does the task there, so the demonstration should end at that step (it may go on at "
                 f"most {MAX_STEPS_PAST_DONE} more)" if example is not None and example.prefix else "")
-        return (f"no formula fits both the sentence and the demonstrations: the closest, {closest.formula}, "
-                f"is ruled out by {why}{hint}")
+        return (f"no formula fits both the sentence and the demonstrations: the closest, "
+                f"{self._shown(closest.formula)}, is ruled out by {why}{hint}")
+
+    def _shown(self, candidate: Formula) -> str:
+        """A candidate as the person is shown it: its bounds open in an untimed session
+        (no bound there is ever asked), else with the names of the bounds not chosen."""
+        if not self.untimed:
+            return str(candidate)
+        return str(bind(candidate, {p.name: INF for p in parameters(candidate)}))
 
 
 def _states_first(formula: Formula) -> Formula:

@@ -48,7 +48,7 @@ _NOT_APPLICABLE = {"does not apply", "doesn't apply", "not applicable", "n/a", "
                    "doesn't fit", "that does not apply", "that doesn't apply", "no such thing", "irrelevant"}
 _NOT_PART = {"not part of the task", "not part of it", "ignore that", "ignore it", "ignore", "skip it",
              "nothing", "never mind", "that is nothing", "that's nothing", "just talk"}
-_SECONDS = re.compile(r"([0-9]{1,12})\s*(?:s|secs?|seconds?)?\.?", re.ASCII)
+_SECONDS = re.compile(r"([0-9]+)\s*(?:s|secs?|seconds?)?\.?", re.ASCII)
 
 
 def _words(text: str) -> str:
@@ -85,7 +85,8 @@ def parse_answer(question: Question, text: str) -> object:
         seconds = _SECONDS.fullmatch(text.lower())
         if seconds is None:
             raise AnswerError("please give a whole number of seconds, e.g. 10 (or 'no limit', or 'does not apply')")
-        value = int(seconds.group(1))
+        digits = seconds.group(1).lstrip("0") or "0"
+        value = int(digits) if len(digits) <= len(str(MAX_SECONDS)) else MAX_SECONDS + 1
         if value > MAX_SECONDS:
             raise AnswerError(f"please give at most {MAX_SECONDS:,} seconds")
         return value

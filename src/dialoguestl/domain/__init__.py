@@ -10,10 +10,10 @@ from dialoguestl.domain.benchmark import (
     load_benchmark,
     read_benchmark,
 )
-from dialoguestl.domain.demos import delayed_variants, load_demo, strict_prefixes
+from dialoguestl.domain.demos import delayed_variants, load_demo
 from dialoguestl.domain.registry import load_domain
 
 __all__ = [
     "AtomSpec", "Benchmark", "BenchmarkError", "DemoError", "Domain", "DomainError", "ParamSpec", "Place", "Task",
-    "TaskCheck", "Value", "check_task", "delayed_variants", "load_benchmark", "load_demo", "load_domain", "read_benchmark", "strict_prefixes",
+    "TaskCheck", "Value", "check_task", "delayed_variants", "load_benchmark", "load_demo", "load_domain", "read_benchmark",
 ]

@@ -145,7 +145,8 @@ class Domain(ABC):
             raise DomainError(f"atom {atom} takes {len(spec.params)} argument(s): {_signature(spec)}")
         for arg, param in zip(atom.args, spec.params):
             if arg not in {value.symbol for value in self.values[param.type]}:
-                raise DomainError(f"atom {atom}: {arg!r} is not a {param.type} of the {self.name} domain")
+                article = "an" if param.type[:1] in "aeiou" else "a"
+                raise DomainError(f"atom {atom}: {arg!r} is not {article} {param.type} of the {self.name} domain")
         return spec
 
     def signal(self, atom: Atom, state: State) -> float:
@@ -177,19 +178,26 @@ class Domain(ABC):
         return out
 
     def batch_signals(
-        self, traces: Sequence[Sequence[State]], formula_or_atoms: Formula | Sequence[Atom]
+        self, traces: Sequence[Sequence[State]], formula_or_atoms: Formula | Sequence[Atom],
+        rows: Sequence[tuple[int, int]] | None = None,
     ) -> tuple[dict[str, np.ndarray], np.ndarray]:
-        """Signals of many traces as ``(N, T)`` arrays and their lengths, for the batch engine."""
-        lengths = np.array([len(trace) for trace in traces])
-        n_steps = int(lengths.max())
+        """Signals of many traces as ``(N, T)`` arrays and their lengths, for the batch engine;
+        each row is padded with its last sample. ``rows`` lists ``(trace, length)``: the
+        first ``length`` states of ``traces[trace]`` (a demonstration and its prefixes are
+        computed once, not once per prefix); by default each trace whole."""
+        if rows is None:
+            rows = [(number, len(trace)) for number, trace in enumerate(traces)]
+        source = np.array([trace for trace, _ in rows], dtype=int)
+        lengths = np.array([length for _, length in rows], dtype=int)
+        n_steps = int(lengths.max()) if len(rows) else 0
         per_trace = [self.signals(trace, formula_or_atoms) for trace in traces]
+        longest = max((len(trace) for trace in traces), default=0)
+        step = np.minimum(np.arange(n_steps)[None, :], lengths[:, None] - 1)  # past its end: its last sample
         out = {}
         for name in per_trace[0] if per_trace else ():
-            array = np.zeros((len(traces), n_steps))
-            for i, signals in enumerate(per_trace):
-                array[i, : lengths[i]] = signals[name]
-                array[i, lengths[i] :] = signals[name][-1]
-            out[name] = array
+            whole = np.array([np.pad(signals[name], (0, longest - len(signals[name])), mode="edge")
+                              for signals in per_trace])
+            out[name] = whole[source[:, None], step]
         return out, lengths
 
     def phrase(self, atom: Atom) -> Phrase:

@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,7 +20,8 @@ from pathlib import Path
 import numpy as np
 
 from dialoguestl.domain.base import DemoError, Domain, DomainError
-from dialoguestl.domain.files import read_json
+from dialoguestl.domain.demos import MAX_STEPS
+from dialoguestl.domain.files import read_json, short
 from dialoguestl.domain.registry import load_domain
 from dialoguestl.stl import Always, And, Formula, ParseError, finite_reading, parse, robustness, satisfies
 
@@ -92,6 +94,10 @@ def _read_task(entry: object, index: int, domain: Domain) -> Task:
     if not task_type.strip() or len(task_type) > 60:
         raise BenchmarkError(f"{name}: field 'type' must be a label of 1 to 60 characters")
     overrides = field("world", dict, {})
+    for key, value in overrides.items():
+        if not isinstance(value, str):
+            raise BenchmarkError(f"{name}: field 'world': setting {short(key)!r} must be text, such as \"off\", "
+                                 f"not {short(json.dumps(value))}")
     try:
         domain.initial_state(overrides)
     except DomainError as error:
@@ -108,6 +114,10 @@ def _read_task(entry: object, index: int, domain: Domain) -> Task:
             isinstance(demo, list) and all(isinstance(a, str) for a in demo) for demo in value
         ):
             raise BenchmarkError(f"{name}: field 'demos.{kind}' must be a list of lists of action tokens")
+        for number, demo in enumerate(value):
+            if len(demo) > MAX_STEPS:
+                raise BenchmarkError(f"{name}: field 'demos.{kind}[{number}]' has {len(demo):,} steps; at most "
+                                     f"{MAX_STEPS}")
         lists[kind] = tuple(tuple(demo) for demo in value)
     sentences = field("sentences", list)
     if not all(isinstance(s, str) and s.strip() for s in sentences):
@@ -155,8 +165,8 @@ def check_task(domain: Domain, task: Task) -> TaskCheck:
                 verb = "violates" if wanted else "satisfies"
                 problems.append(f"{kind} demo {number} {verb} the target (robustness {rho:g} at t=0)")
             if wanted and not is_invariant(task.target) and len(demo) > 1:
-                prefixes = [trace[: k + 1] for k in range(1, len(demo))]  # k actions, k < len(demo)
-                batch, lengths = domain.batch_signals(prefixes, task.target)
+                prefixes = [(0, k + 1) for k in range(1, len(demo))]  # k actions, k < len(demo)
+                batch, lengths = domain.batch_signals([trace], task.target, prefixes)
                 accepted = np.flatnonzero(satisfies(target, batch, lengths))
                 if accepted.size:
                     k = int(accepted[0]) + 1

@@ -29,11 +29,6 @@ def load_demo(path: str | Path) -> list[str]:
     return demo
 
 
-def strict_prefixes(demo: Sequence[str]) -> list[list[str]]:
-    """Every prefix with at least one action and at least one action missing."""
-    return [list(demo[:k]) for k in range(1, len(demo))]
-
-
 def delayed_variants(demo: Sequence[str], idle: str, delays: Sequence[int] = (1,)) -> Iterator[tuple[int, int, list[str]]]:
     """``(gap, delay, demo)`` with ``delay`` idle steps inserted before action ``gap``.
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from dialoguestl.domain.base import Domain, DomainError
-from dialoguestl.domain.files import read_json
+from dialoguestl.domain.files import read_json, short
 from dialoguestl.domain.paper import GridWorld
 from dialoguestl.domain.paper.world import WorldError as PaperWorldError
 from dialoguestl.domain.world import FileWorld, WorldError, read_world
@@ -25,8 +25,13 @@ def load_domain(name_or_path: str, base: Path | None = None) -> Domain:
     path = Path(name_or_path)
     if not path.is_absolute() and base is not None:
         path = base / path
-    if not path.exists():
-        raise DomainError(f"world {name_or_path!r} is neither a built-in domain ({', '.join(BUILT_IN)}) nor a file")
+    try:
+        found = bool(name_or_path.strip()) and path.exists()
+    except OSError as fault:  # a name too long for the file system
+        raise DomainError(f"world {short(name_or_path)!r} cannot be a file: {fault.strerror}") from None
+    if not found:
+        raise DomainError(f"world {short(name_or_path)!r} is neither a built-in domain ({', '.join(BUILT_IN)}) "
+                          "nor a file")
     description = read_json(path, "world", WorldError)
     if not isinstance(description, dict) or not {"width", "objects_on_floor"} & set(description):
         return read_world(description, path.stem, where=f"world file {path.name!r}")

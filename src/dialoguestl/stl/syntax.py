@@ -39,7 +39,11 @@ from dialoguestl.stl.ast import (
     depth,
 )
 
-MAX_LENGTH = 10_000
+# A formula is at most MAX_LENGTH characters as printed, so that the printed form of every
+# formula parsed is parsed again (printing adds intervals, spaces and parentheses: the
+# 9,999 characters of "a&a&...&a" print as 19,997); text past MAX_TEXT is not read at all.
+MAX_LENGTH = 100_000
+MAX_TEXT = 2 * MAX_LENGTH
 MAX_DEPTH = 200
 
 GRAMMAR = r"""
@@ -203,8 +207,8 @@ def parse(text: str, parameters: Collection[str] = ()) -> Formula:
     """Parse formula text; raise :class:`ParseError` naming the position of any fault."""
     if not isinstance(text, str):
         raise TypeError(f"formula text must be a str, not {type(text).__name__}")
-    if len(text) > MAX_LENGTH:
-        raise ParseError(f"formula is longer than {MAX_LENGTH} characters", text, MAX_LENGTH)
+    if len(text) > MAX_TEXT:
+        raise ParseError(f"formula is longer than {MAX_TEXT:,} characters", text, MAX_TEXT)
     if not text.strip():
         raise ParseError("empty formula", text, 0)
     parser = _parser(frozenset(parameters))
@@ -218,6 +222,9 @@ def parse(text: str, parameters: Collection[str] = ()) -> Formula:
         raise ParseError(f"formula nests deeper than {MAX_DEPTH} levels", text, 0) from None
     if _too_deep(formula):
         raise ParseError(f"formula nests deeper than {MAX_DEPTH} levels", text, 0)
+    printed = len(format_formula(formula))
+    if printed > MAX_LENGTH:
+        raise ParseError(f"formula is {printed:,} characters long as printed; at most {MAX_LENGTH:,}", text, 0)
     return formula
 
 

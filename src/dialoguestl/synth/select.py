@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from dialoguestl.domain import Domain, strict_prefixes
+from dialoguestl.domain import Domain
 from dialoguestl.domain.benchmark import is_invariant
 from dialoguestl.stl import (
     Always,
@@ -35,12 +35,14 @@ class Example:
 
 @dataclass
 class Examples:
-    """Demonstrations replayed once; signals computed once per atom."""
+    """Demonstrations replayed once; signals computed once per atom. A prefix of a
+    demonstration is a row over the demonstration's own trace, not a trace of its own."""
 
     domain: Domain
     overrides: dict
     items: list[Example] = field(default_factory=list)
-    traces: list[list] = field(default_factory=list)
+    sources: list[list] = field(default_factory=list)  # the whole traces the examples are rows of
+    rows: list[tuple[int, int]] = field(default_factory=list)  # each example's (source, length in states)
     _signals: dict = field(default_factory=dict)
     _loosest: dict = field(default_factory=dict)
 
@@ -51,18 +53,29 @@ class Examples:
         for number, demo in enumerate(positives, start=1):
             whole = len(examples.items)
             examples.add(Example(tuple(demo), True, f"positive demo {number}"))
-            for prefix in strict_prefixes(demo):
-                examples.add(Example(tuple(prefix), False, f"the first {len(prefix)} action(s) of positive demo {number}",
-                                     True, whole))
+            source = len(examples.sources) - 1
+            for k in range(1, len(demo)):  # its strict prefixes: k actions, k + 1 states
+                examples.add(Example(tuple(demo[:k]), False, f"the first {k} action(s) of positive demo {number}",
+                                     True, whole), source=(source, k + 1))
         for number, demo in enumerate(negatives, start=1):
             examples.add(Example(tuple(demo), False, f"negative demo {number}"))
         return examples
 
-    def add(self, example: Example, trace=None) -> None:
+    def add(self, example: Example, trace=None, source: tuple[int, int] | None = None) -> None:
+        """An example with its trace (replayed if not given), or as the first states of a
+        trace added before (``source``: its number and the states taken)."""
         self.items.append(example)
-        self.traces.append(trace if trace is not None else self.domain.replay(list(example.demo), self.overrides))
+        if source is None:
+            self.sources.append(trace if trace is not None else self.domain.replay(list(example.demo), self.overrides))
+            source = (len(self.sources) - 1, len(self.sources[-1]))
+        self.rows.append(source)
         self._signals.clear()
         self._loosest.clear()
+
+    @property
+    def traces(self) -> list[list]:
+        """Each example's trace."""
+        return [self.sources[trace][:length] for trace, length in self.rows]
 
     def loosest(self, formula: Formula, horizon: int | None = None) -> Formula:
         """The parametric formula at its most permissive bounds for these examples: every
@@ -94,13 +107,13 @@ class Examples:
         every = atoms(formula) if isinstance(formula, Formula) else [a for f in formula for a in atoms(f)]
         wanted = list(dict.fromkeys(a for a in every if str(a) not in self._signals))
         if wanted:
-            batch, _ = self.domain.batch_signals(self.traces, wanted)
+            batch, _ = self.domain.batch_signals(self.sources, wanted, self.rows)
             self._signals.update(batch)
-        return self._signals, np.array([len(trace) for trace in self.traces])
+        return self._signals, np.array([length for _, length in self.rows])
 
     @property
     def horizon(self) -> int:
-        return max(len(trace) for trace in self.traces)
+        return max(length for _, length in self.rows)
 
     def verdicts(self, formula: Formula) -> np.ndarray:
         """The formula on every example, in the finite-trace reading."""

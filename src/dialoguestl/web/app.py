@@ -9,20 +9,24 @@ or a second tab, sees exactly what was answered.
 from __future__ import annotations
 
 import io
+import json
 import logging
+from collections import OrderedDict
+from collections.abc import Sequence
 from contextlib import asynccontextmanager
 from importlib import resources
 from pathlib import Path
 from typing import Annotated
 
 import numpy as np
-from fastapi import FastAPI, Request
+from fastapi import FastAPI, Query, Request
 from fastapi import Path as FastAPIPath
 from fastapi.exceptions import RequestValidationError
 from fastapi.routing import APIRoute
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 from starlette.datastructures import Headers
+from starlette.middleware.trustedhost import TrustedHostMiddleware
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
@@ -50,6 +54,8 @@ MAX_STEPS = 500
 MAX_DEMOS = 20
 MAX_BODY = 1_000_000  # bytes: 20 demonstrations of 500 steps fit many times over
 MAX_ID = 2**63 - 1  # SQLite's largest row id
+LOCAL_HOSTS = ("127.0.0.1", "localhost", "[::1]")  # the host names a server on this machine only answers to
+KEPT_OUTCOMES = 256  # dialogue outcomes kept in memory, the latest first
 WIDGETS = {"order": "yesno", "label": "yesno", "time": "number", "argument": "choice", "paraphrase": "text"}
 
 log = logging.getLogger("dialoguestl.web")
@@ -60,19 +66,20 @@ Settings = Annotated[dict[Word, Word], Field(default_factory=dict, max_length=20
 
 
 class Problem(Exception):
-    """Bad input, said in one line for the person; ``status`` is the HTTP status."""
+    """Bad input, said in one line for the person; ``status`` is the HTTP status and
+    ``extra`` more fields of the reply (the open question, the session as it is now)."""
 
-    def __init__(self, message: str, status: int = 422) -> None:
+    def __init__(self, message: str, status: int = 422, **extra) -> None:
         super().__init__(message)
         self.status = status
+        self.extra = extra
 
 
 class Stale(Problem):
     """An answer to a question that is no longer the open one; carries the open one."""
 
     def __init__(self, message: str, question: dict | None) -> None:
-        super().__init__(message, 409)
-        self.question = question
+        super().__init__(message, 409, question=question)
 
 
 class Strict(BaseModel):
@@ -147,15 +154,38 @@ class BodyLimit:
         await self.app(scope, limited, send)
 
 
+class HeadAsGet:
+    """Answers ``HEAD`` as ``GET`` without the body (RFC 9110), for every route: the API's
+    routes declare GET only, and FastAPI does not add HEAD to them."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http" or scope["method"] != "HEAD":
+            return await self.app(scope, receive, send)
+
+        async def headers_only(message: Message) -> None:
+            if message["type"] == "http.response.body":
+                message = {**message, "body": b""}
+            await send(message)
+
+        await self.app({**scope, "method": "GET"}, receive, headers_only)
+
+
 def default_db() -> Path:
     return Path.home() / ".local" / "share" / "dialoguestl" / "sessions.sqlite3"
 
 
-def create_app(db: str | Path | None = None, domain: Domain | None = None, language=None) -> FastAPI:
-    """The app over one domain (the paper's world unless given) and one SQLite file."""
+def create_app(db: str | Path | None = None, domain: Domain | None = None, language=None,
+               hosts: Sequence[str] = LOCAL_HOSTS) -> FastAPI:
+    """The app over one domain (the paper's world unless given) and one SQLite file,
+    answering requests addressed to ``hosts`` only (a page elsewhere that points its own
+    host name at this machine, DNS rebinding, is refused)."""
     domain = domain or load_domain("paper")
     store = Store(db or default_db())
     trainer = Trainer(store, domain)
+    outcomes: OrderedDict[tuple[int, str], Result | Question | Exception] = OrderedDict()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
@@ -164,14 +194,15 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
 
     app = FastAPI(title="DialogueSTL", lifespan=lifespan)
     app.add_middleware(BodyLimit, limit=MAX_BODY)
-    app.state.store, app.state.trainer, app.state.domain = store, trainer, domain
+    app.add_middleware(HeadAsGet)
+    app.add_middleware(TrustedHostMiddleware, allowed_hosts=list(hosts))
+    app.state.store, app.state.trainer, app.state.domain, app.state.outcomes = store, trainer, domain, outcomes
     static = resources.files("dialoguestl.web").joinpath("static")
     app.mount("/static", StaticFiles(directory=str(static)), name="static")
 
     @app.exception_handler(Problem)
     async def problem(_: Request, error: Problem):
-        extra = {"question": error.question} if isinstance(error, Stale) else {}
-        return JSONResponse({"error": str(error), **extra}, status_code=error.status)
+        return JSONResponse({"error": str(error), **error.extra}, status_code=error.status)
 
     @app.exception_handler(StarletteHTTPException)
     async def http_error(request: Request, error: StarletteHTTPException):
@@ -196,7 +227,8 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
 
     @app.get("/api/world")
     def world() -> dict:
-        return {"name": domain.name, "settings": {k: list(v) for k, v in domain.settings.items()},
+        return {"name": domain.name, "untimed": domain.untimed,
+                "settings": {k: list(v) for k, v in domain.settings.items()},
                 "start": domain.settings_of(domain.initial_state()),
                 "actions": list(domain.actions), "keys": {k: list(v) for k, v in domain.keys.items()},
                 "limits": {"sentence": MAX_SENTENCE, "steps": MAX_STEPS, "demos": MAX_DEMOS}}
@@ -223,8 +255,10 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
     # --- sessions -----------------------------------------------------------------------
 
     @app.get("/api/sessions")
-    def sessions() -> list[dict]:
-        return store.list()
+    def sessions(limit: Annotated[int, Query(ge=1, le=100)] = 50,
+                 before: Annotated[int | None, Query(ge=1, le=MAX_ID)] = None) -> list[dict]:
+        """The newest sessions first, ``limit`` of them, older than session ``before`` if given."""
+        return store.list(limit, before)
 
     @app.post("/api/sessions", status_code=201)
     def create(body: NewSession) -> dict:
@@ -250,8 +284,11 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
     def answer(number: int, body: Answer) -> dict:
         stored = _session(number)
         question = _outcome(stored)
-        if not isinstance(question, Question):
-            raise Problem("this session has no open question", 409)
+        if not isinstance(question, Question):  # finished meanwhile (in another tab?): here is how it ended
+            view = _view(stored, question)
+            ended = (f"it is done: {view['result']['formula']}" if view["status"] == "done"
+                     else f"it failed: {view['error']}")
+            raise Problem(f"this session has no open question; {ended}", 409, session=view)
         open_number = len(stored.answers) + 1
         if body.question != open_number:
             raise Stale(f"question {body.question} is not the open one: the dialogue now asks question "
@@ -292,8 +329,13 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
     @app.post("/api/sessions/{number}/policy", status_code=202)
     def learn(number: int, body: PolicyRequest) -> dict:
         stored = _session(number)
-        if stored.status != "done":
+        outcome = _outcome(stored)
+        if isinstance(outcome, Question):
             raise Problem("this session has no formula yet; answer its questions first", 409)
+        if isinstance(outcome, Exception):
+            raise Problem(f"this session found no formula ({outcome}); take back an answer, or edit the task and "
+                          "start again", 409)
+        _view(stored, outcome)  # its result stored
         try:
             trainer.start(number, stl.parse(stored.result["formula"]), stored.settings, body.steps, body.seed)
         except Busy as error:
@@ -303,7 +345,10 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
     @app.get("/api/sessions/{number}/policy")
     def policy(number: int) -> dict:
         _session(number)
-        return _policy(number)
+        found = _policy(number)
+        if found is None:
+            raise Problem(f"session {number} has no policy yet (POST /api/sessions/{number}/policy trains one)", 404)
+        return found
 
     @app.delete("/api/sessions/{number}/policy")
     def cancel(number: int) -> dict:
@@ -325,17 +370,30 @@ def create_app(db: str | Path | None = None, domain: Domain | None = None, langu
 
     def _outcome(stored: StoredSession) -> Result | Question | Exception:
         """The dialogue replayed with the answers given: its result, the first open
-        question, or why it cannot go on."""
+        question, or why it cannot go on. A session changes only by its answers, so the
+        outcome of each list of answers is computed once and kept (the latest few)."""
+        key = (stored.id, json.dumps(stored.answers))
+        if key in outcomes:
+            outcomes.move_to_end(key)
+            return outcomes[key]
         positives = [d["actions"] for d in stored.demos if d["positive"]]
         negatives = [d["actions"] for d in stored.demos if not d["positive"]]
         user = ReplayUser([(a["question"], a["answer"]) for a in stored.answers])
         try:
-            return Session(domain, stored.sentence, positives, user, negatives, stored.settings,
-                           app.state.language).run()
+            outcome = Session(domain, stored.sentence, positives, user, negatives, stored.settings,
+                              app.state.language).run()
         except Unanswered as open_question:
-            return open_question.question
+            outcome = open_question.question
         except (SessionError, AnswerError, DemoError, DomainError, InputError) as error:
-            return error
+            outcome = error
+        except Exception as error:  # a defect; the session must still open, so that an answer can be taken back
+            log.error("replaying session %s failed", stored.id, exc_info=error)
+            outcome = SessionError(f"internal error ({type(error).__name__}) while replaying the answers; "
+                                   "the server log has the details")
+        outcomes[key] = outcome
+        while len(outcomes) > KEPT_OUTCOMES:
+            outcomes.popitem(last=False)
+        return outcome
 
     def _view(stored: StoredSession, outcome: Result | Question | Exception) -> dict:
         """What the page shows; the session's status and result are stored when they change."""

@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
 
+from dialoguestl.domain.files import short
+
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS sessions (
     id INTEGER PRIMARY KEY AUTOINCREMENT,
@@ -73,13 +75,30 @@ class StoredPolicy:
     phase: str | None = None
 
 
+class StoreError(ValueError):
+    """A sessions file that cannot be used; names the file and why."""
+
+
 class Store:
     """One SQLite file; one connection per call, writes serialised by a lock."""
 
     def __init__(self, path: str | Path) -> None:
         self.path = str(path)
-        Path(self.path).parent.mkdir(parents=True, exist_ok=True)
         self.lock = threading.Lock()
+        shown = short(path)
+        if Path(self.path).is_dir():
+            raise StoreError(f"sessions file {shown!r} is a folder; give a file name (e.g. sessions.sqlite3)")
+        try:
+            Path(self.path).parent.mkdir(parents=True, exist_ok=True)
+            self._open()
+        except sqlite3.DatabaseError as error:  # not SQLite, unreadable, locked
+            reason = "is not an SQLite file" if "not a database" in str(error) else f"cannot be opened: {error}"
+            raise StoreError(f"sessions file {shown!r} {reason}") from None
+        except OSError as error:
+            raise StoreError(f"sessions file {shown!r} cannot be made: {error.strerror or error}") from None
+
+    def _open(self) -> None:
+        """The schema, brought up to date; a policy that was training when the server stopped is marked so."""
         with self._connect() as db:
             db.executescript(SCHEMA)
             for table, columns in ADDED.items():
@@ -124,10 +143,12 @@ class Store:
             json.loads(row["result"]) if row["result"] else None, row["error"],
         )
 
-    def list(self, limit: int = 100) -> list[dict]:
+    def list(self, limit: int = 50, before: int | None = None) -> list[dict]:
+        """The newest ``limit`` sessions, of those numbered below ``before`` if given."""
         with self._connect() as db:
             rows = db.execute(
-                "SELECT id, created, sentence, status, result FROM sessions ORDER BY id DESC LIMIT ?", (limit,)
+                "SELECT id, created, sentence, status, result FROM sessions WHERE ? IS NULL OR id < ? "
+                "ORDER BY id DESC LIMIT ?", (before, before, limit),
             ).fetchall()
         return [{"id": r["id"], "created": r["created"], "sentence": r["sentence"], "status": r["status"],
                  "formula": json.loads(r["result"])["formula"] if r["result"] else None} for r in rows]

@@ -3,6 +3,7 @@ a cancel button that stops it at the next step (keeping the best network so far)
 
 from __future__ import annotations
 
+import gc
 import logging
 import threading
 import time
@@ -62,7 +63,7 @@ class Trainer:
                 raise Busy(f"{running} policies are training already; wait for one or cancel it")
             cancelled = threading.Event()
             self.store.start_policy(session_id, steps)
-            thread = threading.Thread(target=self._run, args=(session_id, formula, settings, steps, seed, cancelled),
+            thread = threading.Thread(target=self._job, args=(session_id, formula, settings, steps, seed, cancelled),
                                       name=f"policy-{session_id}", daemon=True)
             self.jobs[session_id] = (thread, cancelled)
             thread.start()
@@ -79,8 +80,18 @@ class Trainer:
         if job is not None:
             job[0].join(timeout)
 
+    def _job(self, session_id: int, *args) -> None:
+        verdict = self._run(session_id, *args)
+        # DQN, its replay buffer and its environments refer to each other, so only the cycle
+        # collector frees them; with the language models loaded a full collection may not
+        # come for many trainings, and the server grew by a replay buffer each time. The
+        # verdict is written after it: a job that says it is done holds no memory.
+        gc.collect()
+        self.store.update_policy(session_id, phase=None, **verdict)
+
     def _run(self, session_id: int, formula: Formula, settings: dict, steps: int, seed: int,
-             cancelled: threading.Event) -> None:
+             cancelled: threading.Event) -> dict:
+        """Plans, then trains; the policy's final fields (status, result or error)."""
         try:
             def searching(explored: int, bound: int) -> None:
                 self.store.update_policy(session_id, phase=f"finding the shortest behaviour: {explored:,} states "
@@ -89,10 +100,8 @@ class Trainer:
             self.store.update_policy(session_id, phase="finding the shortest behaviour")
             optimum = plan(self.domain, formula, settings, seconds=PLAN_SECONDS, progress_report=searching)
             if optimum.actions is None and optimum.complete:
-                self.store.update_policy(session_id, status="failed", phase=None,
-                                         error="no behaviour satisfies the formula within its horizon (the planner "
-                                               "searched them all)")
-                return
+                return {"status": "failed", "error": "no behaviour satisfies the formula within its horizon (the "
+                                                     "planner searched them all)"}
             env = make_env(self.domain, formula, settings)
             # Training stops once the greedy policy has done the task as soon as the planner's optimum;
             # without a plan (the planner gave up), after a few satisfying evaluations in a row.
@@ -110,8 +119,8 @@ class Trainer:
                 "first_success_episode": training.curve.first_perfect, "seconds": round(training.seconds, 1),
                 "curve": [list(point) for point in training.curve.points],
             }
-            self.store.update_policy(session_id, status="cancelled" if cancelled.is_set() else "done",
-                                     done_steps=training.steps, result=result, phase=None)
+            return {"status": "cancelled" if cancelled.is_set() else "done", "done_steps": training.steps,
+                    "result": result}
         except Exception as error:  # the thread must leave a verdict; the log keeps the traceback
             log.exception("policy training for session %s failed", session_id)
-            self.store.update_policy(session_id, status="failed", error=f"training failed: {error}", phase=None)
+            return {"status": "failed", "error": f"training failed: {error}"}

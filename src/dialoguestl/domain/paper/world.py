@@ -158,7 +158,7 @@ class GridWorld(Domain):
             if key not in OVERRIDES:
                 raise DomainError(f"unknown setting {key!r}; settings are {', '.join(OVERRIDES)}")
             field, words = OVERRIDES[key]
-            if word not in words:
+            if not isinstance(word, str) or word not in words:
                 raise DomainError(f"setting {key!r} takes {' or '.join(words)}, not {word!r}")
             state = replace(state, **{field: words[word]})
         return state
@@ -219,6 +219,13 @@ class GridWorld(Domain):
         than one step closer to holding (``tests/domain`` checks it on random walks), so
         the shortfall below 0 is a lower bound on the actions still needed."""
         return max(0, math.ceil(-self.signal(atom, state)))
+
+    def reach_steps(self) -> int:
+        """Twice the farthest cell is from the start (the robot may step onto any cell of the
+        grid), and one more to stand up: an unbounded task's episode ("no limit")."""
+        x, y = self.layout.start
+        farthest = max(x, self.layout.width - 1 - x) + max(y, self.layout.height - 1 - y)
+        return 2 * farthest + 1
 
     @cached_property
     def _places(self) -> tuple[Place, ...]:

@@ -19,10 +19,14 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import cached_property
 from importlib import resources
+from string import Formatter
 
 import numpy as np
+from PIL import ImageColor
 
 from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value, carry
+from dialoguestl.domain.files import short
+from dialoguestl.stl.ast import RESERVED
 
 Position = tuple[int, int, int]  # (level, x, y); levels count from 0 here, from 1 in names
 MOVES = {"up": (0, -1), "down": (0, 1), "left": (-1, 0), "right": (1, 0)}
@@ -33,6 +37,8 @@ MAX_LEVELS = 9
 # atom kind -> the parameter type it takes (None: none) and which part of the world it names
 KINDS = {"in_room": "room", "on_level": "level", "at_landmark": "landmark", "holding": "item", "device": None}
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+_NUMBER = re.compile(r"^[0-9]{1,12}$")  # ASCII digits only: "²".isdigit() is true, and int("²") fails
+MAX_NUMBER = 99  # the largest number a numbered thing may have
 
 
 class WorldError(ValueError):
@@ -399,7 +405,9 @@ def _name_of(thing: Thing, number: int, nouns: Sequence[str], ordinals: Sequence
     noun = nouns[number % len(nouns)] if nouns else None
     if thing.number is not None:
         noun = noun or thing.english.split()[0]
-        return (f"{noun} {thing.number}", f"the {ordinals[thing.number - 1]} {noun}")[number % 2]
+        if number % 2 == 0 or thing.number > len(ordinals):  # ("the eleventh floor": past the ordinals known)
+            return f"{noun} {thing.number}"
+        return f"the {ordinals[thing.number - 1]} {noun}"
     words = thing.english.split()
     if noun and number % 3 == 2 and len(words) > 1 and words[-1] in nouns:
         words[-1] = noun
@@ -439,11 +447,18 @@ class _Reader:
             if key not in fields:
                 self.fail(f"{path}.{key}", f"is not a field here; the fields are {', '.join(fields)}")
 
-    def words(self, entry: Mapping, path: str) -> tuple[str, ...]:
-        words = self.need(entry, "words", path, list, [])
+    def english(self, entry: Mapping, path: str, default: str) -> str:
+        """A thing's name in English: some words, not blank."""
+        english = self.need(entry, "english", path, str, default)
+        if not english.strip():
+            self.fail(f"{path}.english", "must name it in words, not be blank")
+        return english
+
+    def words(self, entry: Mapping, path: str, key: str = "words") -> tuple[str, ...]:
+        words = self.need(entry, key, path, list, [])
         for number, word in enumerate(words):
             if not isinstance(word, str) or not word.strip():
-                self.fail(f"{path}.words[{number}]", f"must be a word, not {json.dumps(word)}")
+                self.fail(f"{path}.{key}[{number}]", f"must be a word, not {short(json.dumps(word))}")
         return tuple(w.lower().strip() for w in words)
 
     def world(self, description: object, name: str) -> FileWorld:
@@ -480,8 +495,7 @@ class _Reader:
         self.known(nouns_in, "nouns", ("room", "level", "landmark", "item"))
         nouns = {}
         for type_name in ("room", "level", "landmark", "item"):
-            listed = self.need(nouns_in, type_name, "nouns", list, [])
-            nouns[type_name] = tuple(str(w).lower() for w in listed)
+            nouns[type_name] = self.words(nouns_in, "nouns", key=type_name)
         rooms = []
         for number, entry in enumerate(rooms_in):
             path = f"rooms[{number}]"
@@ -489,15 +503,21 @@ class _Reader:
             cells = room_cells.get(entry["mark"], set())
             if not cells:
                 self.fail(f"{path}.mark", f"{entry['mark']!r} is on no cell of the map")
-            english = self.need(entry, "english", path, str, f"{room} room")
+            english = self.english(entry, path, f"{room} room")
             colour = self.need(entry, "colour", path, str, None)
+            if colour is not None:
+                try:
+                    ImageColor.getrgb(colour)
+                except ValueError:
+                    self.fail(f"{path}.colour", f"{short(colour)!r} is not a colour (a name such as 'red', or "
+                                                "'#rrggbb')")
             words = (*self.words(entry, path), *english.lower().split(), *nouns["room"])
             rooms.append(Thing(room, english.lower(), tuple(dict.fromkeys(words)), colour, frozenset(cells)))
         level_noun = (nouns["level"] or ("level",))[0]
         named = self.need(description, "level_words", "", dict, {})
         for key in named:
-            if not (key.isdigit() and 1 <= int(key) <= levels):
-                self.fail("level_words", f"{key!r} is not a level (1 to {levels})")
+            if not (_NUMBER.match(key) and 1 <= int(key) <= levels):
+                self.fail("level_words", f"{short(key)!r} is not a level (1 to {levels})")
         level_things = tuple(
             Thing(str(n + 1), f"{level_noun} {n + 1}",
                   (*self.words({"words": named.get(str(n + 1), [])}, f"level_words.{n + 1}"), *nouns["level"]),
@@ -548,11 +568,22 @@ class _Reader:
                         room_cells.setdefault(mark, set()).add((level, x, y))
         return width, height, open_cells, room_cells
 
-    def name(self, entry: Mapping, path: str) -> str:
-        symbol = self.need(entry, "name", path, (str, int))
-        if isinstance(symbol, str) and not _NAME.match(symbol) and not symbol.isdigit():
-            self.fail(f"{path}.name", f"must be a letter then letters, digits or '_', not {symbol!r}")
-        return str(symbol)
+    def name(self, entry: Mapping, path: str, numbered: bool = False) -> str:
+        """A thing's symbol in formulas: a name, or for a numbered kind (landmarks) a number
+        from 1 to MAX_NUMBER."""
+        symbol = self.need(entry, "name", path, (str, int) if numbered else str)
+        text = str(symbol)
+        if numbered and _NUMBER.match(text):
+            if not 1 <= int(text) <= MAX_NUMBER:
+                self.fail(f"{path}.name", f"a number names a {path.split('[')[0].rstrip('s')} from 1 to {MAX_NUMBER}, "
+                                          f"not {text}")
+            return str(int(text))
+        if not _NAME.match(text):
+            numbers = " (or a number from 1 to {MAX_NUMBER})".format(MAX_NUMBER=MAX_NUMBER) if numbered else ""
+            self.fail(f"{path}.name", f"must be a letter then letters, digits or '_'{numbers}, not {short(text)!r}")
+        if text in RESERVED:
+            self.fail(f"{path}.name", f"{text!r} is a word formulas reserve ({', '.join(sorted(RESERVED))})")
+        return text
 
     def cell(self, entry: Mapping, path: str, open_cells: set[Position], levels: int) -> Position:
         at = self.need(entry, "at", path, list)
@@ -571,10 +602,10 @@ class _Reader:
             self.fail(path, "must be an object")
         device = path.startswith("devices")
         self.known(entry, path, ("name", "at", "english", "words", *(("states", "state", "actions") if device else ())))
-        symbol = self.name(entry, path)
-        number = int(symbol) if numbered and symbol.isdigit() else None
+        symbol = self.name(entry, path, numbered)
+        number = int(symbol) if numbered and _NUMBER.match(symbol) else None
         noun = nouns[0] if nouns else path.split("[")[0].rstrip("s")
-        english = self.need(entry, "english", path, str, f"{noun} {symbol}" if number is not None else symbol)
+        english = self.english(entry, path, f"{noun} {symbol}" if number is not None else symbol)
         words = (*self.words(entry, path), *english.lower().split(), *nouns)
         if number is not None:
             words = tuple(w for w in words if not w.isdigit())
@@ -612,8 +643,9 @@ class _Reader:
         out = []
         for atom, entry in entries.items():
             path = f"atoms.{atom}"
-            if not _NAME.match(atom):
-                self.fail("atoms", f"{atom!r} cannot name an atom")
+            if not _NAME.match(atom) or atom in RESERVED:
+                reserved = f" (formulas reserve {', '.join(sorted(RESERVED))})" if atom in RESERVED else ""
+                self.fail("atoms", f"{short(atom)!r} cannot name an atom{reserved}")
             if not isinstance(entry, Mapping):
                 self.fail(path, "must be an object")
             self.known(entry, path, ("kind", "holds", "fails", "phrases", "device", "state"))
@@ -638,11 +670,15 @@ class _Reader:
             for text, key in ((holds, "holds"), (fails, "fails"), *((p, "phrases") for p in phrases)):
                 if not isinstance(text, str):
                     self.fail(f"{path}.{key}", f"must be text, not {json.dumps(text)}")
-                placeholder = "{device}" if kind == "device" else f"{{{type_name}}}"
+                placeholder = "device" if kind == "device" else type_name
                 allowed = {placeholder} if key == "phrases" or kind != "device" else set()
-                for found_placeholder in re.findall(r"\{[^}]*\}", text):
-                    if found_placeholder not in allowed:
-                        self.fail(f"{path}.{key}", f"{found_placeholder} is not a placeholder here"
-                                  + (f" (use {placeholder})" if allowed else ""))
+                try:
+                    fields = [field for _, field, _, _ in Formatter().parse(text) if field is not None]
+                except ValueError as error:  # a lone brace
+                    self.fail(f"{path}.{key}", f"{error} (write {{{{ or }}}} for a brace itself)")
+                for field in fields:
+                    if field not in allowed:
+                        self.fail(f"{path}.{key}", f"{{{short(field)}}} is not a placeholder here"
+                                  + (f" (use {{{placeholder}}})" if allowed else ""))
             out.append(AtomKind(atom, kind, holds, fails, device, state, phrases))
         return out

@@ -13,6 +13,7 @@ const page = {
   down: 0,            // the reconnect timer while the server does not answer
 };
 const $ = (id) => document.getElementById(id);
+const WIDE_WORLD = 800;  // pixels: a picture wider than this would be shrunk past reading in its column
 const COLOURS = ["#3a5bd9", "#d9822b", "#1e7a3c", "#b3261e", "#7b3fb5", "#0f8a8a"];
 
 class ApiError extends Error {
@@ -48,7 +49,9 @@ function serverDown() {
       if (response.ok) {
         serverUp();
         loadSessions();
-        if (page.session) openView(await api("GET", `/api/sessions/${page.session.id}`), true);
+        // the session as the server has it now, but the task, settings and demonstrations as
+        // the person left them: anything edited while the server was away stays
+        if (page.session) openView(await api("GET", `/api/sessions/${page.session.id}`), false);
       }
     } catch (error) { /* still down */ }
   }, 2000);
@@ -327,10 +330,11 @@ function ask(question, start) {
       area.append(button);
     }
   } else {
+    // text even for a number of seconds: "no limit" and "does not apply" are answers too
     const input = document.createElement("input");
     input.id = "answer-input";
-    input.type = question.widget === "number" ? "number" : "text";
-    if (question.widget === "number") { input.min = "0"; input.step = "1"; input.placeholder = "seconds"; }
+    input.type = "text";
+    if (question.widget === "number") { input.inputMode = "numeric"; input.placeholder = "seconds, e.g. 10"; }
     input.setAttribute("aria-label", question.text);
     input.addEventListener("keydown", (event) => { if (event.key === "Enter") send(input.value); });
     const button = document.createElement("button");
@@ -338,6 +342,16 @@ function ask(question, start) {
     button.textContent = "Send";
     button.addEventListener("click", () => send(input.value));
     area.append(input, button);
+    if (question.widget === "number") {
+      for (const words of ["no limit", "does not apply"]) {
+        const choice = document.createElement("button");
+        choice.type = "button";
+        choice.className = "answer-word";
+        choice.textContent = words;
+        choice.addEventListener("click", () => send(words));
+        area.append(choice);
+      }
+    }
     setTimeout(() => input.focus(), 0);
   }
 }
@@ -349,8 +363,8 @@ async function reply(text) {
                        { answer: String(text), question: asked.number }), false);
     loadSessions();
   } catch (error) {
-    if (error.status === 409 && error.data.question) {  // answered elsewhere meanwhile: show what is open now
-      openView(await api("GET", `/api/sessions/${page.session.id}`), false);
+    if (error.status === 409) {  // answered elsewhere meanwhile: show what is open now, or how it ended
+      openView(error.data.session || await api("GET", `/api/sessions/${page.session.id}`), false);
     }
     $("answer-error").textContent = error.message;  // the question and what was typed stay
   }
@@ -408,7 +422,7 @@ function plot(demo, index, atoms) {
     placed.push(y(v));
     return [`<text x="${left - 4}" y="${(y(v) + 3).toFixed(1)}" font-size="10" fill="#5b6475" text-anchor="end">${v}</text>`];
   });
-  const every = niceStep(steps, 8);
+  const every = Math.max(1, niceStep(steps, 8));  // whole time steps: no 0.5 s tick on a short trace
   const xTicks = [];
   for (let t = 0; t <= steps; t += every) {
     xTicks.push(`<line x1="${x(t)}" x2="${x(t)}" y1="${height - bottom}" y2="${height - bottom + 4}" stroke="#999"/>` +
@@ -497,9 +511,14 @@ function showPolicy(policy) {
 
 // --- sessions -------------------------------------------------------------------------
 
-async function loadSessions() {
-  const sessions = await api("GET", "/api/sessions");
-  $("sessions").replaceChildren(...sessions.map((s) => {
+const SESSIONS_PAGE = 50;
+
+async function loadSessions(older = false) {  // the newest first; "Older sessions" adds the next page
+  const shown = older ? [...document.querySelectorAll("#sessions li")] : [];
+  const last = shown.length ? `&before=${shown[shown.length - 1].dataset.id}` : "";
+  const sessions = await api("GET", `/api/sessions?limit=${SESSIONS_PAGE}${last}`);
+  $("older-sessions").hidden = sessions.length < SESSIONS_PAGE;
+  $("sessions").replaceChildren(...shown, ...sessions.map((s) => {
     const item = document.createElement("li");
     item.dataset.id = s.id;
     item.textContent = s.sentence;
@@ -534,6 +553,12 @@ function newSession() {
 
 async function main() {
   page.world = await api("GET", "/api/world");
+  $("ruled-out-timed").hidden = page.world.untimed;
+  $("ruled-out-untimed").hidden = !page.world.untimed;
+  // a wide world (floors side by side) gets the width of two columns, so that it can be read
+  $("world").addEventListener("load", () => {
+    document.querySelector("main").classList.toggle("wide", $("world").naturalWidth > WIDE_WORLD);
+  });
   buildControls();
   document.addEventListener("keydown", onKey);
   $("stage").addEventListener("click", () => $("stage").focus());
@@ -545,6 +570,7 @@ async function main() {
   $("learn").addEventListener("click", learn);
   $("cancel").addEventListener("click", cancel);
   $("new-session").addEventListener("click", newSession);
+  $("older-sessions").addEventListener("click", () => loadSessions(true));
   await showRecording();
   await loadSessions();
   const opened = location.hash.match(/session=(\d+)/);
