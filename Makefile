@@ -34,6 +34,7 @@ bench: setup
 	$(PY) benchmarks/startup.py
 	$(PY) benchmarks/session.py
 	$(PY) benchmarks/policy.py
+	$(PY) benchmarks/server_memory.py
 	$(VENV)/bin/dialoguestl bench benchmarks/dev.json --json benchmarks/results/dev.json --markdown benchmarks/results/dev.md
 	$(VENV)/bin/dialoguestl bench benchmarks/paper/tasks.json --json benchmarks/results/paper_tasks.json \
 		--markdown benchmarks/results/paper_tasks.md

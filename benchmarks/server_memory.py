@@ -1,6 +1,6 @@
 """The web server's memory over many trainings in a row: ``dialoguestl serve`` in its own
 process, one session, then ``--trainings`` policies trained one after another through the
-API (the same formula each time, as a person pressing "Learn again"), the server's
+API (the running example's formula each time, as a person pressing "Learn again"), the server's
 resident memory read from ``/proc`` after each.
 
 Run with ``python benchmarks/server_memory.py`` (``make bench`` runs it). Writes
@@ -23,7 +23,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results" / "server_memory.json"
-CUBE = ["up", "up", "up", "up", "up", "right", "pick:purpleCube"]
+RUNNING_EXAMPLE = ["up"] * 5 + ["left"] * 3 + ["lampOn"] + ["right"] * 4 + ["pick:purpleCube"]
 
 
 def resident_mb(pid: int) -> float:
@@ -63,8 +63,14 @@ def main() -> None:
                     break
                 except OSError:
                     time.sleep(0.1)
-            session = call(base, "POST", "/api/sessions", {"sentence": "Pick up the purple cube within 12 seconds",
-                                                           "demos": [{"actions": CUBE}]})
+            session = call(base, "POST", "/api/sessions", {"sentence": "Turn on the lamp, then pick up the purple cube",
+                                                           "demos": [{"actions": RUNNING_EXAMPLE}],
+                                                           "settings": {"lamp": "off"}})
+            while session["status"] == "asking":  # the running example's answers: 15 s, then 10 s
+                question = session["question"]
+                reply = {"time": "15" if question["number"] == 1 else "10", "order": "yes"}[question["kind"]]
+                session = call(base, "POST", f"/api/sessions/{session['id']}/answers",
+                               {"answer": reply, "question": question["number"]})
             assert session["status"] == "done", session
             before = resident_mb(server.pid)
             rows = []

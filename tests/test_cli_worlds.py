@@ -43,6 +43,8 @@ def test_learn_in_an_untimed_world(world, sentence, target, tmp_path, capsys):
     result = json.loads(capsys.readouterr().out)
     assert canonical(parse(result["formula"])) == canonical(parse(target))
     assert all(exchange["kind"] != "time" for exchange in result["questions"])
+    # no bound is ever asked in an untimed world, so none is shown as a name either
+    assert not any("tau" in ruled["candidate"] for ruled in result["ruled_out"]), result["ruled_out"]
 
 
 def test_a_choice_with_a_demonstration_of_each_alternative(tmp_path, capsys):

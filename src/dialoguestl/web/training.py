@@ -3,6 +3,7 @@ a cancel button that stops it at the next step (keeping the best network so far)
 
 from __future__ import annotations
 
+import ctypes
 import gc
 import logging
 import threading
@@ -21,6 +22,15 @@ PLAN_SECONDS = 60  # the planner's time; past it, training goes on without the o
 REPORT_EVERY = 0.5  # seconds between progress writes
 
 log = logging.getLogger("dialoguestl.web")
+
+
+def _return_freed_memory() -> None:
+    """Give the pages freed by a training back to the system (glibc keeps them in the
+    training thread's arena otherwise, and the next training may land in another)."""
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):  # not glibc: nothing to do
+        pass
 
 
 class Busy(RuntimeError):
@@ -87,6 +97,7 @@ class Trainer:
         # come for many trainings, and the server grew by a replay buffer each time. The
         # verdict is written after it: a job that says it is done holds no memory.
         gc.collect()
+        _return_freed_memory()
         self.store.update_policy(session_id, phase=None, **verdict)
 
     def _run(self, session_id: int, formula: Formula, settings: dict, steps: int, seed: int,
