@@ -16,11 +16,12 @@ from __future__ import annotations
 import json
 import re
 import sys
+from pathlib import Path
 
 from dialoguestl.domain import load_domain
 from dialoguestl.domain.benchmark import is_invariant
 from dialoguestl.rl.planner import plan
-from dialoguestl.stl import atoms, parse, satisfies
+from dialoguestl.stl import atoms, finite_reading, parse, satisfies
 
 CHOICE = re.compile(r"\((\w+\(\w+\)) \| (\w+\(\w+\))\)")
 EVENTUALLY = re.compile(r"F\[0,inf\]\((\w+\(\w+\))\)")
@@ -31,6 +32,11 @@ def demonstrations(world, target: str, settings: dict, kind: str) -> tuple[list,
         return list(plan(world, parse(text), settings).actions)
 
     positives, negatives = [], []
+    if not world.untimed and "F[" not in target and "U[" not in target:  # a timed constraint alone:
+        kept = plan(world, parse(target), settings).actions  # kept for its time (waiting, if it holds)
+        positives.append(list(kept) or [world.idle_action])
+        negatives.append(walk(f"!({target})"))  # and the shortest way to break it
+        return positives, negatives
     if "F[" not in target and "U[" not in target:  # a constraint alone
         for room in world.settings["room"]:
             if room != settings.get("room") and (kept := plan(world, parse(f"F[0,inf](robotIn({room})) & {target}"),
@@ -49,9 +55,11 @@ def demonstrations(world, target: str, settings: dict, kind: str) -> tuple[list,
         positives.append(walk(f"F[0,inf]({goals[1]} & F[0,inf]({goals[0]})) & {target}"))
     formula = parse(target)
 
+    reading = finite_reading(formula)  # (as `dialoguestl check` reads a demonstration: a later "for k s" lasts)
+
     def shortest(demo: list[str]) -> list[str]:
         for k in range(1, len(demo) + 1):
-            if satisfies(formula, world.signals(world.replay(demo[:k], settings), formula)):
+            if satisfies(reading, world.signals(world.replay(demo[:k], settings), formula)):
                 return demo[:k]
         return demo
 
@@ -62,7 +70,7 @@ def demonstrations(world, target: str, settings: dict, kind: str) -> tuple[list,
 
 def main(source: str, destination: str) -> None:
     data = json.load(open(source))
-    world = load_domain(data["world"])
+    world = load_domain(data["world"], Path(destination).resolve().parent)  # (a world file: beside the bench file)
     tasks = []
     for task in data["tasks"]:
         positives, negatives = demonstrations(world, task["target"], task["world"], task["type"])
