@@ -121,3 +121,23 @@ def test_the_oracle_knows_the_worlds_opposites():
     asked = Question("time", "?", operator="G", operand=parse("doorClosed"))
     assert oracle.ask(asked) == 100
     assert oracle.ask(Question("time", "?", operator="G", operand=parse("lampOff"))) == NOT_APPLICABLE
+
+
+def test_a_reading_is_chosen_by_its_number_its_words_or_none():
+    from dialoguestl.dialogue.users import NOT_APPLICABLE, OracleUser
+    from dialoguestl.domain import load_domain
+    from dialoguestl.stl import parse
+
+    which = Question("reading", "Which of these do you mean?",
+                     choices=("F[0,inf](robotIn(blue))", "F[0,inf](robotIn(green))", NOT_APPLICABLE),
+                     choice_names=("Eventually the robot is in the blue room.",
+                                   "Eventually the robot is in the green room.", "none of these"))
+    assert parse_answer(which, "2") == "F[0,inf](robotIn(green))"
+    assert parse_answer(which, "eventually the robot is in the blue room") == "F[0,inf](robotIn(blue))"
+    assert parse_answer(which, "F[0,inf](robotIn(green))") == "F[0,inf](robotIn(green))"  # the page's button
+    assert parse_answer(which, "none of these") == NOT_APPLICABLE
+    with pytest.raises(AnswerError, match="please choose one of 1 to 3: 1. Eventually the robot is in the blue"):
+        parse_answer(which, "7")
+    cleanup = load_domain("cleanup")
+    assert OracleUser(parse("F(robotIn(green))"), cleanup).ask(which) == "F[0,inf](robotIn(green))"
+    assert OracleUser(parse("F(robotIn(red))"), cleanup).ask(which) == NOT_APPLICABLE

@@ -44,3 +44,28 @@ def test_a_dialogue_in_an_untimed_world_asks_no_time_question(client, drone):
     assert view["status"] == "done", view
     assert view["result"]["formula"] == str(target)
     assert view["exchanges"] == []
+
+
+def test_a_reading_question_is_answered_with_the_choice_buttons(client, drone, monkeypatch):
+    """Two readings the scorer cannot tell apart: the page offers each in English, and
+    "none of these"; the button's value is the answer."""
+    from dialoguestl.nl.reading import Role
+    from dialoguestl.nl.scorer import Reading
+
+    both = parse("F[0,inf](robotIn(orange)) & F[0,inf](robotAtLandmark(2))")
+    ordered = parse("F[0,inf](robotIn(orange) & F[0,inf](robotAtLandmark(2)))")
+
+    class Even:
+        def readings(self, lifted, domain, embedder, most=8):
+            return [Reading(f, 0.5, tuple(Role.STEP for _ in lifted.mentions), ()) for f in (both, ordered)]
+
+    monkeypatch.setattr(client.app.state.language.model, "scorer", Even())
+    body = {"sentence": "go through the orange room to landmark 2",
+            "demos": [{"actions": list(plan(drone, ordered).actions), "positive": True}], "settings": {}}
+    view = client.post("/api/sessions", json=body).json()
+    question = view["question"]
+    assert (question["kind"], question["widget"]) == ("reading", "choice")
+    assert [c["label"] for c in question["choices"]][-1] == "none of these"
+    chosen = next(c for c in question["choices"] if c["value"] == str(ordered))
+    done = client.post(f"/api/sessions/{view['id']}/answers", json={"answer": chosen["value"], "question": 1}).json()
+    assert done["result"]["formula"] == str(ordered)

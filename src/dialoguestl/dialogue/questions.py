@@ -10,11 +10,11 @@ from dialoguestl.stl import Formula
 
 @dataclass(frozen=True)
 class Question:
-    kind: str  # order, argument, time, paraphrase, label
+    kind: str  # order, argument, time, paraphrase, label, reading
     text: str
     slot: str | None = None  # the parameter it fills: "tau2", "atomName.param"
     about: tuple[str, ...] = ()  # the phrases it concerns
-    choices: tuple = ()  # for argument questions: the symbols; english in choice_names
+    choices: tuple = ()  # argument: the symbols; reading: the formulas; their English in choice_names
     choice_names: tuple[str, ...] = ()
     # What an oracle needs to answer from a formula alone:
     first: Formula | None = None  # order: should `first` happen before `second`?

@@ -24,6 +24,7 @@ from dialoguestl.dialogue.users import NO_LIMIT, NOT_APPLICABLE, User
 from dialoguestl.domain import DemoError, Domain
 from dialoguestl.nl import Understanding, language_for
 from dialoguestl.nl.normalize import InputError
+from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role
 from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
 from dialoguestl.stl import (
     INF,
@@ -37,7 +38,9 @@ from dialoguestl.stl import (
     Or,
     Param,
     Until,
+    atoms,
     bind,
+    canonical,
     parameters,
     to_english,
 )
@@ -52,6 +55,14 @@ SHOWN = 6  # candidates named in "ruled out"
 MAX_STEPS_PAST_DONE = 3  # a demonstration may go on this many steps after the task is done
 MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
 MAX_READINGS = 3  # readings the answers may rule out before the session gives up
+# The scorer's reading (see run): taken at once when at least CONFIDENT and MARGIN ahead of
+# the next, else asked about among the best MAX_CHOICES; it replaces a rules' result that
+# uses every thing said only when at least OVERRIDE likely and the rules' formula less than KEEP_RULES.
+CONFIDENT = 0.6
+MARGIN = 0.2
+MAX_CHOICES = 3
+OVERRIDE = 0.9
+KEEP_RULES = 0.05
 MAX_PARAPHRASES = 2  # a phrase not understood is asked again once, in other words, then the session stops
 BEAM = 12
 MAX_PROBE_PLACES = 120  # where a behaviour to label may differ from the demonstrations, at most
@@ -206,7 +217,74 @@ class Session:
     # --- the dialogue ---------------------------------------------------------------
 
     def run(self) -> Result:
+        """The rules' reading, weighed against the readings of what the sentence names
+        where it can be lifted (an untimed world whose things each stand for one atom):
+        a reading that leaves a thing said unused, or that the demonstrations rule out,
+        gives way to the scorer's best reading that the demonstrations allow, asked about
+        when it is not clearly ahead."""
         start = time.perf_counter()
+        lifted = self.language.lift(self.sentence) if self.untimed else None
+        try:
+            result, failure = self._read_by_rules(start), None
+        except SessionError as error:
+            if lifted is None:
+                raise
+            result, failure = None, error
+        if lifted is None:
+            return result
+        taken = self._read_by_mentions(lifted, result, start)
+        if taken is not None:
+            return taken
+        if failure is not None:
+            raise failure
+        return result
+
+    def _read_by_mentions(self, lifted: Lifted, ruled: Result | None, start: float) -> Result | None:
+        """The scorer's reading if the rules' result leaves a thing said unused, is
+        ruled out, or is far less likely; None to keep the rules' result."""
+        readings = self.language.readings(lifted)
+        if not readings:
+            return None
+        verdicts = self.examples.ruling_out_each([r.formula for r in readings])
+        allowed = [r for r, wrong in zip(readings, verdicts) if wrong is None]
+        ruled_out = [(str(r.formula), self.examples.items[wrong].description)
+                     for r, wrong in zip(readings, verdicts) if wrong is not None][:SHOWN]
+        if not allowed:
+            return None
+        mass = sum(r.probability for r in allowed)
+        allowed = [replace(r, probability=r.probability / mass) for r in allowed]
+        best = allowed[0]
+        if ruled is not None:
+            rules = canonical(ruled.formula)
+            used = set(atoms(ruled.formula))
+            if rules == canonical(best.formula) or used - {m.atom for m in lifted.mentions}:
+                return None  # (the rules read a thing the lifting did not: theirs is the fuller reading)
+            unused = [m for m, role in zip(lifted.mentions, best.roles)
+                      if m.atom not in used and role not in SET_ASIDE and role != Role.EXCEPT]
+            likely = next((r.probability for r in allowed if canonical(r.formula) == rules), 0.0)
+            if not unused and (best.probability < OVERRIDE or likely >= KEEP_RULES):
+                return None
+        chosen = best
+        if best.probability < CONFIDENT or (len(allowed) > 1 and best.probability - allowed[1].probability < MARGIN):
+            shown = allowed[:MAX_CHOICES]
+            texts = [to_english(r.formula, self.domain.phrases(r.formula)) for r in shown]
+            answer = self.ask(Question(
+                "reading", "Which of these do you mean?", about=(self.sentence,),
+                choices=(*(str(r.formula) for r in shown), NOT_APPLICABLE),
+                choice_names=(*texts, "none of these"),
+            ))
+            if answer == NOT_APPLICABLE:
+                return None
+            chosen = next(r for r in shown if str(r.formula) == answer)
+        kept = set(atoms(chosen.formula))
+        notes = [f"'{' '.join(lifted.tokens[m.start:m.end])}' was read as {SET_ASIDE[role]}"
+                 for m, role in zip(lifted.mentions, chosen.roles) if role in SET_ASIDE and m.atom not in kept]
+        formula = _states_first(chosen.formula)
+        english = to_english(formula, self.domain.phrases(formula))
+        return Result(formula, english, len(readings), self.exchanges, ruled_out, time.perf_counter() - start,
+                      None, notes)
+
+    def _read_by_rules(self, start: float) -> Result:
         understanding = self.understanding = self.language.understand(self.sentence)
         if not understanding.clauses:
             raise SessionError("the sentence names no task")

@@ -18,7 +18,9 @@ formula:
   has more often than the phrases ground it; "does not apply" when the confident phrases
   ground all of the target (the unclear one is not part of the task: "yeah", "whatever
   you end up doing");
-- label: whether the target holds on the demonstration.
+- label: whether the target holds on the demonstration;
+- reading ("which of these do you mean?"): the reading shown that is the target, in
+  canonical form; "does not apply" (none of these) if none is.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from pathlib import Path
 
 from dialoguestl.dialogue.questions import Question
 from dialoguestl.domain import Domain
-from dialoguestl.stl import Atom, Always, Eventually, Formula, Interval, Until, atoms, canonical, finite_reading, satisfies
+from dialoguestl.stl import Atom, Always, Eventually, Formula, Interval, Until, atoms, canonical, finite_reading, parse, satisfies
 from dialoguestl.stl.ast import children, map_children
 from dialoguestl.synth.candidates import precedes
 
@@ -90,6 +92,15 @@ def parse_answer(question: Question, text: str) -> object:
         if value > MAX_SECONDS:
             raise AnswerError(f"please give at most {MAX_SECONDS:,} seconds")
         return value
+    if question.kind == "reading":  # one of the readings shown, by its number, its words or its formula
+        lowered = text.lower().strip(" .")
+        if _words(text) in _NOT_APPLICABLE | {"none", "none of these", "neither", "no"}:
+            return NOT_APPLICABLE
+        for number, (symbol, name) in enumerate(zip(question.choices, question.choice_names), start=1):
+            if lowered in (str(number), str(symbol).lower(), name.lower().strip(" .")):
+                return symbol
+        raise AnswerError(f"please choose one of 1 to {len(question.choices)}: "
+                          + "; ".join(f"{n}. {name}" for n, name in enumerate(question.choice_names, start=1)))
     if question.kind == "argument":
         lowered = text.lower()
         if _words(text) in _NOT_APPLICABLE:
@@ -237,6 +248,13 @@ class OracleUser(User):
         for atom, count in uses.items():
             if count > grounded[atom]:
                 return self.domain.phrase(atom).holds
+        return NOT_APPLICABLE
+
+    def _reading(self, question: Question) -> str:
+        """The reading shown that is the target (in canonical form), else none of them."""
+        for choice in question.choices:
+            if choice != NOT_APPLICABLE and self._same(parse(choice)) == self._world_target:
+                return choice
         return NOT_APPLICABLE
 
     def _label(self, question: Question) -> bool:

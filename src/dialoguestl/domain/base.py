@@ -234,6 +234,11 @@ class Domain(ABC):
         """The named things that stand on a location, for "go to the chair"."""
         return ()
 
+    def other_words(self) -> frozenset[str]:
+        """Words that name things of the world that are no parameter's value (a device: "the
+        stove"), so that a reading of what a sentence names knows what it does not cover."""
+        return frozenset()
+
     def settings_of(self, state: State) -> dict[str, str]:
         """Each setting's word for ``state`` (what the start state is, shown beside what
         it may be set to)."""

@@ -106,7 +106,7 @@ class Grounder:
         out: list[str] = []
         i = 0
         while i < len(tokens):
-            found = self._mention(tokens, i)
+            found = self.mention_at(tokens, i)
             if found is None:
                 out.append(tokens[i])
                 i += 1
@@ -191,7 +191,7 @@ class Grounder:
             at = i + 1
             while at < len(tokens) and (tokens[at] in ("the", "of") or tokens[at].isdigit()):
                 at += 1
-            found = self._mention(clean, at) if at < len(tokens) and tokens[i] == word else None
+            found = self.mention_at(clean, at) if at < len(tokens) and tokens[i] == word else None
             if found is None or len(found[1].candidates) < 2:
                 out.append(tokens[i])
                 i += 1
@@ -216,7 +216,7 @@ class Grounder:
         clean = [t.strip(",.;:!?") for t in tokens]
         i = 0
         while i < len(tokens):
-            first = self._mention(clean, i) if clean[i] else None
+            first = self.mention_at(clean, i) if clean[i] else None
             if first is None:
                 i += 1
                 continue
@@ -225,7 +225,7 @@ class Grounder:
             if end + 1 >= len(tokens) or tokens[end - 1] != clean[end - 1] or clean[end] not in _BETWEEN:
                 continue  # (nor punctuation between them)
             at = end + 1 + (clean[end + 1] in _ARTICLES)
-            second = self._mention(clean, at) if at < len(clean) else None
+            second = self.mention_at(clean, at) if at < len(clean) else None
             if second is None:
                 continue
             if clean[end] in _ON_THE_WAY:  # "landmark 2 thru the green room"
@@ -260,9 +260,12 @@ class Grounder:
                 end += 1
             if end < len(tokens) and tokens[end].lstrip("#").isdigit():
                 return found(noun(word), int(tokens[end].lstrip("#")), end + 1)
+            if end < len(tokens) and tokens[end] == "one":  # "floor one" (the other number words are digits by now)
+                return found(noun(word), 1, end + 1)
         return None
 
-    def _mention(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
+    def mention_at(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
+        """The mention that starts at token ``start``, if one does, and the token after it."""
         if self.numbered and (numbered := self._numbered(tokens, start)) is not None:
             return numbered
         for type_name, index in self.word_values.items():
@@ -270,7 +273,10 @@ class Grounder:
             candidates: set | None = None
             while end < len(tokens) and _stem(tokens[end], index) is not None:
                 symbols = index[_stem(tokens[end], index)]
-                candidates = set(symbols) if candidates is None else candidates & symbols
+                narrowed = set(symbols) if candidates is None else candidates & symbols
+                if not narrowed:  # "the green room yellow room": the next one's words begin
+                    break
+                candidates = narrowed
                 end += 1
             if end > start and candidates:
                 ordered = tuple(s for s in self.order[type_name] if s in candidates)

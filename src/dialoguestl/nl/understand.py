@@ -9,7 +9,7 @@ import json
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
-from functools import cache
+from functools import cache, cached_property
 from importlib import resources
 
 import numpy as np
@@ -20,6 +20,8 @@ from dialoguestl.nl.embedding import Embedder, shared_embedder
 from dialoguestl.nl.grounding import Grounded, Grounder, PlaceMention
 from dialoguestl.nl.lexicon import Lexicon, lexicon
 from dialoguestl.nl.normalize import InputError, normalize
+from dialoguestl.nl.reading import Lifted, Lifter
+from dialoguestl.nl.scorer import Reading, ReadingScorer
 from dialoguestl.nl.repair import Repair, Repairer
 from dialoguestl.nl.spelling import Correction, Speller
 from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, main_verb, split
@@ -212,6 +214,11 @@ class LanguageModel:
         self.prototype_kinds = [kind for kind, _ in prototypes]
         self.prototype_vectors = self.embedder.embed([text for _, text in prototypes])
 
+    @cached_property
+    def scorer(self) -> ReadingScorer:
+        """The reading scorer (trained on first use, then from the disk cache)."""
+        return ReadingScorer.shipped(self.embedder)
+
     def tokens(self, text: str) -> str:
         return " ".join(token.text for token in self.nlp.tokenizer(text))
 
@@ -234,6 +241,9 @@ class DomainLanguage:
         self.domain = domain
         self.threshold = threshold
         self.grounder = Grounder(domain)
+        self.lifter = Lifter(domain, self.grounder)
+        if self.lifter.liftable:
+            model.scorer  # loaded with the rest, not in the first sentence's time
         phrases = domain.training_phrases()
         filler = lexicon()["fillers"]
         examples: dict[str, list[str]] = {}
@@ -268,6 +278,17 @@ class DomainLanguage:
                 verbs.add(doc[0].text)
             nouns.update(t.lemma_ for t in doc if t.pos_ in ("NOUN", "PROPN"))
         return {"verbs": frozenset(verbs), "nouns": frozenset(nouns)}
+
+    def lift(self, sentence: str) -> Lifted | None:
+        """The sentence's words as the language reads them, and the things they name (see
+        :mod:`dialoguestl.nl.reading`); None where the domain or the sentence cannot be lifted."""
+        text = normalize(sentence, self.speller.correct).text
+        text = self.grounder.list_every(self.grounder.name_numbers(text))
+        return self.lifter.lift(self.model.tokens(text).split())
+
+    def readings(self, lifted: Lifted) -> list[Reading]:
+        """The scorer's likeliest readings of a lifted sentence, best first."""
+        return self.model.scorer.readings(lifted, self.domain, self.model.embedder)
 
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)

@@ -56,7 +56,8 @@ MAX_BODY = 1_000_000  # bytes: 20 demonstrations of 500 steps fit many times ove
 MAX_ID = 2**63 - 1  # SQLite's largest row id
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "[::1]")  # the host names a server on this machine only answers to
 KEPT_OUTCOMES = 256  # dialogue outcomes kept in memory, the latest first
-WIDGETS = {"order": "yesno", "label": "yesno", "time": "number", "argument": "choice", "paraphrase": "text"}
+WIDGETS = {"order": "yesno", "label": "yesno", "time": "number", "argument": "choice", "paraphrase": "text",
+           "reading": "choice"}
 
 log = logging.getLogger("dialoguestl.web")
 

@@ -275,6 +275,10 @@ class FileWorld(Domain):
 
         return in_state
 
+    def other_words(self) -> frozenset[str]:
+        """The devices' names and words: things atoms talk about without naming them."""
+        return frozenset(word for device in self.layout.devices for word in (*device.english.split(), *device.words))
+
     def relevant_part(self, state: WorldState, atoms) -> tuple:
         """The robot's cell, the items the atoms name and the devices they name: an item
         moves only when picked up or dropped, a device changes only by its own actions."""

@@ -1,0 +1,377 @@
+"""Readings of a sentence built from what it names: each mention of a thing of the world
+(a room, a floor, a landmark, an item) gets a role (a step to reach, a place to avoid,
+where the robot starts, ...), each two steps said one after the other a link (then, after,
+or, at once, in any order), and roles and links compose into a formula. Every mention
+ends up in the formula or is set aside with its role saying why (where the robot starts,
+not part of the task), so no reading drops a thing silently.
+
+The stages, each a function from one immutable record to the next:
+
+    lift:     sentence -> Lifted (its words, the mentions in them with their atoms)
+    score:    Lifted -> each mention's role and each link's probabilities (:mod:`nl.scorer`)
+    compose:  Lifted + roles + links -> Formula
+
+A sentence is read this way where every thing it names stands for one atom (a room for
+"the robot is in it"), as in the world files' rooms, floors and landmarks. The reverse,
+:func:`labels`, finds the roles and links of a sentence whose formula is known: what the
+scorer is trained on.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from enum import Enum
+
+from dialoguestl.domain import Domain
+from dialoguestl.nl.grounding import Grounder
+from dialoguestl.stl import Always, And, Atom, Eventually, Formula, Not, Or, Until, canonical
+from dialoguestl.stl.ast import UNBOUNDED
+
+
+class Role(str, Enum):
+    """What a mention is to the task."""
+
+    STEP = "step"  # to be reached, in its place among the steps
+    STAY = "stay"  # reached, then kept ("go to yellow and stay there")
+    EXCEPT = "except"  # any other thing of its kind is a step ("any room except green")
+    AVOID = "avoid"  # never ("without going through blue")
+    KEEP = "keep"  # kept throughout ("stay on floor 2 the whole time")
+    OFF_UNTIL = "off until"  # kept away from until the next step ("avoid red until blue")
+    IN_UNTIL = "in until"  # kept in until the next step ("stay in blue until red")
+    START = "start"  # where the robot starts ("from the blue room"): set aside
+    NONE = "none"  # not part of the task: set aside
+
+
+STEPS = (Role.STEP, Role.STAY, Role.EXCEPT)  # the roles linked to the step said before
+# A thing the formula leaves out is labelled where the robot starts when one of these words
+# comes just before it ("from the blue room", "you start in yellow"), else not part of the task.
+START_WORDS = frozenset({"from", "start", "starting", "startin", "begin", "beginning", "leave", "leaving", "out",
+                         "exit", "in"})
+SET_ASIDE = {Role.START: "where the robot starts", Role.NONE: "not part of the task"}
+
+
+class Link(str, Enum):
+    """How a step relates to the step said just before it."""
+
+    THEN = "then"  # it comes after the one before
+    AFTER = "after"  # it comes before the one before ("go to green through blue": blue, then green)
+    OR = "or"  # either of the two
+    WITH = "with"  # both at once ("the green room on floor 2")
+    ANY = "any order"  # both, in any order
+    SAME = "same"  # the same thing named again ("... to the red room, then from the red room ...")
+
+
+@dataclass(frozen=True)
+class Mention:
+    start: int  # its words are tokens [start, end) of the lifted sentence
+    end: int
+    type: str
+    value: object
+    atom: Atom
+
+
+@dataclass(frozen=True)
+class Lifted:
+    """A sentence's words and the mentions among them that stand for one atom each."""
+
+    tokens: tuple[str, ...]
+    mentions: tuple[Mention, ...]
+
+    def focused(self, focus: int) -> str:
+        """The sentence with mention ``focus`` as X and the others as Y: what a role is read from."""
+        return self._marked({focus: "X"}, "Y")
+
+    def linked(self, first: int, second: int) -> str:
+        """The sentence with two mentions as X and Y, the others as Z: what a link is read from."""
+        return self._marked({first: "X", second: "Y"}, "Z")
+
+    def window(self, focus: int, width: int = 4) -> str:
+        """The words around mention ``focus`` (it as X, the others as Y)."""
+        words = self._marked({focus: "X"}, "Y").split()
+        at = words.index("X")
+        return " ".join(words[max(0, at - width): at + width + 1])
+
+    def between(self, first: int, second: int) -> str:
+        """The words from one mention to the next, both marked: "X to get to Y"."""
+        a, b = self.mentions[first], self.mentions[second]
+        return " ".join(("X", *self.tokens[a.end:b.start], "Y"))
+
+    def _marked(self, marks: dict[int, str], other: str) -> str:
+        out, at = [], 0
+        for number, mention in enumerate(self.mentions):
+            out.extend(self.tokens[at:mention.start])
+            out.append(marks.get(number, other))
+            at = mention.end
+        out.extend(self.tokens[at:])
+        return " ".join(out)
+
+
+class Lifter:
+    """Finds the mentions of a sentence's words, for a domain whose every parameter type
+    stands for one atom (a room: "the robot is in it"); None for a sentence it cannot
+    lift: one that names something else of the world (a device), or a thing it cannot
+    tell apart ("the room", "the floor": which?), if it names nothing at all."""
+
+    def __init__(self, domain: Domain, grounder: Grounder) -> None:
+        self.domain = domain
+        self.grounder = grounder
+        by_type: dict[str, list[str]] = {}
+        self.other_words = domain.other_words()
+        self.liftable = True
+        for name, spec in domain.atom_specs.items():
+            if len(spec.params) == 1:
+                by_type.setdefault(spec.params[0].type, []).append(name)
+            elif spec.params or not self.other_words:
+                # a cell (two numbers) is not one thing said; an atom of no thing ("the kettle
+                # is on") is said in words the domain has not named
+                self.liftable = False
+        self.atom_of = {type_name: names[0] for type_name, names in by_type.items() if len(names) == 1}
+        self.liftable &= len(self.atom_of) == len(by_type)  # (an item may be held or somewhere: which?)
+
+    def lift(self, tokens: Sequence[str]) -> Lifted | None:
+        if not self.liftable or any(token in self.other_words for token in tokens):
+            return None
+        mentions, at = [], 0
+        while at < len(tokens):
+            found = self.grounder.mention_at(tokens, at)
+            if found is None:
+                at += 1
+                continue
+            end, mention = found
+            if len(mention.candidates) == 1:  # ("the room that is not blue": "room" names no one room)
+                value = mention.candidates[0]
+                mentions.append(Mention(at, end, mention.type, value, Atom(self.atom_of[mention.type], (value,))))
+            at = end
+        return Lifted(tuple(tokens), tuple(mentions)) if mentions else None
+
+
+def step_mentions(roles: Sequence[Role]) -> list[int]:
+    """The mentions that are steps, in the order they are said: a link joins each to the one before."""
+    return [number for number, role in enumerate(roles) if role in STEPS]
+
+
+def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain: Domain) -> Formula | None:
+    """The formula of one reading: the steps in their order (chains of eventually), each
+    constraint beside them, what is kept until a step before that step; None if the
+    roles and links do not make a task (nothing to reach and nothing to keep)."""
+    mentions = lifted.mentions
+    steps = step_mentions(roles)
+    if len(links) != max(len(steps) - 1, 0):
+        raise ValueError(f"{len(steps)} steps take {max(len(steps) - 1, 0)} links, not {len(links)}")
+    # groups of steps that are one step: "red or blue", "green on floor 2", a thing said twice
+    groups: list[list[int]] = []
+    kinds: list[type] = []  # Or or And: how a group's mentions join
+    group_of: dict[int, int] = {}
+    link_before: dict[int, Link] = {}  # a group's link to the group before it
+    for position, number in enumerate(steps):
+        link = links[position - 1] if position else None
+        if link in (Link.OR, Link.WITH, Link.SAME) and groups:
+            groups[-1].append(number)
+            wanted = Or if link == Link.OR else And
+            if link != Link.SAME and len(groups[-1]) > 2 and kinds[-1] is not wanted:
+                return None  # "a or b and c": no one reading of it here
+            if link != Link.SAME:
+                kinds[-1] = wanted
+        else:
+            groups.append([number])
+            kinds.append(And)
+            if link is not None:
+                link_before[len(groups) - 1] = link
+        group_of[number] = len(groups) - 1
+    # the groups in chains, each chain in its order
+    chains: list[list[int]] = []
+    for group in range(len(groups)):
+        link = link_before.get(group)
+        if link is None or link == Link.ANY:
+            chains.append([group])
+            continue
+        chain = next(c for c in chains if group - 1 in c)
+        at = chain.index(group - 1)
+        chain.insert(at + 1 if link == Link.THEN else at, group)
+
+    def literal(number: int) -> list[Formula]:
+        mention = mentions[number]
+        if roles[number] != Role.EXCEPT:
+            return [mention.atom]
+        others = [value.symbol for value in domain.values[mention.type] if value.symbol != mention.value]
+        return [Or(tuple(Atom(mention.atom.name, (value,)) for value in others))] if len(others) > 1 else \
+            [Atom(mention.atom.name, (value,)) for value in others]
+
+    def group_formula(group: int) -> Formula:
+        parts = list(dict.fromkeys(part for number in groups[group] for part in literal(number)))
+        formula = parts[0] if len(parts) == 1 else kinds[group](tuple(parts))
+        if any(roles[number] == Role.STAY for number in groups[group]):
+            formula = Always(UNBOUNDED, formula)
+        return formula
+
+    def chain_body(chain: list[int]) -> Formula:
+        body = group_formula(chain[-1])
+        for group in reversed(chain[:-1]):
+            body = And((group_formula(group), Eventually(UNBOUNDED, body)))
+        return body
+
+    held_until: dict[int, list[tuple[int, Role]]] = {}  # chain -> what is kept (off) until its first step
+    for number, role in enumerate(roles):
+        if role in (Role.OFF_UNTIL, Role.IN_UNTIL):
+            later = [s for s in steps if s > number] or [s for s in steps if s < number]
+            if not later:
+                return None
+            chain = next(c for c, groups_in in enumerate(chains) if group_of[later[0]] in groups_in)
+            held_until.setdefault(chain, []).append((number, role))
+    parts: list[Formula] = []
+    for number, chain in enumerate(chains):
+        body = chain_body(chain)
+        if number in held_until:
+            kept = [Not(mentions[m].atom) if role == Role.OFF_UNTIL else mentions[m].atom for m, role in held_until[number]]
+            parts.append(Until(UNBOUNDED, kept[0] if len(kept) == 1 else And(tuple(kept)), body))
+        else:
+            parts.append(Eventually(UNBOUNDED, body))
+    avoided = list(dict.fromkeys(mentions[n].atom for n, role in enumerate(roles) if role == Role.AVOID))
+    if avoided:
+        negated = [Not(atom) for atom in avoided]
+        parts.append(Always(UNBOUNDED, negated[0] if len(negated) == 1 else And(tuple(negated))))
+    kept = list(dict.fromkeys(mentions[n].atom for n, role in enumerate(roles) if role == Role.KEEP))
+    if kept:
+        parts.append(Always(UNBOUNDED, kept[0] if len(kept) == 1 else And(tuple(kept))))
+    if not parts:
+        return None
+    return parts[0] if len(parts) == 1 else And(tuple(parts))
+
+
+# --- what a known formula says each mention is (the scorer's training labels) ----------
+
+@dataclass(frozen=True)
+class _Place:
+    role: Role
+    chain: int = -1
+    position: int = -1  # in its chain
+    group: int = -1  # the disjunction or conjunction it is in, if any
+    joined: type | None = None  # Or or And
+
+
+def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role, ...], tuple[Link, ...]] | None:
+    """The roles and links that compose into ``target`` (canonically), or None if no
+    reading of these mentions does (the target names a thing the sentence does not, or
+    has a shape compose does not build)."""
+    places = _places(canonical(target))
+    if places is None:
+        return None
+    roles: list[Role] = []
+    for mention in lifted.mentions:
+        place = places.get(mention.atom)
+        before = set(lifted.tokens[max(0, mention.start - 3):mention.start])
+        roles.append(place.role if place is not None else Role.START if before & START_WORDS else Role.NONE)
+    # "any room except green": a disjunction of every other room, the one said left out
+    for number, mention in enumerate(lifted.mentions):
+        if roles[number] != Role.NONE:
+            continue
+        others = {Atom(mention.atom.name, (v.symbol,)) for v in domain.values[mention.type] if v.symbol != mention.value}
+        if others and all(atom in places and places[atom].role == Role.STEP for atom in others) and len(
+                {places[atom].group for atom in others}) == 1:
+            roles[number] = Role.EXCEPT
+    said = {m.atom for m in lifted.mentions}
+    excepted = {Atom(m.atom.name, (v.symbol,)) for m, r in zip(lifted.mentions, roles) if r == Role.EXCEPT
+                for v in domain.values[m.type] if v.symbol != m.value}
+    if any(atom not in said and atom not in excepted for atom in places):
+        return None  # the formula names a thing the sentence does not
+    steps = step_mentions(roles)
+    links: list[Link] = []
+    for before, after in zip(steps, steps[1:]):
+        a, b = lifted.mentions[before], lifted.mentions[after]
+        if a.atom == b.atom:
+            links.append(Link.SAME)
+            continue
+        pa = _step_place(places, a, roles[before], domain)
+        pb = _step_place(places, b, roles[after], domain)
+        if pa is None or pb is None:
+            return None
+        if pa.chain != pb.chain:
+            links.append(Link.ANY)
+        elif pa.position == pb.position and pa.group == pb.group and pa.group >= 0:
+            links.append(Link.OR if pa.joined is Or else Link.WITH)
+        elif pa.position < pb.position:
+            links.append(Link.THEN)
+        elif pa.position > pb.position:
+            links.append(Link.AFTER)
+        else:
+            return None
+    composed = compose(lifted, roles, links, domain)
+    if composed is None or canonical(composed) != canonical(target):
+        return None
+    return tuple(roles), tuple(links)
+
+
+def _step_place(places: dict, mention: Mention, role: Role, domain: Domain) -> _Place | None:
+    if role != Role.EXCEPT:
+        return places.get(mention.atom)
+    other = next((v.symbol for v in domain.values[mention.type] if v.symbol != mention.value), None)
+    return places.get(Atom(mention.atom.name, (other,)))
+
+
+def _places(target: Formula) -> dict[Atom, _Place] | None:
+    """Each atom of a target in the shapes compose builds, with its role and its place."""
+    places: dict[Atom, _Place] = {}
+    parts = target.args if isinstance(target, And) else (target,)
+    chain = 0
+    groups = 0
+
+    def step_group(formula: Formula, chain: int, position: int, stay: bool = False) -> bool:
+        nonlocal groups
+        role = Role.STAY if stay else Role.STEP
+        if isinstance(formula, Always) and not stay:
+            return step_group(formula.arg, chain, position, stay=True)
+        if isinstance(formula, Atom):
+            places.setdefault(formula, _Place(role, chain, position))
+            return True
+        if isinstance(formula, (Or, And)) and all(isinstance(a, Atom) for a in formula.args):
+            groups += 1
+            for atom in formula.args:
+                places.setdefault(atom, _Place(role, chain, position, groups, type(formula)))
+            return True
+        return False
+
+    def walk_chain(body: Formula, chain: int) -> bool:
+        position = 0
+        while True:
+            if isinstance(body, And):
+                later = [a for a in body.args if isinstance(a, Eventually)]
+                now = [a for a in body.args if not isinstance(a, Eventually)]
+                if len(later) != 1 or not now:
+                    return step_group(body, chain, position)
+                head = now[0] if len(now) == 1 else And(tuple(now))
+                if not step_group(head, chain, position):
+                    return False
+                body, position = later[0].arg, position + 1
+                continue
+            return step_group(body, chain, position)
+
+    for part in parts:
+        if isinstance(part, Eventually):
+            if not walk_chain(part.arg, chain):
+                return None
+            chain += 1
+        elif isinstance(part, Always):
+            inner = part.arg.args if isinstance(part.arg, And) else (part.arg,)
+            for literal in inner:
+                if isinstance(literal, Not) and isinstance(literal.arg, Atom):
+                    places.setdefault(literal.arg, _Place(Role.AVOID))
+                elif isinstance(literal, Atom):
+                    places.setdefault(literal, _Place(Role.KEEP))
+                else:
+                    return None
+        elif isinstance(part, Until):
+            left = part.left.args if isinstance(part.left, And) else (part.left,)
+            for literal in left:
+                if isinstance(literal, Not) and isinstance(literal.arg, Atom):
+                    places.setdefault(literal.arg, _Place(Role.OFF_UNTIL))
+                elif isinstance(literal, Atom):
+                    places.setdefault(literal, _Place(Role.IN_UNTIL))
+                else:
+                    return None
+            if not walk_chain(part.right, chain):
+                return None
+            chain += 1
+        else:
+            return None
+    return places

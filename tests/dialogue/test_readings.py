@@ -1,0 +1,91 @@
+"""The dialogue weighs the rules' reading against the scorer's readings of what the
+sentence names: nothing said is dropped silently, a reading the demonstrations rule out
+gives way to the next, and a question is asked when the best is not clearly ahead."""
+
+import pytest
+
+from dialoguestl.dialogue import OracleUser, ScriptedUser, Session, SessionError
+from dialoguestl.domain import load_domain
+from dialoguestl.nl import language_for
+from dialoguestl.nl.reading import Role
+from dialoguestl.nl.scorer import Reading
+from dialoguestl.rl.planner import plan
+from dialoguestl.stl import atoms, canonical, parse
+
+
+@pytest.fixture(scope="module")
+def cleanup():
+    return load_domain("cleanup")
+
+
+@pytest.fixture(scope="module")
+def language(cleanup):
+    return language_for(cleanup)
+
+
+def session(world, language, sentence, target, user=None):
+    walk = list(plan(world, parse(target)).actions)
+    return Session(world, sentence, [walk], user or OracleUser(parse(target), world), language=language)
+
+
+def test_a_reading_that_leaves_a_thing_said_unused_is_not_the_answer(cleanup, language):
+    target = "F[0,inf](robotIn(blue) & F[0,inf](robotIn(green)))"
+    talk = session(cleanup, language, "go through the blue room to the green room", target)
+    by_rules = talk._read_by_rules(0.0)
+    assert parse("robotIn(green)") not in atoms(by_rules.formula)  # the rules drop the goal after "through"
+    result = session(cleanup, language, "go through the blue room to the green room", target).run()
+    assert canonical(result.formula) == canonical(parse(target)) and result.interactions == 0
+
+
+def test_when_the_rules_find_nothing_the_scorers_readings_are_tried(cleanup, language):
+    target = "F[0,inf](robotIn(blue)) & G[0,inf](!robotIn(red))"
+    sentence = "go into the blue room without going through the red room"
+    with pytest.raises(SessionError, match="no formula fits both the sentence and the demonstrations"):
+        session(cleanup, language, sentence, target)._read_by_rules(0.0)
+    result = session(cleanup, language, sentence, target).run()
+    assert canonical(result.formula) == canonical(parse(target))
+
+
+def test_a_thing_set_aside_is_said_in_the_result(cleanup, language):
+    target = "F[0,inf](robotIn(red) & F[0,inf](robotIn(green)))"
+    result = session(cleanup, language, "go from the blue room to the red room and then from the red room to the "
+                                        "green room", target).run()
+    assert canonical(result.formula) == canonical(parse(target))
+    assert "'blue room' was read as where the robot starts" in result.notes
+
+
+class Even:
+    """A scorer that cannot tell two readings apart."""
+
+    def __init__(self, *formulas):
+        self.formulas = formulas
+
+    def readings(self, lifted, domain, embedder, most=8):
+        roles = tuple(Role.STEP for _ in lifted.mentions)
+        return [Reading(parse(f), 1 / len(self.formulas), roles, ()) for f in self.formulas]
+
+
+def test_a_question_is_asked_when_the_best_reading_is_not_clearly_ahead(cleanup, language, monkeypatch):
+    both = "F[0,inf](robotIn(blue)) & F[0,inf](robotIn(green))"
+    ordered = "F[0,inf](robotIn(blue) & F[0,inf](robotIn(green)))"
+    monkeypatch.setattr(language.model, "scorer", Even(both, ordered))
+    result = session(cleanup, language, "go through the blue room to the green room", ordered).run()
+    asked = [e for e in result.exchanges if e.question.kind == "reading"]
+    assert len(asked) == 1 and asked[0].question.text == "Which of these do you mean?"
+    assert asked[0].question.choice_names[-1] == "none of these"
+    assert canonical(result.formula) == canonical(parse(ordered))
+    picked = session(cleanup, language, "go through the blue room to the green room", ordered,
+                     ScriptedUser(["1"])).run()  # the first shown: the two in any order
+    assert canonical(picked.formula) == canonical(parse(both))
+    none = session(cleanup, language, "go through the blue room to the green room", ordered,
+                   ScriptedUser(["none of these"])).run()  # then the rules' reading stands
+    assert canonical(none.formula) == canonical(parse("F[0,inf](robotIn(blue))"))
+
+
+def test_readings_the_demonstrations_rule_out_are_said(cleanup, language, monkeypatch):
+    wrong = "F[0,inf](robotIn(green) & F[0,inf](robotIn(blue)))"
+    right = "F[0,inf](robotIn(blue) & F[0,inf](robotIn(green)))"
+    monkeypatch.setattr(language.model, "scorer", Even(wrong, right))
+    result = session(cleanup, language, "go through the blue room to the green room", right).run()
+    assert canonical(result.formula) == canonical(parse(right)) and result.interactions == 0  # the only one left
+    assert (str(parse(wrong)), "positive demo 1") in result.ruled_out

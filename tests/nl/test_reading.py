@@ -1,0 +1,75 @@
+"""Readings from what a sentence names: lifting, composing roles and links into formulas,
+and finding the roles and links of a sentence whose formula is known."""
+
+import pytest
+
+from dialoguestl.domain import load_domain
+from dialoguestl.nl import language_for
+from dialoguestl.nl.reading import Link, Role, compose, labels
+from dialoguestl.stl import canonical, parse
+
+
+@pytest.fixture(scope="module")
+def cleanup():
+    return load_domain("cleanup")
+
+
+@pytest.fixture(scope="module")
+def lift(cleanup):
+    return language_for(cleanup).lift
+
+
+def test_a_sentence_is_lifted_to_its_words_and_the_things_it_names(lift):
+    lifted = lift("go thru the blue room to get to the green one")
+    assert [str(m.atom) for m in lifted.mentions] == ["robotIn(blue)", "robotIn(green)"]
+    assert lifted.focused(0) == "go thru the X to get to the Y one"
+    assert lifted.window(1, width=2) == "to the X one"  # (the one in focus is X)
+    assert lifted.between(0, 1) == "X to get to the Y"
+    assert lifted.linked(0, 1) == "go thru the X to get to the Y one"
+
+
+def test_a_list_without_commas_names_each_thing(lift):
+    lifted = lift("visit green room yellow room and blue room")
+    assert [str(m.atom) for m in lifted.mentions] == ["robotIn(green)", "robotIn(yellow)", "robotIn(blue)"]
+
+
+def test_a_noun_that_names_no_one_thing_is_no_mention(lift):
+    lifted = lift("go through the room that is not blue")
+    assert [str(m.atom) for m in lifted.mentions] == ["robotIn(blue)"]
+
+
+def test_what_cannot_be_lifted_is_left_to_the_rules():
+    assert language_for(load_domain("paper")).lift("go to the lamp") is None  # an item may be held or at a cell
+    assert language_for(load_domain("drone")).lift("hover for a while") is None  # it names nothing
+
+
+S, A, X, U, K = Role.STEP, Role.AVOID, Role.EXCEPT, Role.OFF_UNTIL, Role.STAY
+
+
+@pytest.mark.parametrize("sentence, roles, links, target", [
+    ("go through the blue room to the green room", [S, S], [Link.THEN],
+     "F[0,inf](robotIn(blue) & F[0,inf](robotIn(green)))"),
+    ("go to the green room through the blue room", [S, S], [Link.AFTER],
+     "F[0,inf](robotIn(blue) & F[0,inf](robotIn(green)))"),
+    ("go through the red or blue room to the green room", [S, S, S], [Link.OR, Link.THEN],
+     "F[0,inf]((robotIn(red) | robotIn(blue)) & F[0,inf](robotIn(green)))"),
+    ("avoid yellow to get to green", [A, S], [], "F[0,inf](robotIn(green)) & G[0,inf](!robotIn(yellow))"),
+    ("from the blue room go to red", [Role.START, S], [], "F[0,inf](robotIn(red))"),
+    ("go to any room except green", [X], [], "F[0,inf](robotIn(blue) | robotIn(red) | robotIn(yellow))"),
+    ("stay out of red until blue", [U, S], [], "!robotIn(red) U[0,inf] robotIn(blue)"),
+    ("go to yellow and stay", [K], [], "F[0,inf](G[0,inf](robotIn(yellow)))"),
+    ("red and green in any order", [S, S], [Link.ANY], "F[0,inf](robotIn(red)) & F[0,inf](robotIn(green))"),
+    ("to red then from red to blue", [S, S, S], [Link.SAME, Link.THEN],
+     "F[0,inf](robotIn(red) & F[0,inf](robotIn(blue)))"),
+])
+def test_roles_and_links_compose_into_the_formula_and_back(lift, cleanup, sentence, roles, links, target):
+    lifted = lift(sentence)
+    assert canonical(compose(lifted, roles, links, cleanup)) == canonical(parse(target))
+    found = labels(lifted, parse(target), cleanup)  # what the scorer is trained on
+    assert found is not None
+    assert canonical(compose(lifted, *found, cleanup)) == canonical(parse(target))
+
+
+def test_a_target_that_names_a_thing_the_sentence_does_not_has_no_labels(lift, cleanup):
+    lifted = lift("go to the blue room")
+    assert labels(lifted, parse("F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))"), cleanup) is None
