@@ -35,12 +35,14 @@ bench: setup
 	$(PY) benchmarks/session.py
 	$(PY) benchmarks/policy.py
 	$(PY) benchmarks/server_memory.py
+	$(PY) benchmarks/readings.py
 	$(VENV)/bin/dialoguestl bench benchmarks/dev.json --json benchmarks/results/dev.json --markdown benchmarks/results/dev.md
 	$(VENV)/bin/dialoguestl bench benchmarks/paper/tasks.json --json benchmarks/results/paper_tasks.json \
 		--markdown benchmarks/results/paper_tasks.md
 	for set in dev_shapes dev_shapes_2 dev_shapes_3 dev_shapes_4 dev_shapes_5 dev_shapes_6 dev_shapes_7 dev_shapes_8 dev_shapes_9 dev_shapes_10 dev_shapes_11 dev_paper_outside \
 		dev_paper_outside_2 dev_paper_outside_3 dev_paper_outside_4 dev_paper_outside_5 dev_paper_outside_6 dev_paper_outside_7 dev_paper_outside_8 dev_paper_outside_9 dev_paper_outside_10 dev_paper_outside_11 \
-		cleanup_dev drone_dev cleanup_crowd_dev heldout heldout_paper cleanup_heldout drone_heldout; do \
+		cleanup_dev drone_dev cleanup_crowd_dev heldout heldout_paper cleanup_heldout drone_heldout \
+		cleanup_heldout_2 drone_heldout_2 clinic_heldout kitchen_heldout; do \
 		$(VENV)/bin/dialoguestl bench benchmarks/$$set.json --json benchmarks/results/$$set.json \
 			--markdown benchmarks/results/$$set.md > /dev/null && grep '^| overall' benchmarks/results/$$set.md \
 			|| exit 1; done  # the held-out sets' misses are not for reading
