@@ -30,7 +30,8 @@ from dialoguestl.stl import canonical
 HERE = Path(__file__).resolve().parent
 DATA = HERE.parent / "src" / "dialoguestl" / "nl" / "data" / "readings.json"
 RESULTS = HERE / "results" / "readings.json"
-DEVELOPMENT = ["cleanup_dev.json", "drone_dev.json", "cleanup_crowd_dev.json"]  # never a held-out set
+DEVELOPMENT = ["cleanup_dev.json", "drone_dev.json", "cleanup_crowd_dev.json", "cleanup_dev_2.json", "drone_dev_2.json",
+               "warehouse_dev.json"]  # never a held-out set
 FOLDS = 5
 
 

@@ -89,3 +89,31 @@ def test_readings_the_demonstrations_rule_out_are_said(cleanup, language, monkey
     result = session(cleanup, language, "go through the blue room to the green room", right).run()
     assert canonical(result.formula) == canonical(parse(right)) and result.interactions == 0  # the only one left
     assert (str(parse(wrong)), "positive demo 1") in result.ruled_out
+
+
+def test_where_the_robot_starts_is_set_aside_when_every_demonstration_starts_there(cleanup, language):
+    target = "F[0,inf](robotIn(blue))"
+    walk = list(plan(cleanup, parse(target), {"room": "red"}).actions)
+    result = Session(cleanup, "you are in the red room, go to the blue room", [walk], OracleUser(parse(target), cleanup),
+                     overrides={"room": "red"}, language=language).run()
+    assert canonical(result.formula) == canonical(parse(target))
+    assert "'red room' was read as where the robot starts" in result.notes
+
+
+def test_no_question_is_asked_twice(cleanup, language):
+    """Another reading may come to a question asked before: it is answered as it was."""
+    class Counting(OracleUser):
+        asked = []
+
+        def ask(self, question):
+            self.asked.append(question)
+            return super().ask(question)
+
+    world = load_domain("paper")
+    target = parse("F[0,8](doorOpen & F[0,6](chargerPlugged))")
+    user = Counting(target, world, {"door": "closed"})
+    walk = list(plan(world, target, {"door": "closed"}).actions)
+    Session(world, "First you open door, after you go to charger and make charging.", [walk], user,
+            overrides={"door": "closed"}).run()
+    assert len(user.asked) == len(set(user.asked))
+    assert not any(q.kind == "order" and q.first == q.second for q in user.asked)  # never "A before A?"

@@ -73,3 +73,52 @@ def test_roles_and_links_compose_into_the_formula_and_back(lift, cleanup, senten
 def test_a_target_that_names_a_thing_the_sentence_does_not_has_no_labels(lift, cleanup):
     lifted = lift("go to the blue room")
     assert labels(lifted, parse("F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))"), cleanup) is None
+
+
+def test_a_thing_named_again_is_one_step_unless_the_sentence_returns_to_it(lift, cleanup):
+    once = lift("red via green, then yellow (green first)")
+    steps = [Role.STEP] * 4
+    assert canonical(compose(once, steps, [Link.AFTER, Link.THEN, Link.THEN], cleanup)) == canonical(
+        parse("F[0,inf](robotIn(green) & F[0,inf](robotIn(yellow) & F[0,inf](robotIn(red))))"))
+    back = lift("go to red then blue then back to red")
+    assert canonical(compose(back, [Role.STEP] * 3, [Link.THEN, Link.THEN], cleanup)) == canonical(
+        parse("F[0,inf](robotIn(red) & F[0,inf](robotIn(blue) & F[0,inf](robotIn(red))))"))
+
+
+def test_the_steps_a_formula_begins_with_that_hold_at_the_start_are_set_aside():
+    from dialoguestl.nl.reading import without_start
+
+    red = parse("robotIn(red)")
+    at_red = lambda formula: formula == red  # noqa: E731 (the robot starts in the red room)
+    assert without_start(parse("F[0,inf](robotIn(red) & F[0,inf](robotIn(blue)))"), at_red) == parse(
+        "F[0,inf](robotIn(blue))")
+    assert without_start(parse("F[0,inf](robotIn(red)) & F[0,inf](robotIn(blue))"), at_red) == parse(
+        "F[0,inf](robotIn(blue))")
+    assert without_start(parse("F[0,inf](robotIn(red))"), at_red) == parse("F[0,inf](robotIn(red))")  # the task itself
+    assert without_start(parse("F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))"), at_red) == parse(
+        "F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))")  # (back to where it started: a step)
+
+
+def test_a_worlds_names_of_several_words_are_read_as_written(tmp_path):
+    import json
+
+    description = load_domain("cleanup").description
+    description = json.loads(json.dumps(description))
+    description["rooms"][0]["words"] = ["it room", "the server closet"]  # blue: "it" and "the" name nothing alone
+    description["rooms"][1]["words"] = ["box"]
+    description["rooms"][2]["words"] = ["parcel box"]  # red: "box" alone is the green room's
+    path = tmp_path / "mine.json"
+    path.write_text(json.dumps(description))
+    lifted = language_for(load_domain(str(path))).lift("go to the it room, then the server closet, then the box")
+    assert [str(m.atom) for m in lifted.mentions] == ["robotIn(blue)", "robotIn(blue)", "robotIn(green)"]
+    assert [str(m.atom) for m in language_for(load_domain(str(path))).lift("the parcel box").mentions] == [
+        "robotIn(red)"]
+
+
+def test_abbreviations_and_numbers_listed_after_a_numbered_thing():
+    drone = language_for(load_domain("drone"))
+    lifted = drone.lift("fl2. lm1 them 2 then 3, avoid green rm")
+    assert [str(m.atom) for m in lifted.mentions] == [
+        "robotOnFloor(2)", "robotAtLandmark(1)", "robotAtLandmark(2)", "robotAtLandmark(3)", "robotIn(green)"]
+    assert [str(m.atom) for m in drone.lift("stay on floor one until level 2/3").mentions] == [
+        "robotOnFloor(1)", "robotOnFloor(2)", "robotOnFloor(3)"]

@@ -24,7 +24,8 @@ from dialoguestl.dialogue.users import NO_LIMIT, NOT_APPLICABLE, User
 from dialoguestl.domain import DemoError, Domain
 from dialoguestl.nl import Understanding, language_for
 from dialoguestl.nl.normalize import InputError
-from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role
+from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role, without_start
+from dialoguestl.nl.scorer import Reading
 from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
 from dialoguestl.stl import (
     INF,
@@ -42,6 +43,7 @@ from dialoguestl.stl import (
     bind,
     canonical,
     parameters,
+    satisfies,
     to_english,
 )
 from dialoguestl.stl.ast import children, map_children
@@ -61,7 +63,7 @@ MAX_READINGS = 3  # readings the answers may rule out before the session gives u
 CONFIDENT = 0.6
 MARGIN = 0.2
 MAX_CHOICES = 3
-OVERRIDE = 0.9
+OVERRIDE = 0.75
 KEEP_RULES = 0.05
 MAX_PARAPHRASES = 2  # a phrase not understood is asked again once, in other words, then the session stops
 BEAM = 12
@@ -205,13 +207,19 @@ class Session:
         self.inapplicable: set[str] = set()  # the questions answered "does not apply"
         self.answered: dict[str, int | float] = {}  # time question -> the answer, for the next reading
         self.unordered: list[tuple] = []  # literal pairs the person said neither comes before the other
+        self.answers: dict[Question, object] = {}  # every question asked, with its answer
         check_demos(domain, positives, negatives, self.overrides)
         self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
         self.positives = [tuple(d) for d in positives]
 
     def ask(self, question: Question) -> object:
+        """The person's answer; a question asked before (the same words, about the same
+        things: another reading may come to it again) is answered as it was, not asked twice."""
+        if question in self.answers:
+            return self.answers[question]
         answer = self.user.ask(question)
         self.exchanges.append(Exchange(question, answer))
+        self.answers[question] = answer
         return answer
 
     # --- the dialogue ---------------------------------------------------------------
@@ -242,7 +250,7 @@ class Session:
     def _read_by_mentions(self, lifted: Lifted, ruled: Result | None, start: float) -> Result | None:
         """The scorer's reading if the rules' result leaves a thing said unused, is
         ruled out, or is far less likely; None to keep the rules' result."""
-        readings = self.language.readings(lifted)
+        readings = self._started(self.language.readings(lifted), lifted)
         if not readings:
             return None
         verdicts = self.examples.ruling_out_each([r.formula for r in readings])
@@ -259,6 +267,8 @@ class Session:
             used = set(atoms(ruled.formula))
             if rules == canonical(best.formula) or used - {m.atom for m in lifted.mentions}:
                 return None  # (the rules read a thing the lifting did not: theirs is the fuller reading)
+            if canonical(without_start(ruled.formula, self._holds_at_start)) == canonical(best.formula):
+                return self._reading_result(lifted, best, readings, ruled_out, start)  # the same, less where it starts
             unused = [m for m, role in zip(lifted.mentions, best.roles)
                       if m.atom not in used and role not in SET_ASIDE and role != Role.EXCEPT]
             likely = next((r.probability for r in allowed if canonical(r.formula) == rules), 0.0)
@@ -276,6 +286,9 @@ class Session:
             if answer == NOT_APPLICABLE:
                 return None
             chosen = next(r for r in shown if str(r.formula) == answer)
+        return self._reading_result(lifted, chosen, readings, ruled_out, start)
+
+    def _reading_result(self, lifted: Lifted, chosen: Reading, readings: list, ruled_out: list, start: float) -> Result:
         kept = set(atoms(chosen.formula))
         notes = [f"'{' '.join(lifted.tokens[m.start:m.end])}' was read as {SET_ASIDE[role]}"
                  for m, role in zip(lifted.mentions, chosen.roles) if role in SET_ASIDE and m.atom not in kept]
@@ -283,6 +296,30 @@ class Session:
         english = to_english(formula, self.domain.phrases(formula))
         return Result(formula, english, len(readings), self.exchanges, ruled_out, time.perf_counter() - start,
                       None, notes)
+
+    def _holds_at_start(self, formula: Formula) -> bool:
+        """Whether ``formula`` holds where every positive demonstration starts."""
+        firsts = [trace[0] for example, trace in zip(self.examples.items, self.examples.traces)
+                  if example.accept and not example.prefix]
+        return bool(firsts) and all(satisfies(formula, self.domain.signals([state], formula)) for state in firsts)
+
+    def _started(self, readings: list[Reading], lifted: Lifted) -> list[Reading]:
+        """The readings with the steps they begin with that hold at the start set aside as
+        where the robot starts (see :func:`nl.reading.without_start`); readings that become
+        one are one."""
+        merged: dict[Formula, Reading] = {}
+        for reading in readings:
+            formula = without_start(reading.formula, self._holds_at_start)
+            if formula != reading.formula:
+                gone = set(atoms(reading.formula)) - set(atoms(formula))
+                roles = tuple(Role.START if m.atom in gone else role for m, role in zip(lifted.mentions, reading.roles))
+                reading = replace(reading, formula=formula, roles=roles)
+            key = canonical(formula)
+            if key in merged:
+                merged[key] = replace(merged[key], probability=merged[key].probability + reading.probability)
+            else:
+                merged[key] = reading
+        return sorted(merged.values(), key=lambda r: -r.probability)
 
     def _read_by_rules(self, start: float) -> Result:
         understanding = self.understanding = self.language.understand(self.sentence)
@@ -567,6 +604,9 @@ class Session:
             if relation.kind != "and" or task.any_order or {relation.first, relation.second} & held:
                 continue  # ("in any order": nothing to ask)
             a, b = task.literals[relation.first], task.literals[relation.second]
+            if a == b:  # two clauses that say one thing: neither comes first (never "should A happen before A?")
+                self.unordered.append((a, b))
+                continue
             if any({x, y} == {a, b} for x, y in pairs):
                 continue
             views = {precedes(c.formula, a, b) for c in candidates[:BEAM]}

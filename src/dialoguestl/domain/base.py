@@ -234,6 +234,11 @@ class Domain(ABC):
         """The named things that stand on a location, for "go to the chair"."""
         return ()
 
+    def abbreviations(self) -> Mapping[str, str]:
+        """Short words the world's people use and the words they stand for ("fl": "floor",
+        "rm": "room"), read as those words; glued to a number too ("fl2")."""
+        return {}
+
     def other_words(self) -> frozenset[str]:
         """Words that name things of the world that are no parameter's value (a device: "the
         stove"), so that a reading of what a sentence names knows what it does not cover."""

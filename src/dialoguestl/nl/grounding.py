@@ -9,6 +9,8 @@ import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
+from spacy.lang.en.stop_words import STOP_WORDS
+
 from dialoguestl.domain import Domain
 from dialoguestl.nl.lexicon import lexicon
 
@@ -22,6 +24,8 @@ _EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _BETWEEN = _QUALIFYING | _ON_THE_WAY
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
+_LISTING = frozenset({"", "and", "or", "then", "them", "to", "and then", "or else"})  # words between listed things
+_STOP_WORDS = STOP_WORDS  # spaCy's: words that name nothing alone ("it" of "IT room", "the")
 _ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"],
              *(d for kind in ("any", "every") for d in _DETERMINERS[kind] if " " not in d)}
 
@@ -62,14 +66,32 @@ class Grounder:
 
     def __init__(self, domain: Domain) -> None:
         self.word_values: dict[str, dict[str, set]] = {}  # type -> word -> symbols
+        # type -> each name of several words ("cold room", "IT room") -> symbols, the longest first
+        self.phrase_values: dict[str, list[tuple[tuple[str, ...], set]]] = {}
         for type_name, values in domain.values.items():
             index: dict[str, set] = {}
+            phrases: dict[tuple[str, ...], set] = {}
+            parts: dict[str, set] = {}  # the words of names of several words
             for value in values:
-                for word in (*value.english.split(), *value.words):
-                    if not word.isdigit():
-                        index.setdefault(word, set()).add(value.symbol)
+                for name in (value.english, *value.words):
+                    words = name.split()
+                    while len(words) > 1 and words[0] in _ARTICLES:  # "the crate": the crate
+                        words = words[1:]
+                    name = " ".join(words)
+                    if len(words) > 1:
+                        phrases.setdefault(tuple(words), set()).add(value.symbol)
+                        for word in words:
+                            parts.setdefault(word, set()).add(value.symbol)
+                    elif not name.isdigit():
+                        index.setdefault(name, set()).add(value.symbol)
+            # each word of a longer name alone too ("rma" of "rma area"), unless it is another's whole
+            # name ("box", the crate, of "parcel box") or names nothing alone ("it" of "IT room")
+            for word, symbols in parts.items():
+                if word not in index and word not in _STOP_WORDS and not word.isdigit():
+                    index[word] = symbols
             if index:
                 self.word_values[type_name] = index
+            self.phrase_values[type_name] = sorted(phrases.items(), key=lambda item: -len(item[0]))
         self.order = {type_name: [v.symbol for v in values] for type_name, values in domain.values.items()}
         # numbered values ("floor 2"): the nouns all of a type's values share, and each number's value
         self.numbered: dict[str, dict[int, object]] = {}
@@ -83,14 +105,15 @@ class Grounder:
             shared = set.intersection(*(set(v.words) for v in values))
             for noun in shared:
                 self.number_nouns[noun] = type_name
-            self.number_noun[type_name] = values[0].english.split()[0]  # "floor" of "floor 1"
+            # "floor" of "floor 1", "charging station" of "charging station 1"
+            self.number_noun[type_name] = " ".join(w for w in values[0].english.split() if not w.isdigit())
         self.english = {type_name: {v.symbol: v.english for v in values} for type_name, values in domain.values.items()}
         if self.numbered:  # "the third floor", "floor number 3", "lm3": see name_numbers
             nouns = "|".join(sorted(map(re.escape, self.number_nouns), key=len, reverse=True))
             ordinals = "|".join(sorted(map(re.escape, _ORDINALS), key=len, reverse=True))
             numbers = "|".join(sorted(map(re.escape, _NUMBER_WORDS), key=len, reverse=True))
             self.numbered_name = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one)s?\b"
-                                            rf"|(?P<named>{nouns})(?: (?:{numbers}))? ?#? ?(?P<number>\d+)\b)")
+                                            rf"|(?P<named>{nouns})(?: (?:{numbers}))? ?#? ?(?P<number>\d+|one)\b)")
         self.places = list(domain.places())
         self.place_words: dict[str, set[int]] = {}  # word -> the places it may name
         for number, place in enumerate(self.places):
@@ -168,12 +191,32 @@ class Grounder:
             else:
                 type_name = self.number_nouns[noun]
             last.append(type_name)
-            number = _ORDINALS[match["ordinal"]] if match["ordinal"] else int(match["number"])
+            number = _ORDINALS[match["ordinal"]] if match["ordinal"] else 1 if match["number"] == "one" else int(match["number"])
             before = match.string[: match.start()].split()
             article = "" if before and before[-1] in _ARTICLES else "the "  # (a noun then: "go to the landmark 1")
             return f"{article}{self.number_noun[type_name]} {number}"
 
-        return self.numbered_name.sub(spelled, text)
+        return self._numbers_listed(self.numbered_name.sub(spelled, text))
+
+    def _numbers_listed(self, text: str) -> str:
+        """"Landmark 1, 2 and 3", "floor 2 or 3", "landmark 1 then 2": a bare number listed right
+        after a numbered thing is another of its kind, if that kind has the number."""
+        tokens = text.split(" ")
+        last: tuple[str, int] | None = None  # (the kind of the last numbered thing, the token after it)
+        for at, token in enumerate(tokens):
+            word = token.strip(",.;:!?")
+            for type_name, noun in self.number_noun.items():
+                size = len(noun.split())
+                if at >= size and " ".join(tokens[at - size:at]) == noun and word.isdigit():
+                    last = (type_name, at + 1)
+            if last is None or not word.isdigit() or at < last[1]:
+                continue
+            between = [t.strip(",.;:!?/") for t in tokens[last[1]:at]]
+            listed = all(t in _LISTING for t in between) and (between or tokens[at - 1].endswith((",", "/")))
+            if listed and int(word) in self.numbered[last[0]]:
+                tokens[at] = f"the {self.number_noun[last[0]]} {token}"
+                last = (last[0], at + 1)
+        return " ".join(tokens)
 
     def list_every(self, text: str) -> str:
         """"Visit all 3 landmarks", "every room": each of them, named in a list ("the
@@ -242,6 +285,12 @@ class Grounder:
             found = _stem(word, self.number_nouns)
             return self.number_nouns[found] if found is not None else None
 
+        for size in (3, 2):  # a noun of several words: "the charging station 2"
+            if start + size < len(tokens) and noun(" ".join(tokens[start:start + size])):
+                tokens = [*tokens[:start], " ".join(tokens[start:start + size]), *tokens[start + size:]]
+                numbered = self._numbered(tokens, start)
+                return None if numbered is None else (numbered[0] + size - 1, numbered[1])
+
         def found(type_name: str | None, number: int | None, end: int) -> tuple[int, Mention] | None:
             symbol = self.numbered.get(type_name, {}).get(number)
             if symbol is None:
@@ -271,6 +320,12 @@ class Grounder:
         for type_name, index in self.word_values.items():
             end = start
             candidates: set | None = None
+            for phrase, symbols in self.phrase_values[type_name]:  # a name of several words, as written
+                size = len(phrase)
+                if tuple(tokens[start:start + size - 1]) == phrase[:-1] and start + size <= len(tokens) and (
+                        tokens[start + size - 1] == phrase[-1] or _stem(tokens[start + size - 1], {phrase[-1]: ()})):
+                    candidates, end = set(symbols), start + size
+                    break
             while end < len(tokens) and _stem(tokens[end], index) is not None:
                 symbols = index[_stem(tokens[end], index)]
                 narrowed = set(symbols) if candidates is None else candidates & symbols

@@ -48,6 +48,8 @@ STEPS = (Role.STEP, Role.STAY, Role.EXCEPT)  # the roles linked to the step said
 # comes just before it ("from the blue room", "you start in yellow"), else not part of the task.
 START_WORDS = frozenset({"from", "start", "starting", "startin", "begin", "beginning", "leave", "leaving", "out",
                          "exit", "in"})
+# Words that make a thing named again a return to it ("then back to red"), not the same step said twice.
+RETURN_WORDS = frozenset({"again", "back", "return", "returning", "returns", "revisit", "twice"})
 SET_ASIDE = {Role.START: "where the robot starts", Role.NONE: "not part of the task"}
 
 
@@ -159,35 +161,39 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
     steps = step_mentions(roles)
     if len(links) != max(len(steps) - 1, 0):
         raise ValueError(f"{len(steps)} steps take {max(len(steps) - 1, 0)} links, not {len(links)}")
-    # groups of steps that are one step: "red or blue", "green on floor 2", a thing said twice
+    # groups of steps that are one step ("red or blue", "green on floor 2", a thing said
+    # twice), and the groups in chains, each chain in its order
     groups: list[list[int]] = []
     kinds: list[type] = []  # Or or And: how a group's mentions join
     group_of: dict[int, int] = {}
-    link_before: dict[int, Link] = {}  # a group's link to the group before it
+    chains: list[list[int]] = []
     for position, number in enumerate(steps):
         link = links[position - 1] if position else None
-        if link in (Link.OR, Link.WITH, Link.SAME) and groups:
-            groups[-1].append(number)
+        before = steps[position - 1] if position else None
+        again = next((earlier for earlier in steps[:position] if mentions[earlier].atom == mentions[number].atom
+                      and roles[earlier] == roles[number] == Role.STEP
+                      and not RETURN_WORDS & set(lifted.tokens[mentions[earlier].end:mentions[number].start])), None)
+        if again is not None:  # the same thing named again ("red via green ... (green first)"), not a return to it
+            group_of[number] = group_of[again]
+            continue
+        if link in (Link.OR, Link.WITH, Link.SAME):
+            group = group_of[before]
+            groups[group].append(number)
             wanted = Or if link == Link.OR else And
-            if link != Link.SAME and len(groups[-1]) > 2 and kinds[-1] is not wanted:
+            if link != Link.SAME and len(groups[group]) > 2 and kinds[group] is not wanted:
                 return None  # "a or b and c": no one reading of it here
             if link != Link.SAME:
-                kinds[-1] = wanted
-        else:
-            groups.append([number])
-            kinds.append(And)
-            if link is not None:
-                link_before[len(groups) - 1] = link
-        group_of[number] = len(groups) - 1
-    # the groups in chains, each chain in its order
-    chains: list[list[int]] = []
-    for group in range(len(groups)):
-        link = link_before.get(group)
+                kinds[group] = wanted
+            group_of[number] = group
+            continue
+        groups.append([number])
+        kinds.append(And)
+        group = group_of[number] = len(groups) - 1
         if link is None or link == Link.ANY:
             chains.append([group])
             continue
-        chain = next(c for c in chains if group - 1 in c)
-        at = chain.index(group - 1)
+        chain = next(c for c in chains if group_of[before] in c)
+        at = chain.index(group_of[before])
         chain.insert(at + 1 if link == Link.THEN else at, group)
 
     def literal(number: int) -> list[Formula]:
@@ -375,3 +381,23 @@ def _places(target: Formula) -> dict[Atom, _Place] | None:
         else:
             return None
     return places
+
+
+def without_start(formula: Formula, holds_at_start) -> Formula:
+    """The formula without the steps it begins with that already hold where the robot
+    starts (``holds_at_start`` of a step): "you are in the red room, go to the blue room"
+    is to reach the blue room. A chain that is nothing else is kept (it is the task)."""
+    parts = list(formula.args) if isinstance(formula, And) else [formula]
+    kept = []
+    for part in parts:
+        while isinstance(part, Eventually) and isinstance(part.arg, And):
+            later = [a for a in part.arg.args if isinstance(a, Eventually)]
+            now = [a for a in part.arg.args if not isinstance(a, Eventually)]
+            head = now[0] if len(now) == 1 else And(tuple(now)) if now else None
+            if len(later) != 1 or head is None or not holds_at_start(head):
+                break
+            part = later[0]
+        kept.append(part)
+    alone = [p for p in kept if not (isinstance(p, Eventually) and not isinstance(p.arg, And) and holds_at_start(p.arg))]
+    kept = alone or kept
+    return kept[0] if len(kept) == 1 else And(tuple(kept))

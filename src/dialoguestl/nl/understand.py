@@ -242,6 +242,10 @@ class DomainLanguage:
         self.threshold = threshold
         self.grounder = Grounder(domain)
         self.lifter = Lifter(domain, self.grounder)
+        self.short_words = dict(domain.abbreviations())
+        if self.short_words:
+            words = "|".join(sorted(map(re.escape, self.short_words), key=len, reverse=True))
+            self.abbreviated = re.compile(rf"\b({words})(\d*)\b")
         if self.lifter.liftable:
             model.scorer  # loaded with the rest, not in the first sentence's time
         phrases = domain.training_phrases()
@@ -279,10 +283,16 @@ class DomainLanguage:
             nouns.update(t.lemma_ for t in doc if t.pos_ in ("NOUN", "PROPN"))
         return {"verbs": frozenset(verbs), "nouns": frozenset(nouns)}
 
+    def _spelled_out(self, text: str) -> str:
+        """The world's abbreviations as the words they stand for: "fl2" -> "floor 2", "rm" -> "room"."""
+        if not self.short_words:
+            return text
+        return self.abbreviated.sub(lambda m: self.short_words[m[1]] + (f" {m[2]}" if m[2] else ""), text)
+
     def lift(self, sentence: str) -> Lifted | None:
         """The sentence's words as the language reads them, and the things they name (see
         :mod:`dialoguestl.nl.reading`); None where the domain or the sentence cannot be lifted."""
-        text = normalize(sentence, self.speller.correct).text
+        text = self._spelled_out(normalize(sentence, self.speller.correct).text)
         text = self.grounder.list_every(self.grounder.name_numbers(text))
         return self.lifter.lift(self.model.tokens(text).split())
 
@@ -292,7 +302,7 @@ class DomainLanguage:
 
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)
-        text = self.grounder.list_every(self.grounder.name_numbers(normalized.text))
+        text = self.grounder.list_every(self.grounder.name_numbers(self._spelled_out(normalized.text)))
         normalized = replace(normalized, text=self.grounder.qualify(text))
         doc = self.model.nlp(normalized.text)
         repairs: list[Repair] = []

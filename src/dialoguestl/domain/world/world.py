@@ -111,6 +111,7 @@ class FileWorld(Domain):
         self.description = description  # as read: what `dialoguestl world` prints
         self.nouns = nouns  # parameter type -> the nouns every one of its things answers to
         self._distances: dict[frozenset[Position], dict[Position, int]] = {}
+        self.short_words: Mapping[str, str] = {}  # the file's abbreviations ("fl": "floor")
 
     @classmethod
     def built_in(cls, name: str) -> FileWorld:
@@ -274,6 +275,9 @@ class FileWorld(Domain):
             return -self.distance(state.robot, device.cells) - 1.0
 
         return in_state
+
+    def abbreviations(self) -> Mapping[str, str]:
+        return self.short_words
 
     def other_words(self) -> frozenset[str]:
         """The devices' names and words: things atoms talk about without naming them."""
@@ -470,7 +474,7 @@ class _Reader:
             self.fail("the top level", "must be an object")
         for key in description:
             if key not in ("format", "name", "about", "untimed", "levels", "map", "nouns", "rooms", "landmarks",
-                           "items", "devices", "start", "atoms", "level_words"):
+                           "items", "devices", "start", "atoms", "level_words", "language"):
                 self.fail(key, "is not a field of a world file (see docs/world-format.md)")
         untimed = self.need(description, "untimed", "", bool, False)
         maps = self.need(description, "map", "", list)
@@ -543,7 +547,21 @@ class _Reader:
                         devices, start)
         atoms = self.atoms(self.need(description, "atoms", "", dict), layout)
         world_name = self.need(description, "name", "", str, name)
-        return FileWorld(layout, atoms, world_name, untimed, description, nouns)
+        world = FileWorld(layout, atoms, world_name, untimed, description, nouns)
+        world.short_words = self.language(self.need(description, "language", "", dict, {}))
+        return world
+
+    def language(self, entry: Mapping) -> dict[str, str]:
+        """The world's own words: ``abbreviations``, each short word and the word it stands for."""
+        self.known(entry, "language", ("abbreviations",))
+        short_words = self.need(entry, "abbreviations", "language", dict, {})
+        out = {}
+        for word, meant in short_words.items():
+            if not _NAME.match(word) or not isinstance(meant, str) or not meant.strip():
+                self.fail(f"language.abbreviations.{short(word)}", "must map a word to the words it stands for, "
+                                                                   f"not {short(json.dumps(meant))}")
+            out[word.lower()] = meant.lower().strip()
+        return out
 
     def plan(self, maps: list, marks: Mapping[str, str]):
         width = height = None
