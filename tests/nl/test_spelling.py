@@ -60,3 +60,20 @@ def test_corrections_say_what_was_typed_and_where(speller):
     text, corrections = speller.correct("opne teh door")
     assert text == "open the door"
     assert [(c.start, c.end, c.typed, c.meant) for c in corrections] == [(0, 4, "opne", "open"), (5, 8, "teh", "the")]
+
+
+@pytest.mark.parametrize("world", ["cleanup", "drone", "benchmarks/worlds/clinic.json", "benchmarks/worlds/warehouse.json"])
+def test_a_word_of_the_worlds_own_names_is_never_corrected(world):
+    """A room called "ward" is no slip of "warm"; "fl" is the floor, not "fly"."""
+    from pathlib import Path
+
+    from dialoguestl.domain import load_domain
+    from dialoguestl.nl import language_for
+
+    domain = load_domain(world, Path(__file__).parent.parent.parent)
+    speller = language_for(domain).speller
+    for word in sorted(speller.names):
+        if word.isalpha():
+            for frame in ("go to {} now", "{}", "please {} the"):
+                text = frame.format(word)
+                assert speller.correct(text)[0] == text, (world, text)

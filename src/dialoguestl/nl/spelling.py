@@ -99,8 +99,8 @@ class Speller:
         for _ in range(2):  # the second time, each choice sees its neighbours mended ("opne teh box")
             for i, match in enumerate(words):
                 word = match.group(0)
-                if i in joined or meant[i] is None:
-                    continue
+                if i in joined or meant[i] is None or word in self.names:
+                    continue  # (the name of one of the world's things is meant as typed: "ward" is no slip)
                 before = next((w.split()[-1] for w in reversed(meant[:i]) if w is not None), None)
                 after = meant[i + 1] if i + 1 < len(meant) else None
                 if word in self.sound_alikes and (alike := self._sound_alike(word, before, after)):
@@ -132,7 +132,7 @@ class Speller:
             first, second = a.group(0), b.group(0)
             if (i - 1 not in joined and text[a.end() : b.start()] == " " and first.isalpha() and second.isalpha()
                     and len(first) >= 2 and len(second) >= 2 and self.known[first + second]
-                    and not self.pairs[(first, second)]):
+                    and not self.pairs[(first, second)] and not {first, second} & self.names):  # ("to ward")
                 joined.add(i)
         return joined
 
