@@ -117,3 +117,15 @@ def test_no_question_is_asked_twice(cleanup, language):
             overrides={"door": "closed"}).run()
     assert len(user.asked) == len(set(user.asked))
     assert not any(q.kind == "order" and q.first == q.second for q in user.asked)  # never "A before A?"
+
+
+def test_when_the_rules_and_the_scorer_disagree_and_neither_is_clearly_ahead_the_person_is_asked(
+        cleanup, language, monkeypatch):
+    ordered = "F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))"
+    monkeypatch.setattr(language.model, "scorer", Even("F[0,inf](robotIn(blue)) & F[0,inf](robotIn(red))",
+                                                     "F[0,inf](robotIn(blue)) & F[0,inf](robotIn(red)) & "
+                                                     "G[0,inf](!robotIn(yellow))"))
+    result = session(cleanup, language, "go to the blue room then the red room", ordered).run()
+    asked = [e.question for e in result.exchanges if e.question.kind == "reading"]
+    assert len(asked) == 1 and str(parse(ordered)) in asked[0].choices  # the rules' reading is offered too
+    assert canonical(result.formula) == canonical(parse(ordered))

@@ -122,3 +122,14 @@ def test_abbreviations_and_numbers_listed_after_a_numbered_thing():
         "robotOnFloor(2)", "robotAtLandmark(1)", "robotAtLandmark(2)", "robotAtLandmark(3)", "robotIn(green)"]
     assert [str(m.atom) for m in drone.lift("stay on floor one until level 2/3").mentions] == [
         "robotOnFloor(1)", "robotOnFloor(2)", "robotOnFloor(3)"]
+
+
+def test_a_switch_is_lifted_with_the_state_its_words_say():
+    from pathlib import Path
+
+    clinic = language_for(load_domain("benchmarks/worlds/clinic.json", Path(__file__).parent.parent.parent))
+    assert [str(m.atom) for m in clinic.lift("unlock the lab door then go to the lab").mentions] == [
+        "labDoorUnlocked", "robotIn(lab)"]
+    assert [str(m.atom) for m in clinic.lift("turn the scanner off and go to the ward").mentions] == [
+        "scannerOff", "robotIn(ward)"]
+    assert clinic.lift("the scanner, whatever") is None  # a switch named, not which state: left to the rules

@@ -272,8 +272,12 @@ class Session:
             unused = [m for m, role in zip(lifted.mentions, best.roles)
                       if m.atom not in used and role not in SET_ASIDE and role != Role.EXCEPT]
             likely = next((r.probability for r in allowed if canonical(r.formula) == rules), 0.0)
-            if not unused and (best.probability < OVERRIDE or likely >= KEEP_RULES):
-                return None
+            if not unused and likely >= KEEP_RULES:
+                return None  # the rules' reading is one of the scorer's too
+            if not unused and best.probability < OVERRIDE:  # two readings, neither clearly ahead: ask
+                rules_reading = Reading(ruled.formula, 0.0, tuple(Role.STEP for _ in lifted.mentions), ())
+                allowed = [rules_reading, *allowed]
+                best = replace(best, probability=0.0)  # (so that the question is asked)
         chosen = best
         if best.probability < CONFIDENT or (len(allowed) > 1 and best.probability - allowed[1].probability < MARGIN):
             shown = allowed[:MAX_CHOICES]
@@ -286,6 +290,8 @@ class Session:
             if answer == NOT_APPLICABLE:
                 return None
             chosen = next(r for r in shown if str(r.formula) == answer)
+            if ruled is not None and chosen.formula == ruled.formula:
+                return ruled
         return self._reading_result(lifted, chosen, readings, ruled_out, start)
 
     def _reading_result(self, lifted: Lifted, chosen: Reading, readings: list, ruled_out: list, start: float) -> Result:

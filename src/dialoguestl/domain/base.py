@@ -55,6 +55,17 @@ class Place:
 
 
 @dataclass(frozen=True)
+class Switch:
+    """A thing the robot switches between states, each state an atom of its own ("the
+    lights are on": ``lightsOn``): its names, and each state's atom with the words that
+    say it (the state's name, the verbs of the actions that set it)."""
+
+    english: str
+    words: tuple[str, ...]
+    states: Mapping[str, tuple[str, tuple[str, ...]]] = field(compare=False)  # state -> (atom, its words)
+
+
+@dataclass(frozen=True)
 class ParamSpec:
     name: str  # as in the phrase template: "item", "x"
     type: str  # a key of Domain.values: "item", "column"
@@ -238,6 +249,11 @@ class Domain(ABC):
         """Short words the world's people use and the words they stand for ("fl": "floor",
         "rm": "room"), read as those words; glued to a number too ("fl2")."""
         return {}
+
+    def switches(self) -> Sequence[Switch]:
+        """The things whose states are atoms of no parameter (a device), so that what a
+        sentence names can be read with them."""
+        return ()
 
     def other_words(self) -> frozenset[str]:
         """Words that name things of the world that are no parameter's value (a device: "the

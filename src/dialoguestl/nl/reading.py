@@ -23,7 +23,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import Enum
 
-from dialoguestl.domain import Domain
+from dialoguestl.domain import Domain, Switch
 from dialoguestl.nl.grounding import Grounder
 from dialoguestl.stl import Always, And, Atom, Eventually, Formula, Not, Or, Until, canonical
 from dialoguestl.stl.ast import UNBOUNDED
@@ -40,6 +40,7 @@ class Role(str, Enum):
     OFF_UNTIL = "off until"  # kept away from until the next step ("avoid red until blue")
     IN_UNTIL = "in until"  # kept in until the next step ("stay in blue until red")
     START = "start"  # where the robot starts ("from the blue room"): set aside
+    PLACE = "place"  # where the thing named before it is ("the blinds in the office"): set aside
     NONE = "none"  # not part of the task: set aside
 
 
@@ -50,7 +51,11 @@ START_WORDS = frozenset({"from", "start", "starting", "startin", "begin", "begin
                          "exit", "in"})
 # Words that make a thing named again a return to it ("then back to red"), not the same step said twice.
 RETURN_WORDS = frozenset({"again", "back", "return", "returning", "returns", "revisit", "twice"})
-SET_ASIDE = {Role.START: "where the robot starts", Role.NONE: "not part of the task"}
+SET_ASIDE = {Role.START: "where the robot starts", Role.PLACE: "where the thing named before it is",
+             Role.NONE: "not part of the task"}
+# A thing the formula leaves out is labelled where the thing before it is when only these words
+# stand between them ("the lights in the meeting room", "the blinds of the office").
+PLACE_WORDS = frozenset({"in", "of", "at", "inside", "on", "by", "near", "the", "'s"})
 
 
 class Link(str, Enum):
@@ -118,25 +123,43 @@ class Lifter:
     def __init__(self, domain: Domain, grounder: Grounder) -> None:
         self.domain = domain
         self.grounder = grounder
+        self.switches = tuple(domain.switches())
+        switched = {atom for switch in self.switches for atom, _ in switch.states.values()}
         by_type: dict[str, list[str]] = {}
-        self.other_words = domain.other_words()
         self.liftable = True
         for name, spec in domain.atom_specs.items():
             if len(spec.params) == 1:
                 by_type.setdefault(spec.params[0].type, []).append(name)
-            elif spec.params or not self.other_words:
-                # a cell (two numbers) is not one thing said; an atom of no thing ("the kettle
-                # is on") is said in words the domain has not named
+            elif spec.params or name not in switched:
+                # a cell (two numbers) is not one thing said; an atom of no thing the domain
+                # names as a switch ("the kettle is on") is said in words it has not named
                 self.liftable = False
         self.atom_of = {type_name: names[0] for type_name, names in by_type.items() if len(names) == 1}
         self.liftable &= len(self.atom_of) == len(by_type)  # (an item may be held or somewhere: which?)
+        names = {}
+        for switch in self.switches:
+            for name in (switch.english, *switch.words):
+                words = tuple(w for w in name.lower().split() if w not in ("the", "a", "an"))
+                names.setdefault(words, switch)
+        self.switch_names = sorted(names.items(), key=lambda item: -len(item[0]))  # the longest first
 
     def lift(self, tokens: Sequence[str]) -> Lifted | None:
-        if not self.liftable or any(token in self.other_words for token in tokens):
+        if not self.liftable:
             return None
         mentions, at = [], 0
         while at < len(tokens):
             found = self.grounder.mention_at(tokens, at)
+            switch = self._switch_at(tokens, at)
+            atom = None if switch is None else self._state(tokens, at, switch[0], switch[1])
+            # a switch's name, if longer than a thing's there ("the kitchen light", not "the
+            # kitchen"), or as long and said with one of its states ("turn the printer off")
+            if switch is not None and (found is None or switch[0] > found[0] or switch[0] == found[0] and atom):
+                end, thing = switch
+                if atom is None:
+                    return None  # a switch named, but not which state: the rules read it
+                mentions.append(Mention(at, end, "switch", thing.english, atom))
+                at = end
+                continue
             if found is None:
                 at += 1
                 continue
@@ -146,6 +169,23 @@ class Lifter:
                 mentions.append(Mention(at, end, mention.type, value, Atom(self.atom_of[mention.type], (value,))))
             at = end
         return Lifted(tuple(tokens), tuple(mentions)) if mentions else None
+
+    def _switch_at(self, tokens: Sequence[str], at: int) -> tuple[int, Switch] | None:
+        for words, switch in self.switch_names:
+            if tuple(tokens[at:at + len(words)]) == words:
+                return at + len(words), switch
+        return None
+
+    def _state(self, tokens: Sequence[str], start: int, end: int, switch: Switch, width: int = 4) -> Atom | None:
+        """The state the words nearest a switch's name say ("turn the lights off", "close the blinds")."""
+        nearest: tuple[int, str] | None = None
+        for atom, words in switch.states.values():
+            for at in (*range(max(0, start - width), start), *range(end, min(len(tokens), end + width))):
+                if tokens[at] in words:
+                    distance = start - at if at < start else at - end + 1
+                    if nearest is None or distance < nearest[0]:
+                        nearest = (distance, atom)
+        return Atom(nearest[1]) if nearest else None
 
 
 def step_mentions(roles: Sequence[Role]) -> list[int]:
@@ -195,6 +235,9 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
         chain = next(c for c in chains if group_of[before] in c)
         at = chain.index(group_of[before])
         chain.insert(at + 1 if link == Link.THEN else at, group)
+
+    if any(roles[n] == Role.EXCEPT and mentions[n].type not in domain.values for n in steps):
+        return None  # ("any switch but the lights": no kind of thing to choose from)
 
     def literal(number: int) -> list[Formula]:
         mention = mentions[number]
@@ -264,13 +307,19 @@ def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role,
     if places is None:
         return None
     roles: list[Role] = []
-    for mention in lifted.mentions:
+    for number, mention in enumerate(lifted.mentions):
         place = places.get(mention.atom)
         before = set(lifted.tokens[max(0, mention.start - 3):mention.start])
-        roles.append(place.role if place is not None else Role.START if before & START_WORDS else Role.NONE)
+        earlier = lifted.mentions[number - 1] if number else None
+        locates = earlier is not None and set(lifted.tokens[earlier.end:mention.start]) <= PLACE_WORDS and \
+            bool(set(lifted.tokens[earlier.end:mention.start]) - {"the"})
+        if place is not None:
+            roles.append(place.role)
+        else:
+            roles.append(Role.PLACE if locates else Role.START if before & START_WORDS else Role.NONE)
     # "any room except green": a disjunction of every other room, the one said left out
     for number, mention in enumerate(lifted.mentions):
-        if roles[number] != Role.NONE:
+        if roles[number] != Role.NONE or mention.type not in domain.values:
             continue
         others = {Atom(mention.atom.name, (v.symbol,)) for v in domain.values[mention.type] if v.symbol != mention.value}
         if others and all(atom in places and places[atom].role == Role.STEP for atom in others) and len(
@@ -278,7 +327,7 @@ def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role,
             roles[number] = Role.EXCEPT
     said = {m.atom for m in lifted.mentions}
     excepted = {Atom(m.atom.name, (v.symbol,)) for m, r in zip(lifted.mentions, roles) if r == Role.EXCEPT
-                for v in domain.values[m.type] if v.symbol != m.value}
+                for v in domain.values.get(m.type, ()) if v.symbol != m.value}
     if any(atom not in said and atom not in excepted for atom in places):
         return None  # the formula names a thing the sentence does not
     steps = step_mentions(roles)

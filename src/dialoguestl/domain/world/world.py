@@ -24,7 +24,7 @@ from string import Formatter
 import numpy as np
 from PIL import ImageColor
 
-from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Value, carry
+from dialoguestl.domain.base import AtomSpec, DemoError, Domain, DomainError, ParamSpec, Switch, Value, carry
 from dialoguestl.domain.files import short
 from dialoguestl.stl.ast import RESERVED
 
@@ -282,6 +282,26 @@ class FileWorld(Domain):
     def other_words(self) -> frozenset[str]:
         """The devices' names and words: things atoms talk about without naming them."""
         return frozenset(word for device in self.layout.devices for word in (*device.english.split(), *device.words))
+
+    @cached_property
+    def _switches(self) -> tuple[Switch, ...]:
+        found = []
+        for device in self.layout.devices:
+            states = {}
+            for kind in self.atom_kinds:
+                if kind.kind == "device" and kind.device == device.name:
+                    said = {kind.state.lower()}
+                    for action, state in device.actions.items():  # "unlockDoor", "turn_on": "unlock", "turn on"
+                        if state == kind.state:
+                            said |= {w.lower() for w in re.findall(r"[A-Z]?[a-z]+", action)}
+                    said -= {"turn", "switch", "set", "make", "to", "the"}  # (verbs of any state)
+                    states[kind.state] = (kind.name, tuple(sorted(said)))
+            if states:
+                found.append(Switch(device.english, device.words, states))
+        return tuple(found)
+
+    def switches(self) -> Sequence[Switch]:
+        return self._switches
 
     def relevant_part(self, state: WorldState, atoms) -> tuple:
         """The robot's cell, the items the atoms name and the devices they name: an item
