@@ -1,7 +1,7 @@
 """The reading scorer's data and its measure.
 
 1. Every development sentence whose world can be lifted (each thing it names stands for
-   one atom: the world files' rooms, floors and landmarks) is lifted, and the roles and
+   one atom: the world files' rooms, floors, landmarks, items and devices) is lifted, and the roles and
    links that compose into its task's target are found (``nl.reading.labels``). They are
    written, with where each comes from, to ``src/dialoguestl/nl/data/readings.json``:
    what the shipped scorer trains on. Held-out sets are never read here.
@@ -25,14 +25,13 @@ from dialoguestl.domain import load_benchmark
 from dialoguestl.nl import language_for
 from dialoguestl.nl.reading import labels
 from dialoguestl.nl.scorer import ReadingScorer, examples
-from dialoguestl.stl import canonical
+from dialoguestl.stl import canonical, unbounded
 
 HERE = Path(__file__).resolve().parent
 DATA = HERE.parent / "src" / "dialoguestl" / "nl" / "data" / "readings.json"
 RESULTS = HERE / "results" / "readings.json"
 DEVELOPMENT = ["cleanup_dev.json", "drone_dev.json", "cleanup_crowd_dev.json", "cleanup_dev_2.json", "drone_dev_2.json",
-               "office_dev.json",
-               "warehouse_dev.json"]  # never a held-out set
+               "office_dev.json", "warehouse_dev.json", "bakery_dev.json"]  # never a held-out set
 FOLDS = 5
 
 
@@ -45,11 +44,12 @@ def labelled():
         for task in benchmark.tasks:
             for sentence in task.sentences:
                 lifted = language.lift(sentence)
-                found = labels(lifted, task.target, benchmark.domain) if lifted is not None else None
+                # (a timed target's shape: its times are given to its bounds after the reading)
+                found = labels(lifted, unbounded(task.target), benchmark.domain) if lifted is not None else None
                 if found is None:
                     skipped[name] += 1
                     continue
-                rows.append((name, task.id, sentence, lifted, *found, task.target, benchmark.domain))
+                rows.append((name, task.id, sentence, lifted, *found, unbounded(task.target), benchmark.domain))
     return rows, dict(skipped)
 
 

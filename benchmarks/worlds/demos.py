@@ -33,8 +33,8 @@ def demonstrations(world, target: str, settings: dict, kind: str) -> tuple[list,
 
     positives, negatives = [], []
     if not world.untimed and "F[" not in target and "U[" not in target:  # a timed constraint alone:
-        kept = plan(world, parse(target), settings).actions  # kept for its time (waiting, if it holds)
-        positives.append(list(kept) or [world.idle_action])
+        kept = plan(world, parse(target), settings).actions  # kept for its time (waiting it out, if it holds:
+        positives.append(list(kept) or [world.idle_action] * _longest_bound(target))  # as a person shows it)
         negatives.append(walk(f"!({target})"))  # and the shortest way to break it
         return positives, negatives
     if "F[" not in target and "U[" not in target:  # a constraint alone
@@ -66,6 +66,10 @@ def demonstrations(world, target: str, settings: dict, kind: str) -> tuple[list,
     if not is_invariant(formula):
         positives = [shortest(demo) for demo in positives]
     return [demo for n, demo in enumerate(positives) if demo and demo not in positives[:n]], negatives
+
+
+def _longest_bound(target: str) -> int:
+    return max((int(hi) for hi in re.findall(r"\[0,(\d+)\]", target)), default=1)
 
 
 def main(source: str, destination: str) -> None:

@@ -129,3 +129,25 @@ def test_when_the_rules_and_the_scorer_disagree_and_neither_is_clearly_ahead_the
     asked = [e.question for e in result.exchanges if e.question.kind == "reading"]
     assert len(asked) == 1 and str(parse(ordered)) in asked[0].choices  # the rules' reading is offered too
     assert canonical(result.formula) == canonical(parse(ordered))
+
+
+@pytest.fixture(scope="module")
+def bakery():
+    from pathlib import Path
+
+    return load_domain("benchmarks/worlds/bakery.json", Path(__file__).parent.parent.parent)
+
+
+def test_in_a_timed_world_a_reading_takes_the_times_the_sentence_says(bakery):
+    target = "F[0,15](G[0,30](ovenOn))"
+    language = language_for(bakery)
+    result = session(bakery, language, "ovn on in 15 secs n keep it on 30 secs", target).run()
+    assert canonical(result.formula) == canonical(parse(target)) and not result.exchanges
+
+
+def test_in_a_timed_world_a_bound_the_sentence_does_not_say_is_asked(bakery):
+    target = "F[0,15](ovenOn & F[0,20](robotIn(shop)))"
+    language = language_for(bakery)
+    result = session(bakery, language, "oven on in 15 seconds, then over to the shop", target).run()
+    assert canonical(result.formula) == canonical(parse(target))
+    assert [e.question.kind for e in result.exchanges] == ["time"]

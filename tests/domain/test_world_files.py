@@ -194,6 +194,19 @@ WORKSHOP = {
 }
 
 
+def test_a_device_of_two_states_has_each_as_the_others_opposite():
+    from pathlib import Path
+
+    bakery = load_domain("benchmarks/worlds/bakery.json", Path(__file__).parent.parent.parent)
+    assert bakery.complement(Atom("ovenOff", ())) == Atom("ovenOn", ())
+    assert bakery.complement(Atom("robotIn", ("shop",))) == parse("!robotIn(shop)")
+    assert canonical(parse("!ovenOn U[0,20] holding(tray)"), bakery.complement) == canonical(
+        parse("ovenOff U[0,20] holding(tray)"), bakery.complement)
+    # a word of every state's actions ("oven" of "oven_on" and "oven_off") is no word of a state
+    oven = next(s for s in bakery.switches() if s.english == "oven")
+    assert all("oven" not in words for _, words in oven.states.values())
+
+
 def test_items_and_devices_from_a_file():
     world = read_world(WORKSHOP, "workshop")
     assert world.actions == ["up", "down", "left", "right", "wait", "pick:key", "drop:key", "lampOn", "lampOff"]

@@ -39,6 +39,9 @@ from dialoguestl.nl import InputError, normalize
         ("within twenty-one sec", "within 21 seconds"),
         ("in 2 minutes", "in 120 seconds"),
         ("in a minute", "in 60 seconds"),
+        ("within a minute and a half", "within 90 seconds"),  # (not "60 seconds and a half")
+        ("in a quarter of a minute", "in 15 seconds"),
+        ("for three quarters of a minute", "for 45 seconds"),
         ("Open the door and then charge yourself!!", "open the door and then charge yourself"),
         ("grab a cube", "grab a cube"),
         ("Fetch the purple-colored cube", "fetch the purple cube"),

@@ -133,3 +133,59 @@ def test_a_switch_is_lifted_with_the_state_its_words_say():
     assert [str(m.atom) for m in clinic.lift("turn the scanner off and go to the ward").mentions] == [
         "scannerOff", "robotIn(ward)"]
     assert clinic.lift("the scanner, whatever") is None  # a switch named, not which state: left to the rules
+
+
+@pytest.fixture(scope="module")
+def bakery():
+    from pathlib import Path
+
+    return load_domain("benchmarks/worlds/bakery.json", Path(__file__).parent.parent.parent)
+
+
+def test_switches_listed_with_one_state_said_for_all_take_it(bakery):
+    language = language_for(bakery)
+    lifted = language.lift("turn off the oven, the mixer and the dishwasher")
+    assert [str(m.atom) for m in lifted.mentions] == ["ovenOff", "mixerOff", "dishwasherOff"]
+    assert [str(m.atom) for m in language.lift("switch the oven or the mixer on").mentions] == ["ovenOn", "mixerOn"]
+
+
+def test_the_times_a_sentence_says_are_lifted_with_their_kind(bakery):
+    lifted = language_for(bakery).lift("turn the oven on within 15 secs and keep it on for half a minute")
+    assert [(t.kind, t.seconds) for t in lifted.times] == [("within", 15), ("for", 30)]
+    assert "N" in lifted.tokens and "15" not in lifted.tokens  # (which number is said is no cue to a role)
+    assert language_for(bakery).lift("go to the cold room, no rush").open_time
+
+
+@pytest.mark.parametrize("sentence, roles, shape, timed", [
+    ("turn the oven on within 15 secs and keep it on for 30 seconds", [K], "F[0,inf](G[0,inf](ovenOn))",
+     "F[0,15](G[0,30](ovenOn))"),
+    ("get the tray in 20 seconds then go to the shop within 10 seconds", [S, S],
+     "F[0,inf](holding(tray) & F[0,inf](robotIn(shop)))", "F[0,20](holding(tray) & F[0,10](robotIn(shop)))"),
+    # a constraint beside the task lasts as long as the task
+    ("go to the shop within 20 seconds and keep out of the bakehouse", [S, A],
+     "F[0,inf](robotIn(shop)) & G[0,inf](!robotIn(bakehouse))", "F[0,20](robotIn(shop)) & G[0,20](!robotIn(bakehouse))"),
+    # one deadline for things in any order
+    ("within 30 seconds turn on the oven and the lights", [S, S], "F[0,inf](ovenOn) & F[0,inf](lightsOn)",
+     "F[0,30](ovenOn) & F[0,30](lightsOn)"),
+    ("go to the cold room, no rush", [S], "F[0,inf](robotIn(coldroom))", "F[0,inf](robotIn(coldroom))"),
+])
+def test_the_times_said_go_to_the_bounds_nearest_them_that_they_fit(bakery, sentence, roles, shape, timed):
+    from dialoguestl.nl.reading import said_times
+    from dialoguestl.stl import bind, parametrised
+
+    lifted = language_for(bakery).lift(sentence)
+    formula = parametrised(parse(shape))
+    values, unused = said_times(formula, lifted, roles)
+    assert canonical(bind(formula, values)) == canonical(parse(timed)) and not unused
+
+
+def test_a_bound_no_time_is_said_for_is_left_to_ask_and_a_time_no_bound_fits_is_unused(bakery):
+    from dialoguestl.nl.reading import said_times
+    from dialoguestl.stl import parametrised
+
+    lifted = language_for(bakery).lift("turn the oven on within 15 seconds then go to the shop")
+    values, unused = said_times(parametrised(parse("F[0,inf](ovenOn & F[0,inf](robotIn(shop)))")), lifted, [S, S])
+    assert values == {"t1": 15} and not unused  # the shop's: asked
+    lifted = language_for(bakery).lift("keep the oven on for 30 seconds")
+    _, unused = said_times(parametrised(parse("F[0,inf](ovenOn)")), lifted, [S])
+    assert [t.seconds for t in unused] == [30]  # "for 30 seconds" is no deadline: this reading drops it

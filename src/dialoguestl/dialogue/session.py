@@ -24,7 +24,7 @@ from dialoguestl.dialogue.users import NO_LIMIT, NOT_APPLICABLE, User
 from dialoguestl.domain import DemoError, Domain
 from dialoguestl.nl import Understanding, language_for
 from dialoguestl.nl.normalize import InputError
-from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role, without_start
+from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role, said_times, without_start
 from dialoguestl.nl.scorer import Reading
 from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
 from dialoguestl.stl import (
@@ -43,8 +43,10 @@ from dialoguestl.stl import (
     bind,
     canonical,
     parameters,
+    parametrised,
     satisfies,
     to_english,
+    unbounded,
 )
 from dialoguestl.stl.ast import children, map_children
 from dialoguestl.synth.candidates import (
@@ -65,6 +67,7 @@ MARGIN = 0.2
 MAX_CHOICES = 3
 OVERRIDE = 0.75
 KEEP_RULES = 0.05
+SURE = 0.9
 MAX_PARAPHRASES = 2  # a phrase not understood is asked again once, in other words, then the session stops
 BEAM = 12
 MAX_PROBE_PLACES = 120  # where a behaviour to label may differ from the demonstrations, at most
@@ -226,12 +229,13 @@ class Session:
 
     def run(self) -> Result:
         """The rules' reading, weighed against the readings of what the sentence names
-        where it can be lifted (an untimed world whose things each stand for one atom):
-        a reading that leaves a thing said unused, or that the demonstrations rule out,
-        gives way to the scorer's best reading that the demonstrations allow, asked about
-        when it is not clearly ahead."""
+        where it can be lifted (a world whose things each stand for one atom): a reading
+        that leaves a thing said unused, or that the demonstrations rule out, gives way to
+        the scorer's best reading that the demonstrations allow, asked about when it is not
+        clearly ahead. (A reading is a shape; in a timed world its bounds are the times the
+        sentence says, else asked.)"""
         start = time.perf_counter()
-        lifted = self.language.lift(self.sentence) if self.untimed else None
+        lifted = self.language.lift(self.sentence)
         try:
             result, failure = self._read_by_rules(start), None
         except SessionError as error:
@@ -251,9 +255,12 @@ class Session:
         """The scorer's reading if the rules' result leaves a thing said unused, is
         ruled out, or is far less likely; None to keep the rules' result."""
         readings = self._started(self.language.readings(lifted), lifted)
+        if not self.untimed:  # a reading that gives a time said to no bound leaves a thing said unused
+            placed = [r for r in readings if not said_times(parametrised(r.formula), lifted, r.roles)[1]]
+            readings = placed or readings
         if not readings:
             return None
-        verdicts = self.examples.ruling_out_each([r.formula for r in readings])
+        verdicts = self.examples.ruling_out_each([self._as_checked(r, lifted) for r in readings])
         allowed = [r for r, wrong in zip(readings, verdicts) if wrong is None]
         ruled_out = [(str(r.formula), self.examples.items[wrong].description)
                      for r, wrong in zip(readings, verdicts) if wrong is not None][:SHOWN]
@@ -263,19 +270,20 @@ class Session:
         allowed = [replace(r, probability=r.probability / mass) for r in allowed]
         best = allowed[0]
         if ruled is not None:
-            rules = canonical(ruled.formula)
+            shape = unbounded(ruled.formula)  # (a reading's bounds are filled in last)
+            rules = canonical(shape)
             used = set(atoms(ruled.formula))
             if rules == canonical(best.formula) or used - {m.atom for m in lifted.mentions}:
                 return None  # (the rules read a thing the lifting did not: theirs is the fuller reading)
-            if canonical(without_start(ruled.formula, self._holds_at_start)) == canonical(best.formula):
+            if canonical(without_start(shape, self._holds_at_start)) == canonical(best.formula):
                 return self._reading_result(lifted, best, readings, ruled_out, start)  # the same, less where it starts
             unused = [m for m, role in zip(lifted.mentions, best.roles)
                       if m.atom not in used and role not in SET_ASIDE and role != Role.EXCEPT]
             likely = next((r.probability for r in allowed if canonical(r.formula) == rules), 0.0)
-            if not unused and likely >= KEEP_RULES:
+            if not unused and likely >= KEEP_RULES and best.probability < SURE:
                 return None  # the rules' reading is one of the scorer's too
             if not unused and best.probability < OVERRIDE:  # two readings, neither clearly ahead: ask
-                rules_reading = Reading(ruled.formula, 0.0, tuple(Role.STEP for _ in lifted.mentions), ())
+                rules_reading = Reading(shape, 0.0, tuple(Role.STEP for _ in lifted.mentions), ())
                 allowed = [rules_reading, *allowed]
                 best = replace(best, probability=0.0)  # (so that the question is asked)
         chosen = best
@@ -290,15 +298,33 @@ class Session:
             if answer == NOT_APPLICABLE:
                 return None
             chosen = next(r for r in shown if str(r.formula) == answer)
-            if ruled is not None and chosen.formula == ruled.formula:
+            if ruled is not None and chosen.formula == unbounded(ruled.formula):
                 return ruled
         return self._reading_result(lifted, chosen, readings, ruled_out, start)
 
-    def _reading_result(self, lifted: Lifted, chosen: Reading, readings: list, ruled_out: list, start: float) -> Result:
+    def _as_checked(self, reading: Reading, lifted: Lifted) -> Formula:
+        """A reading as the demonstrations judge it: in a timed world, with the times the
+        sentence says and the others at their loosest."""
+        if self.untimed:
+            return reading.formula
+        formula = parametrised(reading.formula)
+        return self.examples.loosest(bind(formula, said_times(formula, lifted, reading.roles)[0]))
+
+    def _reading_result(self, lifted: Lifted, chosen: Reading, readings: list, ruled_out: list,
+                        start: float) -> Result | None:
         kept = set(atoms(chosen.formula))
         notes = [f"'{' '.join(lifted.tokens[m.start:m.end])}' was read as {SET_ASIDE[role]}"
                  for m, role in zip(lifted.mentions, chosen.roles) if role in SET_ASIDE and m.atom not in kept]
-        formula = _states_first(chosen.formula)
+        formula = chosen.formula
+        if not self.untimed:  # its bounds: the times the sentence says, else asked
+            formula = parametrised(formula)
+            said, _ = said_times(formula, lifted, chosen.roles)
+            try:
+                formula = self._fill_bounds(formula, lambda node, role: said.get(node.interval.hi.name))
+            except _Rejected as rejected:
+                self.rejected.append(rejected.reason)
+                return None
+        formula = _states_first(formula)
         english = to_english(formula, self.domain.phrases(formula))
         return Result(formula, english, len(readings), self.exchanges, ruled_out, time.perf_counter() - start,
                       None, notes)
@@ -364,7 +390,7 @@ class Session:
             while survivors:
                 chosen = self._disambiguate(survivors)
                 try:
-                    formula = self._fill_bounds(chosen, task, understanding)
+                    formula = self._bounds_of(chosen, task, understanding)
                 except _Rejected as rejected:  # the answers say it is another task: the next reading
                     self.rejected.append(rejected.reason)
                     if len(self.rejected) == MAX_READINGS:  # enough asking: say what went wrong
@@ -715,18 +741,24 @@ class Session:
             return None
         return pool[best][0], [bool(row[best]) for row in table]
 
-    def _fill_bounds(self, chosen: Candidate, task: _Task, understanding: Understanding) -> Formula:
-        formula = chosen.formula
+    def _bounds_of(self, chosen: Candidate, task: _Task, understanding: Understanding) -> Formula:
+        """A candidate of the rules' reading with its bounds filled: the times its clauses say, else asked."""
         if self.untimed:
-            return _states_first(simplify(_strip_params(formula)))
-        values: dict[str, int] = {}
+            return _states_first(simplify(_strip_params(chosen.formula)))
         times = list(understanding.times)
+        return self._fill_bounds(chosen.formula, lambda node, role: self._time_from_sentence(node, role, times, task))
+
+    def _fill_bounds(self, formula: Formula, from_sentence) -> Formula:
+        """The formula with each parametric bound filled: what ``from_sentence(node, role)`` says
+        the sentence gives it, else the person's answer, checked against the
+        demonstrations (asked again, at most MAX_TIME_ASKS times, when they disagree)."""
+        values: dict[str, int] = {}
         for node, role, context in _temporal_nodes(formula):
             name = node.interval.hi.name if isinstance(node.interval.hi, Param) else None
             if name is None:
                 continue
             question = self._time_question(node, role, context)
-            value = self._time_from_sentence(node, role, times, task)
+            value = from_sentence(node, role)
             said, answers = "The sentence says", []
             if value is None and question.text in self.answered:  # asked for a reading tried before
                 value, said = self.answered[question.text], "You said"
@@ -747,7 +779,7 @@ class Session:
                 answer = self.ask(replace(question, text=text))
                 if answer == NOT_APPLICABLE:
                     raise _Rejected(f"'{question.text}' does not apply, you said, so the task is not "
-                                    f"{_strip_params(chosen.formula)}", question.text)
+                                    f"{_strip_params(formula)}", question.text)
                 value = INF if answer == NO_LIMIT else int(answer)
                 said = "You said"
                 answers.append(value)

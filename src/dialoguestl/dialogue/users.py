@@ -28,15 +28,15 @@ from __future__ import annotations
 import json
 import re
 from collections import Counter
-from dataclasses import replace
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from dialoguestl.dialogue.questions import Question
 from dialoguestl.domain import Domain
-from dialoguestl.stl import Atom, Always, Eventually, Formula, Interval, Until, atoms, canonical, finite_reading, parse, satisfies
-from dialoguestl.stl.ast import children, map_children
+from dialoguestl.stl import (Atom, Always, Eventually, Formula, Until, atoms, canonical, finite_reading, parse, satisfies,
+                             unbounded)
+from dialoguestl.stl.ast import preorder
 from dialoguestl.synth.candidates import precedes
 
 
@@ -216,7 +216,7 @@ class OracleUser(User):
 
     def _time(self, question: Question) -> int | str:
         target = self._world_target
-        temporal = [node for node in _preorder(target) if isinstance(node, (Eventually, Always, Until))]
+        temporal = [node for node in preorder(target) if isinstance(node, (Eventually, Always, Until))]
         kind = {"F": Eventually, "G": Always, "U": Until}[question.operator]
         same_kind = [node for node in temporal if isinstance(node, kind)]
         asked = self._same(question.operand)  # the whole task's operator, or the operand of an inner one
@@ -229,7 +229,7 @@ class OracleUser(User):
             found = temporal[0]
         if found is not None:
             return _bound(found)
-        if kind is Eventually and wanted in set(_preorder(_unbounded(target))):
+        if kind is Eventually and wanted in set(preorder(_unbounded(target))):
             return 0  # the target has it, but not later: at the same time
         return NOT_APPLICABLE
 
@@ -244,7 +244,7 @@ class OracleUser(User):
         for atom in atoms(self.target):
             if atom not in grounded:
                 return self.domain.phrase(atom).holds
-        uses = Counter(node for node in _preorder(self.target) if isinstance(node, Atom))
+        uses = Counter(node for node in preorder(self.target) if isinstance(node, Atom))
         for atom, count in uses.items():
             if count > grounded[atom]:
                 return self.domain.phrase(atom).holds
@@ -262,12 +262,6 @@ class OracleUser(User):
         return bool(satisfies(finite_reading(self.target), self.domain.signals(trace, self.target)))
 
 
-def _preorder(formula: Formula):
-    yield formula
-    for child in children(formula):
-        yield from _preorder(child)
-
-
 def _operand(node: Formula) -> Formula:
     return node if isinstance(node, Until) else node.arg
 
@@ -280,9 +274,7 @@ def _bound(node: Formula) -> int | str:
 def _unbounded(formula: Formula) -> Formula:
     """The formula with every interval open, in canonical form: what two temporal
     operators share when only their bounds differ."""
-    if isinstance(formula, (Eventually, Always, Until)):
-        formula = replace(formula, interval=Interval())
-    return canonical(map_children(formula, _unbounded))
+    return canonical(unbounded(formula))
 
 
 __all__ = ["NOT_APPLICABLE", "NO_LIMIT", "AnswerError", "OracleUser", "ScriptedUser", "TerminalUser", "User",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass
 from functools import cache
 from importlib import resources
@@ -30,6 +31,52 @@ class Piece:
 @cache
 def lexicon() -> dict:
     return json.loads(resources.files("dialoguestl.nl").joinpath("data/lexicon.json").read_text())
+
+
+@dataclass(frozen=True)
+class TimePhrase:
+    """A number of seconds said (``text[start:end]``): "within 10 seconds", "for 5 seconds"."""
+
+    start: int
+    end: int
+    kind: str  # "within" (a deadline), "for" (a duration), "window" (the next N seconds: either) or "bare"
+    seconds: int
+
+
+def alternatives(phrases) -> str:
+    return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
+
+
+@cache
+def _time_pattern() -> re.Pattern:
+    words = lexicon()["time"]
+    lead = alternatives(words["within"] + words["for"] + words["window"])
+    return re.compile(
+        rf"\b(?P<lead>{lead})?\s*(?P<n>\d+)(?: (?:{alternatives(words['more'])}))? seconds"
+        rf"(?P<tail> (?:{alternatives(words['tails'])}))?\b|\b(?P<now>{alternatives(words['now'])})\b")
+
+
+def time_phrases(text: str) -> list[TimePhrase]:
+    """The numbers of seconds a normalised text says, with what each is: "immediately" is
+    within 1 second; "wait there 4 seconds", with no word before, is "bare" (the clause says
+    which); "4 seconds tops" is a deadline."""
+    words = lexicon()["time"]
+    found = []
+    for match in _time_pattern().finditer(text):
+        if match.group("now"):
+            found.append(TimePhrase(match.start(), match.end(), "within", 1))
+            continue
+        lead = match.group("lead") or ""
+        kind = ("for" if lead in words["for"] else "window" if lead in words["window"] else
+                "within" if lead or match.group("tail") else "bare")
+        start = match.start("lead") if lead else match.start("n")  # (not the space before the number)
+        found.append(TimePhrase(start, match.end(), kind, int(match.group("n"))))
+    return found
+
+
+def no_time_limit(text: str) -> bool:
+    """Whether a normalised text says the task has no deadline ("no rush", "take your time")."""
+    return bool(re.search(rf"\b(?:{alternatives(lexicon()['time']['open'])})\b", text))
 
 
 class Lexicon:

@@ -88,8 +88,9 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     corrections: tuple = ()
     if correct is not None:
         text, corrections = correct(text)
+    for pattern, seconds in _FRACTIONS_OF_A_MINUTE:
+        text = pattern.sub(f"{seconds} seconds", text)
     text = _NUMBER_RUN.sub(_number_words, text)
-    text = re.sub(r"\b(?:half a minute|half minute|half of a minute)\b", "30 seconds", text)
     text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
     text = _DURATION.sub(_duration, text)
     text = _coordinates(text)
@@ -103,6 +104,15 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     if not re.search(r"[a-z]", text):
         raise InputError("the task has no words in it")
     return Normalized(sentence, text, corrections)
+
+
+# (before "a minute" is read as 1 minute: "a minute and a half" is not "1 minute and a half")
+_FRACTIONS_OF_A_MINUTE = [(re.compile(rf"\b(?:{pattern})\b"), seconds) for pattern, seconds in (
+    (r"(?:a|one|1) minute and a half|(?:one|1) and a half minutes?|1\.5 minutes?", 90),
+    (r"(?:a |one )?half (?:of )?(?:a |one )?minute", 30),
+    (r"three quarters of a minute", 45),
+    (r"(?:a |one )?quarter (?:of )?(?:a |one )?minute", 15),
+)]
 
 
 _DETERMINER = r"\b(?:that|this|any|each|every|the|which|whichever|whatever|no|only|just|another|other|either)"

@@ -7,12 +7,14 @@ not part of the task), so no reading drops a thing silently.
 
 The stages, each a function from one immutable record to the next:
 
-    lift:     sentence -> Lifted (its words, the mentions in them with their atoms)
+    lift:     sentence -> Lifted (its words, the mentions in them with their atoms, the times said)
     score:    Lifted -> each mention's role and each link's probabilities (:mod:`nl.scorer`)
-    compose:  Lifted + roles + links -> Formula
+    compose:  Lifted + roles + links -> Formula (a shape: every bound open)
+    time:     Formula + Lifted -> the seconds said for each bound (:func:`said_times`; timed worlds)
 
 A sentence is read this way where every thing it names stands for one atom (a room for
-"the robot is in it"), as in the world files' rooms, floors and landmarks. The reverse,
+"the robot is in it"; a device's state, by the words beside it), as in the world files'
+rooms, floors, landmarks, items and devices. The reverse,
 :func:`labels`, finds the roles and links of a sentence whose formula is known: what the
 scorer is trained on.
 """
@@ -20,13 +22,14 @@ scorer is trained on.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import Enum
 
 from dialoguestl.domain import Domain, Switch
 from dialoguestl.nl.grounding import Grounder
-from dialoguestl.stl import Always, And, Atom, Eventually, Formula, Not, Or, Until, canonical
-from dialoguestl.stl.ast import UNBOUNDED
+from dialoguestl.nl.lexicon import no_time_limit, time_phrases
+from dialoguestl.stl import INF, Always, And, Atom, Eventually, Formula, Not, Or, Param, Until, canonical
+from dialoguestl.stl.ast import UNBOUNDED, children, preorder
 
 
 class Role(str, Enum):
@@ -75,15 +78,29 @@ class Mention:
     end: int
     type: str
     value: object
-    atom: Atom
+    atom: Atom  # (a switch named with no state of its own: None, while it is lifted)
+
+
+@dataclass(frozen=True)
+class Duration:
+    """A number of seconds said, tokens [start, end) of the lifted sentence."""
+
+    start: int
+    end: int
+    kind: str  # "within" (a deadline), "for" (how long), "window" (the next N seconds: either), "bare"
+    seconds: int
 
 
 @dataclass(frozen=True)
 class Lifted:
-    """A sentence's words and the mentions among them that stand for one atom each."""
+    """A sentence's words and the mentions among them that stand for one atom each; the
+    numbers of seconds it says (their digits written N in the words: what matters to a
+    role is that a time is said, not which), and whether it says there is no deadline."""
 
     tokens: tuple[str, ...]
     mentions: tuple[Mention, ...]
+    times: tuple[Duration, ...] = ()
+    open_time: bool = False
 
     def focused(self, focus: int) -> str:
         """The sentence with mention ``focus`` as X and the others as Y: what a role is read from."""
@@ -146,8 +163,14 @@ class Lifter:
     def lift(self, tokens: Sequence[str]) -> Lifted | None:
         if not self.liftable:
             return None
+        times = _durations(tokens)
+        timed = {at for duration in times for at in range(duration.start, duration.end)}
+        tokens = ["N" if at in timed and token.isdigit() else token for at, token in enumerate(tokens)]
         mentions, at = [], 0
         while at < len(tokens):
+            if at in timed:
+                at += 1
+                continue
             found = self.grounder.mention_at(tokens, at)
             switch = self._switch_at(tokens, at)
             atom = None if switch is None else self._state(tokens, at, switch[0], switch[1])
@@ -155,9 +178,7 @@ class Lifter:
             # kitchen"), or as long and said with one of its states ("turn the printer off")
             if switch is not None and (found is None or switch[0] > found[0] or switch[0] == found[0] and atom):
                 end, thing = switch
-                if atom is None:
-                    return None  # a switch named, but not which state: the rules read it
-                mentions.append(Mention(at, end, "switch", thing.english, atom))
+                mentions.append(Mention(at, end, "switch", thing, atom))
                 at = end
                 continue
             if found is None:
@@ -168,7 +189,10 @@ class Lifter:
                 value = mention.candidates[0]
                 mentions.append(Mention(at, end, mention.type, value, Atom(self.atom_of[mention.type], (value,))))
             at = end
-        return Lifted(tuple(tokens), tuple(mentions)) if mentions else None
+        mentions = _states_shared(tokens, mentions)
+        if not mentions or any(m.atom is None for m in mentions):
+            return None  # a switch named, but not which state: the rules read it
+        return Lifted(tuple(tokens), tuple(mentions), times, no_time_limit(" ".join(tokens)))
 
     def _switch_at(self, tokens: Sequence[str], at: int) -> tuple[int, Switch] | None:
         for words, switch in self.switch_names:
@@ -185,7 +209,54 @@ class Lifter:
                     distance = start - at if at < start else at - end + 1
                     if nearest is None or distance < nearest[0]:
                         nearest = (distance, atom)
+        if nearest is None:  # a name that is a state's word too, said alone: that state ("lock it")
+            said = set(tokens[start:end])
+            nearest = next(((0, atom) for atom, words in switch.states.values() if said & set(words)), None)
         return Atom(nearest[1]) if nearest else None
+
+
+# Words that join the things of one list ("the stove, the oven and the fan").
+LISTING = frozenset({",", "and", "or", "the", "a", "an", "both", "either", "also", "&", "n", "+"})
+
+
+def _states_shared(tokens: Sequence[str], mentions: list[Mention]) -> list[Mention]:
+    """Switches listed with one state said for all ("turn off the stove, the oven and the
+    fan", "switch the lights or the printer off"): each named with no state of its own
+    takes the state of the switch next to it in the list. A switch's mention carries its
+    ``Switch`` until here, then its name."""
+    mentions = list(mentions)
+    for _ in range(len(mentions)):
+        for number, mention in enumerate(mentions):
+            if mention.type != "switch" or mention.atom is not None:
+                continue
+            for other in (number - 1, number + 1):
+                if not 0 <= other < len(mentions) or mentions[other].type != "switch" or mentions[other].atom is None:
+                    continue
+                first, second = sorted((mention, mentions[other]), key=lambda m: m.start)
+                if not set(tokens[first.end:second.start]) <= LISTING:
+                    continue
+                state = next(name for name, (atom, _) in mentions[other].value.states.items()
+                             if atom == mentions[other].atom.name)
+                if state in mention.value.states:
+                    mentions[number] = replace(mention, atom=Atom(mention.value.states[state][0]))
+                    break
+    return [replace(m, value=m.value.english) if m.type == "switch" else m for m in mentions]
+
+
+def _durations(tokens: Sequence[str]) -> tuple[Duration, ...]:
+    """The numbers of seconds the words say, by the lexicon's time words (see
+    :func:`nl.lexicon.time_phrases`), as token spans."""
+    starts, at = [], 0
+    for token in tokens:
+        starts.append(at)
+        at += len(token) + 1
+    token_at = {start: number for number, start in enumerate(starts)}
+    found = []
+    for phrase in time_phrases(" ".join(tokens)):
+        first = max(number for start, number in token_at.items() if start <= phrase.start)
+        last = max(number for start, number in token_at.items() if start < phrase.end)
+        found.append(Duration(first, last + 1, phrase.kind, phrase.seconds))
+    return tuple(found)
 
 
 def step_mentions(roles: Sequence[Role]) -> list[int]:
@@ -286,6 +357,106 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
     if not parts:
         return None
     return parts[0] if len(parts) == 1 else And(tuple(parts))
+
+
+# --- the times a sentence says, given to a reading's bounds ------------------------------
+
+# The kinds of time said (see Duration) that can be each operator's bound.
+FITTING = {Eventually: ("within", "window", "bare"), Until: ("within", "window", "bare"),
+           Always: ("for", "window", "bare")}
+
+
+def said_times(formula: Formula, lifted: Lifted, roles: Sequence[Role]) -> tuple[dict[str, int | float], tuple[Duration, ...]]:
+    """The seconds the sentence says for each bound of a reading whose bounds are
+    parameters (``stl.parametrised``), by name, and the times said that no bound takes.
+
+    Each time said goes to the bound nearest it that its kind fits (a deadline, "within",
+    an eventually's or an until's; how long, "for", an always's), the nearest pairs first,
+    an operator's bound being where the things it brings about first are named. A bound
+    the sentence gives no time of: a constraint beside the task ("get to the dining room in
+    20 seconds and keep out of the kitchen") lasts as long as the task; parts in any order
+    share the one deadline said for them ("within 15 seconds turn off the stove and the
+    oven"); otherwise it is open if the sentence says there is no deadline ("no rush"), else
+    it is not in the result, to be asked."""
+    nodes = list(_bounded(formula))
+    pairs = []
+    for number, (node, _) in enumerate(nodes):
+        near = [span for atom in _anchors(node) for span in _named_at(atom, lifted, roles)]
+        for said, duration in enumerate(lifted.times):
+            if near and duration.kind in FITTING[type(node)]:
+                pairs.append((min(_gap(duration, span) for span in near), number, said))
+    values: dict[str, int | float] = {}
+    bound, used = set(), set()
+    for _, number, said in sorted(pairs):
+        if number not in bound and said not in used:
+            values[nodes[number][0].interval.hi.name] = lifted.times[said].seconds
+            bound.add(number)
+            used.add(said)
+    top = [node for node, on_top in nodes if on_top]
+    deadlines = {values[node.interval.hi.name] for node in top
+                 if not isinstance(node, Always) and node.interval.hi.name in values}
+    for node in top:
+        name = node.interval.hi.name
+        if name in values:
+            continue
+        if isinstance(node, Always) and deadlines:
+            values[name] = max(deadlines)  # kept while the task is done
+        elif not isinstance(node, Always) and len(deadlines) == 1:
+            values[name] = next(iter(deadlines))  # the one deadline said for all
+    if lifted.open_time:
+        for node, _ in nodes:
+            values.setdefault(node.interval.hi.name, INF)
+    return values, tuple(t for said, t in enumerate(lifted.times) if said not in used)
+
+
+def _bounded(formula: Formula):
+    """The temporal operators whose bound is a parameter, in pre-order, each with whether
+    it is the task or one of the task's parts joined by "and" (not inside another)."""
+    parts = formula.args if isinstance(formula, And) else (formula,)
+    stack = [(formula, True)]
+    while stack:
+        node, on_top = stack.pop(0)
+        on_top = on_top and (node is formula or node in parts)
+        if isinstance(node, (Eventually, Always, Until)) and isinstance(node.interval.hi, Param):
+            yield node, on_top
+        stack[0:0] = [(child, on_top and node is formula) for child in children(node)]
+
+
+def _anchors(node: Formula) -> list[Atom]:
+    """What an operator brings about first: the atoms of its operand that are under no
+    operator of their own (an until's: what it waits for, else what it keeps), else those
+    of the first operator inside it."""
+    operands = (node.right, node.left) if isinstance(node, Until) else (node.arg,)
+    for operand in operands:
+        if found := _at_once(operand):
+            return found
+    for operand in operands:
+        inner = next((c for c in preorder(operand) if isinstance(c, (Eventually, Always, Until))), None)
+        if inner is not None:
+            return _anchors(inner)
+    return []
+
+
+def _at_once(formula: Formula) -> list[Atom]:
+    if isinstance(formula, (Eventually, Always, Until)):
+        return []
+    if isinstance(formula, Atom):
+        return [formula]
+    return [atom for child in children(formula) for atom in _at_once(child)]
+
+
+def _named_at(atom: Atom, lifted: Lifted, roles: Sequence[Role]) -> list[tuple[int, int]]:
+    """Where an atom is named: its mentions' words; for "any room except green" (each
+    other room), the words of the room excepted."""
+    mentions = list(zip(lifted.mentions, roles))
+    named = [(m.start, m.end) for m, role in mentions if m.atom == atom and role != Role.EXCEPT]
+    return named or [(m.start, m.end) for m, role in mentions if role == Role.EXCEPT and m.atom.name == atom.name]
+
+
+def _gap(duration: Duration, span: tuple[int, int]) -> int:
+    """How many words stand between a time said and a thing named (0: side by side)."""
+    start, end = span
+    return max(duration.start - end, start - duration.end, 0)
 
 
 # --- what a known formula says each mention is (the scorer's training labels) ----------

@@ -14,19 +14,8 @@ from dataclasses import dataclass, field, replace
 
 from spacy.tokens import Doc
 
-from dialoguestl.nl.lexicon import LOCATIVE, NEGATING, Lexicon, Piece, lexicon
+from dialoguestl.nl.lexicon import LOCATIVE, NEGATING, Lexicon, Piece, alternatives, lexicon, time_phrases
 
-def _alternatives(phrases) -> str:
-    return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
-
-
-_TIME_WORDS = lexicon()["time"]
-_TIME = re.compile(
-    rf"\b(?P<lead>{_alternatives(_TIME_WORDS['within'] + _TIME_WORDS['for'] + _TIME_WORDS['window'])})?\s*(?P<n>\d+)(?: (?:{_alternatives(_TIME_WORDS['more'])}))? seconds"
-    rf"(?P<tail> (?:{_alternatives(_TIME_WORDS['tails'])}))?\b|\b(?P<now>{_alternatives(_TIME_WORDS['now'])})\b"
-)
-_FOR = set(_TIME_WORDS["for"])
-_WINDOW = set(_TIME_WORDS["window"])
 _WORDS = lexicon()
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--", "\u2014", "\u2013"}
 _NO_SPLIT_BEFORE = {"AUX", "VERB", "PART", "PRON", "DET", "SCONJ", "CCONJ", "ADV"}
@@ -163,18 +152,10 @@ def _new_segment() -> dict:
 
 def _time_pieces(doc: Doc) -> list[Piece]:
     pieces = []
-    for match in _TIME.finditer(doc.text):
-        span = doc.char_span(match.start(), match.end(), alignment_mode="expand")
-        if span is None:
-            continue
-        if match.group("now"):  # "immediately": the next step
-            pieces.append(Piece("time", "within:1", span.start, span.end))
-            continue
-        lead = match.group("lead") or ""
-        # "wait there 4 seconds": the clause says; "4 seconds tops": at most, a deadline
-        kind = ("for" if lead in _FOR else "window" if lead in _WINDOW else "within" if lead or match.group("tail")
-                else "bare")
-        pieces.append(Piece("time", f"{kind}:{match.group('n')}", span.start, span.end))
+    for phrase in time_phrases(doc.text):
+        span = doc.char_span(phrase.start, phrase.end, alignment_mode="expand")
+        if span is not None:
+            pieces.append(Piece("time", f"{phrase.kind}:{phrase.seconds}", span.start, span.end))
     return pieces
 
 
@@ -802,14 +783,14 @@ def _has_verb(doc: Doc, tokens: list[int]) -> bool:
     return any(doc[i].pos_ in ("VERB", "AUX") for i in tokens)
 
 
-_STATE_ANAPHOR = re.compile(rf"(?:(?:{_alternatives(_WORDS['pronouns'])}) )?"
-                            rf"(?:{_alternatives(_WORDS['state_anaphors']['phrases'])})")
-_CHECKING = re.compile(rf"(?:{_alternatives(_WORDS['checking']['verbs'])})\b")
-_ASKING_WHETHER = re.compile(rf"\b(?:{_alternatives(_WORDS['checking']['whether'])})$")
-_RESTATING = re.compile(rf"(?:{_alternatives(_WORDS['restating']['phrases'])})")
-_DONE = re.compile(rf"(?:{_alternatives(_WORDS['done_anaphors']['phrases'])})")
-_PLACE_PRONOUN_WORDS = re.compile(rf"\b(?:{_alternatives(_WORDS['place_pronouns'])})\b")
-_PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{_alternatives(_WORDS['place_pronouns'])})")
+_STATE_ANAPHOR = re.compile(rf"(?:(?:{alternatives(_WORDS['pronouns'])}) )?"
+                            rf"(?:{alternatives(_WORDS['state_anaphors']['phrases'])})")
+_CHECKING = re.compile(rf"(?:{alternatives(_WORDS['checking']['verbs'])})\b")
+_ASKING_WHETHER = re.compile(rf"\b(?:{alternatives(_WORDS['checking']['whether'])})$")
+_RESTATING = re.compile(rf"(?:{alternatives(_WORDS['restating']['phrases'])})")
+_DONE = re.compile(rf"(?:{alternatives(_WORDS['done_anaphors']['phrases'])})")
+_PLACE_PRONOUN_WORDS = re.compile(rf"\b(?:{alternatives(_WORDS['place_pronouns'])})\b")
+_PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{alternatives(_WORDS['place_pronouns'])})")
 _CELL_TEXT = re.compile(r"\( \d+,\d+ \)|\( \d+ , \d+ \)")
 
 
@@ -945,7 +926,7 @@ def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | No
     return None
 
 
-_PRONOUNS = re.compile(rf"\b({_alternatives(_WORDS['pronouns'])})\b")
+_PRONOUNS = re.compile(rf"\b({alternatives(_WORDS['pronouns'])})\b")
 
 
 def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str] = frozenset(),
@@ -1330,8 +1311,8 @@ def _is_statement(doc: Doc, clause: RawClause) -> bool:
     return any(t.lemma_ == "be" and t.tag_ in ("VBZ", "VBP") for t in tokens) and not any(t.tag_ == "VBN" for t in tokens)
 
 
-_APPROACH = re.compile(rf"^(?:{_alternatives(_WORDS['motion_verbs'])})(?: (?:{_alternatives(_WORDS['motion_particles'])}))?"
-                       rf"(?: (?:{_alternatives(_WORDS['motion_prepositions'])}))?(?P<place>(?: [a-z]+)*)$")
+_APPROACH = re.compile(rf"^(?:{alternatives(_WORDS['motion_verbs'])})(?: (?:{alternatives(_WORDS['motion_particles'])}))?"
+                       rf"(?: (?:{alternatives(_WORDS['motion_prepositions'])}))?(?P<place>(?: [a-z]+)*)$")
 
 
 _ALL_DETERMINERS = frozenset(w for kind, words in _WORDS["determiners"].items() if kind != "about"

@@ -22,7 +22,7 @@ from dialoguestl.stl.ast import (
 from dialoguestl.stl.canonical import canonical, equivalent_syntax, flattened
 from dialoguestl.stl.english import Phrase, to_english
 from dialoguestl.stl.finite import finite_reading
-from dialoguestl.stl.parametric import bind, parameters
+from dialoguestl.stl.parametric import bind, parameters, parametrised, unbounded
 from dialoguestl.stl.semantics import SignalError, robustness, satisfies, satisfies_each
 from dialoguestl.stl.syntax import ParseError, format_formula, parse
 
@@ -30,5 +30,5 @@ __all__ = [
     "FALSE", "INF", "TRUE", "Always", "And", "Atom", "Bottom", "Eventually", "Formula",
     "Implies", "Interval", "Not", "Or", "Param", "Phrase", "ParseError", "SignalError",
     "Top", "Until", "atoms", "bind", "canonical", "equivalent_syntax", "flattened", "finite_reading", "format_formula",
-    "parameters", "parse", "robustness", "satisfies", "satisfies_each", "to_english",
+    "parameters", "parametrised", "parse", "robustness", "satisfies", "satisfies_each", "to_english", "unbounded",
 ]

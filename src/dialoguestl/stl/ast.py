@@ -191,6 +191,13 @@ def map_children(formula: Formula, function) -> Formula:
     return formula
 
 
+def preorder(formula: Formula):
+    """Every node of a formula, each before its sub-formulas, left to right."""
+    yield formula
+    for child in children(formula):
+        yield from preorder(child)
+
+
 def atoms(formula: Formula) -> list[Atom]:
     """Every distinct atom of a formula, in order of first appearance."""
     seen: dict[Atom, None] = {}

@@ -295,13 +295,32 @@ class FileWorld(Domain):
                         if state == kind.state:
                             said |= {w.lower() for w in re.findall(r"[A-Z]?[a-z]+", action)}
                     said -= {"turn", "switch", "set", "make", "to", "the"}  # (verbs of any state)
-                    states[kind.state] = (kind.name, tuple(sorted(said)))
+                    states[kind.state] = (kind.name, said)
+            if len(states) > 1:  # a word of every state's actions says none ("oven" of "oven_on", "oven_off")
+                common = set.intersection(*(said for _, said in states.values()))
+                states = {state: (atom, said - common) for state, (atom, said) in states.items()}
+            states = {state: (atom, tuple(sorted(said))) for state, (atom, said) in states.items()}
             if states:
                 found.append(Switch(device.english, device.words, states))
         return tuple(found)
 
     def switches(self) -> Sequence[Switch]:
         return self._switches
+
+    @cached_property
+    def _opposites(self) -> dict[str, str]:
+        """Each state's atom of a device with two, to the other's: "the oven is off" holds
+        exactly when "the oven is on" does not."""
+        found = {}
+        for switch in self._switches:
+            if len(switch.states) == 2:
+                first, second = (atom for atom, _ in switch.states.values())
+                found |= {first: second, second: first}
+        return found
+
+    def complement(self, atom):
+        opposite = self._opposites.get(atom.name)
+        return type(atom)(opposite, atom.args) if opposite else super().complement(atom)
 
     def relevant_part(self, state: WorldState, atoms) -> tuple:
         """The robot's cell, the items the atoms name and the devices they name: an item
