@@ -189,3 +189,31 @@ def test_a_bound_no_time_is_said_for_is_left_to_ask_and_a_time_no_bound_fits_is_
     lifted = language_for(bakery).lift("keep the oven on for 30 seconds")
     _, unused = said_times(parametrised(parse("F[0,inf](ovenOn)")), lifted, [S])
     assert [t.seconds for t in unused] == [30]  # "for 30 seconds" is no deadline: this reading drops it
+
+
+def test_a_switch_named_again_by_a_pronoun_or_by_its_state_alone_is_a_mention():
+    from pathlib import Path
+
+    office = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent))
+    said = [str(m.atom) for m in office.lift("The meeting room lights are on. Turn them off, then close the blinds").mentions]
+    assert said == ["lightsOn", "lightsOff", "blindsClosed"]  # (a state described, then the step)
+    assert [str(m.atom) for m in office.lift("switch the lights on then back off").mentions] == ["lightsOn", "lightsOff"]
+    assert [str(m.atom) for m in office.lift("turn the printer off and then on again").mentions] == [
+        "printerOff", "printerOn"]
+    # a state said beside another switch is that switch's
+    assert [str(m.atom) for m in office.lift("switch the lights off, then turn on the printer").mentions] == [
+        "lightsOff", "printerOn"]
+
+
+def test_a_device_states_words_come_from_its_actions_and_its_phrases(bakery):
+    words = {s.english: {state: said for state, (_, said) in s.states.items()} for s in bakery.switches()}
+    assert {"kill", "stop"} <= set(words["mixer"]["off"]) and "start" in words["mixer"]["on"]  # "kill the {device}"
+    assert "the" not in words["oven"]["on"] and "cold" not in words["oven"]["off"]
+    assert [str(m.atom) for m in language_for(bakery).lift("kill the mixer then preheat the oven").mentions] == [
+        "mixerOff", "ovenOn"]
+
+
+def test_a_state_the_target_names_by_its_opposite_is_labelled_as_the_sentence_says_it(bakery):
+    lifted = language_for(bakery).lift("keep the oven off until you have the tray")
+    roles, links = labels(lifted, parse("!ovenOn U[0,inf] holding(tray)"), bakery)
+    assert roles == (Role.IN_UNTIL, Role.STEP)

@@ -29,7 +29,7 @@ from dialoguestl.domain import Domain, Switch
 from dialoguestl.nl.grounding import Grounder
 from dialoguestl.nl.lexicon import no_time_limit, time_phrases
 from dialoguestl.stl import INF, Always, And, Atom, Eventually, Formula, Not, Or, Param, Until, canonical
-from dialoguestl.stl.ast import UNBOUNDED, children, preorder
+from dialoguestl.stl.ast import UNBOUNDED, children, map_children, preorder
 
 
 class Role(str, Enum):
@@ -171,12 +171,23 @@ class Lifter:
             if at in timed:
                 at += 1
                 continue
+            before = next((m.value for m in reversed(mentions) if m.type == "switch"), None)
+            if tokens[at] in PRONOUNS and before is not None:  # "turn the oven on, then off again": the oven
+                if (atom := self._state(tokens, at, at + 1, before, width=3, alone=False)) is not None:
+                    mentions.append(Mention(at, at + 1, "switch", before, atom))
+                    at += 1
+                    continue
+            if before is not None and at != mentions[-1].end and (atom := _state_again(tokens, at, before)) is not None:
+                mentions.append(Mention(at, at + 1, "switch", before, atom))  # "... on, then back off"
+                at += 1
+                continue
             found = self.grounder.mention_at(tokens, at)
             switch = self._switch_at(tokens, at)
             atom = None if switch is None else self._state(tokens, at, switch[0], switch[1])
             # a switch's name, if longer than a thing's there ("the kitchen light", not "the
             # kitchen"), or as long and said with one of its states ("turn the printer off")
-            if switch is not None and (found is None or switch[0] > found[0] or switch[0] == found[0] and atom):
+            listed = before is not None and mentions[-1].type == "switch" and set(tokens[mentions[-1].end:at]) <= LISTING
+            if switch is not None and (found is None or switch[0] > found[0] or switch[0] == found[0] and (atom or listed)):
                 end, thing = switch
                 mentions.append(Mention(at, end, "switch", thing, atom))
                 at = end
@@ -200,7 +211,8 @@ class Lifter:
                 return at + len(words), switch
         return None
 
-    def _state(self, tokens: Sequence[str], start: int, end: int, switch: Switch, width: int = 4) -> Atom | None:
+    def _state(self, tokens: Sequence[str], start: int, end: int, switch: Switch, width: int = 4,
+               alone: bool = True) -> Atom | None:
         """The state the words nearest a switch's name say ("turn the lights off", "close the blinds")."""
         nearest: tuple[int, str] | None = None
         for atom, words in switch.states.values():
@@ -209,12 +221,27 @@ class Lifter:
                     distance = start - at if at < start else at - end + 1
                     if nearest is None or distance < nearest[0]:
                         nearest = (distance, atom)
-        if nearest is None:  # a name that is a state's word too, said alone: that state ("lock it")
+        if nearest is None and alone:  # a name that is a state's word too, said alone: that state ("lock it")
             said = set(tokens[start:end])
             nearest = next(((0, atom) for atom, words in switch.states.values() if said & set(words)), None)
         return Atom(nearest[1]) if nearest else None
 
 
+# The words right before or after a state said alone that make it the switch named last
+# set again ("switch the lights on then back off", "turn the printer off and then on again").
+AGAIN = frozenset({"then", "back", "again", "later", "afterwards", "after"})
+
+
+def _state_again(tokens: Sequence[str], at: int, switch: Switch) -> Atom | None:
+    """A state of ``switch`` said alone at ``at`` right after or before a word of AGAIN."""
+    beside = {tokens[at - 1] if at else "", tokens[at + 1] if at + 1 < len(tokens) else ""}
+    if not beside & AGAIN:
+        return None
+    return next((Atom(atom) for atom, words in switch.states.values() if tokens[at] in words), None)
+
+
+# Pronouns that stand for the switch named last when a state is said beside them ("turn them off").
+PRONOUNS = frozenset({"it", "them", "em", "'em"})
 # Words that join the things of one list ("the stove, the oven and the fan").
 LISTING = frozenset({",", "and", "or", "the", "a", "an", "both", "either", "also", "&", "n", "+"})
 
@@ -473,7 +500,9 @@ class _Place:
 def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role, ...], tuple[Link, ...]] | None:
     """The roles and links that compose into ``target`` (canonically), or None if no
     reading of these mentions does (the target names a thing the sentence does not, or
-    has a shape compose does not build)."""
+    has a shape compose does not build). A state the target names by its opposite is
+    taken as the sentence says it ("keep the oven off" for ``!ovenOn``)."""
+    target = _as_said(target, {m.atom for m in lifted.mentions}, domain)
     places = _places(canonical(target))
     if places is None:
         return None
@@ -526,6 +555,23 @@ def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role,
     if composed is None or canonical(composed) != canonical(target):
         return None
     return tuple(roles), tuple(links)
+
+
+def _as_said(formula: Formula, said: set[Atom], domain: Domain) -> Formula:
+    """The formula with each atom the sentence does not name, but whose opposite it names,
+    written as that opposite (``!ovenOn`` as ``ovenOff``, ``lightsOn`` as ``!lightsOff``)."""
+    def opposite(atom: Atom) -> Atom | None:
+        other = domain.complement(atom)
+        return other if isinstance(other, Atom) and atom not in said and other in said else None
+
+    def walk(node: Formula) -> Formula:
+        if isinstance(node, Not) and isinstance(node.arg, Atom) and (other := opposite(node.arg)) is not None:
+            return other
+        if isinstance(node, Atom) and (other := opposite(node)) is not None:
+            return Not(other)
+        return map_children(node, walk)
+
+    return walk(formula)
 
 
 def _step_place(places: dict, mention: Mention, role: Role, domain: Domain) -> _Place | None:

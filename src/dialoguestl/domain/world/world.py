@@ -79,6 +79,13 @@ class Layout:
     start: Position
 
 
+# Words of a device's actions and phrases that say no state of their own ("turn_on", "keep the
+# door locked").
+_ANY_STATE = frozenset({"turn", "switch", "set", "make", "put", "to", "the", "a", "an", "keep", "leave", "get", "have", "be",
+                        "is", "are", "please", "of", "in", "at", "for", "with", "by", "from", "it", "them", "that",
+                        "this", "you", "your", "and", "or"})
+
+
 @dataclass(frozen=True)
 class AtomKind:
     name: str
@@ -285,16 +292,26 @@ class FileWorld(Domain):
 
     @cached_property
     def _switches(self) -> tuple[Switch, ...]:
+        """Each device with the words of each state: its name, its actions' words ("unlockDoor",
+        "turn_on": "unlock", "turn on") and its atom's phrases' words ("kill the {device}"),
+        less the names of the world's things and any word every state has."""
+        def words_of(*names: str) -> set[str]:
+            return {w for name in names for w in re.findall(r"[a-z]+", name.lower())}
+
+        named = words_of(*(n for values in self.values.values() for v in values for n in (v.english, *v.words)),
+                         *(n for device in self.layout.devices for n in (device.english, *device.words)))
         found = []
         for device in self.layout.devices:
             states = {}
             for kind in self.atom_kinds:
                 if kind.kind == "device" and kind.device == device.name:
                     said = {kind.state.lower()}
-                    for action, state in device.actions.items():  # "unlockDoor", "turn_on": "unlock", "turn on"
+                    for action, state in device.actions.items():
                         if state == kind.state:
                             said |= {w.lower() for w in re.findall(r"[A-Z]?[a-z]+", action)}
-                    said -= {"turn", "switch", "set", "make", "to", "the"}  # (verbs of any state)
+                    for phrase in kind.phrases:
+                        said |= words_of(re.sub(r"\{\w+\}", " ", phrase)) - named - _ANY_STATE
+                    said -= _ANY_STATE
                     states[kind.state] = (kind.name, said)
             if len(states) > 1:  # a word of every state's actions says none ("oven" of "oven_on", "oven_off")
                 common = set.intersection(*(said for _, said in states.values()))
