@@ -151,3 +151,26 @@ def test_in_a_timed_world_a_bound_the_sentence_does_not_say_is_asked(bakery):
     result = session(bakery, language, "oven on in 15 seconds, then over to the shop", target).run()
     assert canonical(result.formula) == canonical(parse(target))
     assert [e.question.kind for e in result.exchanges] == ["time"]
+
+
+def test_the_oracle_answers_a_reading_question_in_a_timed_world_by_the_shape(bakery):
+    from dialoguestl.dialogue.questions import Question
+    from dialoguestl.dialogue.users import NOT_APPLICABLE
+
+    user = OracleUser(parse("F[0,30](holding(cakebox)) & F[0,30](holding(flour))"), bakery)
+    shapes = ("F[0,inf](holding(cakebox) & holding(flour))", "F[0,inf](holding(cakebox)) & F[0,inf](holding(flour))")
+    question = Question("reading", "Which of these do you mean?", choices=(*shapes, NOT_APPLICABLE))
+    assert user.ask(question) == shapes[1]
+
+
+def test_a_state_the_rules_read_as_the_opposite_of_one_said_is_no_thing_the_lifting_missed():
+    from pathlib import Path
+
+    office = load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent)
+    target, start = parse("!coffeeOn U[0,inf] robotIn(lobby)"), {"room": "kitchen"}
+    walk = list(plan(office, target, start).actions)
+    sentence = "You are in the kitchenette. Do not switch on the coffee machine until you have reached the lobby."
+    # (the rules read "not on" as coffeeOff, the lifting said coffeeOn: one thing, not one the lifting missed)
+    result = Session(office, sentence, [walk], OracleUser(target, office, start), overrides=start,
+                     language=language_for(office)).run()
+    assert canonical(result.formula, office.complement) == canonical(target, office.complement)

@@ -217,3 +217,21 @@ def test_a_state_the_target_names_by_its_opposite_is_labelled_as_the_sentence_sa
     lifted = language_for(bakery).lift("keep the oven off until you have the tray")
     roles, links = labels(lifted, parse("!ovenOn U[0,inf] holding(tray)"), bakery)
     assert roles == (Role.IN_UNTIL, Role.STEP)
+
+
+def test_a_word_of_a_rooms_name_is_no_mention_alone_where_it_is_a_devices_whole_name():
+    from pathlib import Path
+
+    office = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent))
+    assert [str(m.atom) for m in office.lift("restart the printer: switch it off, then back on").mentions][-1] == \
+        "printerOn"
+    assert all(m.type == "switch" for m in office.lift("restart the printer: switch it off, then back on").mentions)
+    assert [str(m.atom) for m in office.lift("go to the printer room").mentions] == ["robotIn(copy)"]
+
+
+def test_a_devices_state_is_read_within_its_clause_past_where_it_is():
+    from pathlib import Path
+
+    office = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent))
+    lifted = office.lift("the lights of the meeting room are on. switch them off")
+    assert [str(m.atom) for m in lifted.mentions] == ["lightsOn", "robotIn(meeting)", "lightsOff"]

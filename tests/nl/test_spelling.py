@@ -62,7 +62,8 @@ def test_corrections_say_what_was_typed_and_where(speller):
     assert [(c.start, c.end, c.typed, c.meant) for c in corrections] == [(0, 4, "opne", "open"), (5, 8, "teh", "the")]
 
 
-@pytest.mark.parametrize("world", ["cleanup", "drone", "benchmarks/worlds/clinic.json", "benchmarks/worlds/warehouse.json"])
+@pytest.mark.parametrize("world", ["cleanup", "drone", "benchmarks/worlds/clinic.json", "benchmarks/worlds/warehouse.json",
+                                   "benchmarks/worlds/office.json", "benchmarks/worlds/bakery.json"])
 def test_a_word_of_the_worlds_own_names_is_never_corrected(world):
     """A room called "ward" is no slip of "warm"; "fl" is the floor, not "fly"."""
     from pathlib import Path
@@ -77,3 +78,15 @@ def test_a_word_of_the_worlds_own_names_is_never_corrected(world):
             for frame in ("go to {} now", "{}", "please {} the"):
                 text = frame.format(word)
                 assert speller.correct(text)[0] == text, (world, text)
+
+
+def test_a_word_between_two_of_the_worlds_names_is_meant_as_typed():
+    """"the lights of meeting room" is where the lights are, not "the lights off"."""
+    from pathlib import Path
+
+    from dialoguestl.domain import load_domain
+    from dialoguestl.nl import language_for
+
+    speller = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent)).speller
+    assert speller.correct("make the lights of meeting room on")[0] == "make the lights of meeting room on"
+    assert speller.correct("turn the lights of")[0] == "turn the lights off"  # (at the end: the state)

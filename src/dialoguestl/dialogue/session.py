@@ -60,10 +60,11 @@ MAX_STEPS_PAST_DONE = 3  # a demonstration may go on this many steps after the t
 MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
 MAX_READINGS = 3  # readings the answers may rule out before the session gives up
 # The scorer's reading (see run): taken at once when at least CONFIDENT and MARGIN ahead of
-# the next, else asked about among the best MAX_CHOICES; it replaces a rules' result that
-# uses every thing said only when at least OVERRIDE likely and the rules' formula less than KEEP_RULES.
+# the next, else asked about among the best MAX_CHOICES. Against a rules' result that uses
+# every thing said: taken when at least SURE likely, or at least OVERRIDE likely with the
+# rules' formula less than KEEP_RULES; else the person is asked, the rules' formula first.
 CONFIDENT = 0.6
-MARGIN = 0.2
+MARGIN = 0.25
 MAX_CHOICES = 3
 OVERRIDE = 0.75
 KEEP_RULES = 0.05
@@ -273,18 +274,19 @@ class Session:
             shape = unbounded(ruled.formula)  # (a reading's bounds are filled in last)
             rules = canonical(shape)
             used = set(atoms(ruled.formula))
-            if rules == canonical(best.formula) or used - {m.atom for m in lifted.mentions}:
+            said = {m.atom for m in lifted.mentions} | {
+                other for m in lifted.mentions if isinstance(other := self.domain.complement(m.atom), Atom)}
+            if rules == canonical(best.formula) or used - said:
                 return None  # (the rules read a thing the lifting did not: theirs is the fuller reading)
             if canonical(without_start(shape, self._holds_at_start)) == canonical(best.formula):
                 return self._reading_result(lifted, best, readings, ruled_out, start)  # the same, less where it starts
             unused = [m for m, role in zip(lifted.mentions, best.roles)
                       if m.atom not in used and role not in SET_ASIDE and role != Role.EXCEPT]
             likely = next((r.probability for r in allowed if canonical(r.formula) == rules), 0.0)
-            if not unused and likely >= KEEP_RULES and best.probability < SURE:
-                return None  # the rules' reading is one of the scorer's too
-            if not unused and best.probability < OVERRIDE:  # two readings, neither clearly ahead: ask
+            if not unused and best.probability < SURE and (likely >= KEEP_RULES or best.probability < OVERRIDE):
+                # the rules' reading and the scorer's disagree, neither clearly ahead: ask, the rules' first
                 rules_reading = Reading(shape, 0.0, tuple(Role.STEP for _ in lifted.mentions), ())
-                allowed = [rules_reading, *allowed]
+                allowed = [rules_reading, *(r for r in allowed if canonical(r.formula) != rules)]
                 best = replace(best, probability=0.0)  # (so that the question is asked)
         chosen = best
         if best.probability < CONFIDENT or (len(allowed) > 1 and best.probability - allowed[1].probability < MARGIN):

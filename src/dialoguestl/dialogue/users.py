@@ -251,9 +251,15 @@ class OracleUser(User):
         return NOT_APPLICABLE
 
     def _reading(self, question: Question) -> str:
-        """The reading shown that is the target (in canonical form), else none of them."""
+        """The reading shown that is the target (in canonical form), else none of them. A
+        reading with every bound open is a shape (in a timed world its times come after):
+        it is the target's when the target's shape is the same."""
+        shape = self._same(unbounded(self.target))
         for choice in question.choices:
-            if choice != NOT_APPLICABLE and self._same(parse(choice)) == self._world_target:
+            if choice == NOT_APPLICABLE:
+                continue
+            shown = parse(choice)
+            if self._same(shown) == self._world_target or (shown == unbounded(shown) and self._same(shown) == shape):
                 return choice
         return NOT_APPLICABLE
 

@@ -68,6 +68,11 @@ class Grounder:
         self.word_values: dict[str, dict[str, set]] = {}  # type -> word -> symbols
         # type -> each name of several words ("cold room", "IT room") -> symbols, the longest first
         self.phrase_values: dict[str, list[tuple[tuple[str, ...], set]]] = {}
+        # the one-word names of every thing and every switch: never a part of another's name alone
+        whole = {name.lower() for values in domain.values.values() for value in values
+                 for name in (value.english, *value.words) if len(name.split()) == 1}
+        whole |= {name.lower() for switch in domain.switches() for name in (switch.english, *switch.words)
+                  if len(name.split()) == 1}
         for type_name, values in domain.values.items():
             index: dict[str, set] = {}
             phrases: dict[tuple[str, ...], set] = {}
@@ -85,9 +90,10 @@ class Grounder:
                     elif not name.isdigit():
                         index.setdefault(name, set()).add(value.symbol)
             # each word of a longer name alone too ("rma" of "rma area"), unless it is another's whole
-            # name ("box", the crate, of "parcel box") or names nothing alone ("it" of "IT room")
+            # name ("box", the crate, of "parcel box"; "printer", the device, of "printer room") or
+            # names nothing alone ("it" of "IT room")
             for word, symbols in parts.items():
-                if word not in index and word not in _STOP_WORDS and not word.isdigit():
+                if word not in index and word not in whole and word not in _STOP_WORDS and not word.isdigit():
                     index[word] = symbols
             if index:
                 self.word_values[type_name] = index

@@ -177,7 +177,7 @@ class Lifter:
                     mentions.append(Mention(at, at + 1, "switch", before, atom))
                     at += 1
                     continue
-            if before is not None and at != mentions[-1].end and (atom := _state_again(tokens, at, before)) is not None:
+            if before is not None and at - mentions[-1].end >= 2 and (atom := _state_again(tokens, at, before)) is not None:
                 mentions.append(Mention(at, at + 1, "switch", before, atom))  # "... on, then back off"
                 at += 1
                 continue
@@ -221,6 +221,14 @@ class Lifter:
                     distance = start - at if at < start else at - end + 1
                     if nearest is None or distance < nearest[0]:
                         nearest = (distance, atom)
+        if nearest is None:  # further, within the clause ("the lights of the meeting room are on")
+            left = next((at for at in range(start - 1, -1, -1) if tokens[at] in CLAUSE_ENDS), -1)
+            right = next((at for at in range(end, len(tokens)) if tokens[at] in CLAUSE_ENDS), len(tokens))
+            for atom, words in switch.states.values():
+                for at in (*range(left + 1, start), *range(end, right)):
+                    distance = start - at if at < start else at - end + 1
+                    if tokens[at] in words and (nearest is None or distance < nearest[0]):
+                        nearest = (distance, atom)
         if nearest is None and alone:  # a name that is a state's word too, said alone: that state ("lock it")
             said = set(tokens[start:end])
             nearest = next(((0, atom) for atom, words in switch.states.values() if said & set(words)), None)
@@ -240,6 +248,7 @@ def _state_again(tokens: Sequence[str], at: int, switch: Switch) -> Atom | None:
     return next((Atom(atom) for atom, words in switch.states.values() if tokens[at] in words), None)
 
 
+CLAUSE_ENDS = frozenset({".", ",", ";", ":", "!", "?", "and", "then", "but"})
 # Pronouns that stand for the switch named last when a state is said beside them ("turn them off").
 PRONOUNS = frozenset({"it", "them", "em", "'em"})
 # Words that join the things of one list ("the stove, the oven and the fan").

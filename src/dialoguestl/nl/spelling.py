@@ -103,6 +103,8 @@ class Speller:
                     continue  # (the name of one of the world's things is meant as typed: "ward" is no slip)
                 before = next((w.split()[-1] for w in reversed(meant[:i]) if w is not None), None)
                 after = meant[i + 1] if i + 1 < len(meant) else None
+                if word in self.sound_alikes and before in self.names and after in self.names:
+                    continue  # between two of the world's names ("the lights of meeting room"): as typed
                 if word in self.sound_alikes and (alike := self._sound_alike(word, before, after)):
                     meant[i] = alike
                 elif word in self.informal:

@@ -261,7 +261,8 @@ class DomainLanguage:
         self.thing_words = frozenset(name.split()[-1] for name in _names(domain))
         self.world_words = self.thing_words | self.predictor.extras["nouns"]  # and what is no thing: a rug
         self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"],
-                              lexicon()["sound_alikes"]["words"], _name_words(domain) | set(domain.abbreviations()))
+                              lexicon()["sound_alikes"]["words"],
+                              _name_words(domain) | domain.other_words() | set(domain.abbreviations()))
 
     def _prepare(self, text: str) -> str | None:
         """The text as the classifier reads it; None if nothing is left of it ("would you please")."""

@@ -293,13 +293,21 @@ class FileWorld(Domain):
     @cached_property
     def _switches(self) -> tuple[Switch, ...]:
         """Each device with the words of each state: its name, its actions' words ("unlockDoor",
-        "turn_on": "unlock", "turn on") and its atom's phrases' words ("kill the {device}"),
-        less the names of the world's things and any word every state has."""
+        "turn_on": "unlock", "turn on") and its atom's phrases' words less the names of the
+        world's things in them ("kill the {device}", "light up the shop"), less any word every
+        state has."""
         def words_of(*names: str) -> set[str]:
             return {w for name in names for w in re.findall(r"[a-z]+", name.lower())}
 
-        named = words_of(*(n for values in self.values.values() for v in values for n in (v.english, *v.words)),
-                         *(n for device in self.layout.devices for n in (device.english, *device.words)))
+        names = sorted({n.lower() for values in self.values.values() for v in values for n in (v.english, *v.words)}
+                       | {n.lower() for device in self.layout.devices for n in (device.english, *device.words)},
+                       key=len, reverse=True)
+        named = re.compile(r"\b(?:" + "|".join(map(re.escape, names)) + r")\b") if names else None
+
+        def unnamed(phrase: str) -> str:  # the phrase without the names of things in it
+            phrase = re.sub(r"\{\w+\}", " ", phrase.lower())
+            return named.sub(" ", phrase) if named else phrase
+
         found = []
         for device in self.layout.devices:
             states = {}
@@ -310,7 +318,7 @@ class FileWorld(Domain):
                         if state == kind.state:
                             said |= {w.lower() for w in re.findall(r"[A-Z]?[a-z]+", action)}
                     for phrase in kind.phrases:
-                        said |= words_of(re.sub(r"\{\w+\}", " ", phrase)) - named - _ANY_STATE
+                        said |= words_of(unnamed(phrase)) - _ANY_STATE
                     said -= _ANY_STATE
                     states[kind.state] = (kind.name, said)
             if len(states) > 1:  # a word of every state's actions says none ("oven" of "oven_on", "oven_off")
