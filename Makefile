@@ -46,6 +46,7 @@ bench: setup
 		$(VENV)/bin/dialoguestl bench benchmarks/$$set.json --json benchmarks/results/$$set.json \
 			--markdown benchmarks/results/$$set.md > /dev/null && grep '^| overall' benchmarks/results/$$set.md \
 			|| exit 1; done  # the held-out sets' misses are not for reading
+	$(PY) benchmarks/long_tasks.py  # (after the sets: it reads their stored session times)
 
 bench-rl: setup
 	$(PY) benchmarks/rl.py
