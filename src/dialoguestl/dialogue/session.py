@@ -276,8 +276,11 @@ class Session:
             used = set(atoms(ruled.formula))
             said = {m.atom for m in lifted.mentions} | {
                 other for m in lifted.mentions if isinstance(other := self.domain.complement(m.atom), Atom)}
-            if rules == canonical(best.formula) or used - said:
+            if used - said:
                 return None  # (the rules read a thing the lifting did not: theirs is the fuller reading)
+            if rules == canonical(best.formula):  # the same shape; in a timed world, each time said goes
+                # to the bound nearest it (the reading's bounds), not to its clause's
+                return None if self.untimed else self._reading_result(lifted, best, readings, ruled_out, start)
             if canonical(without_start(shape, self._holds_at_start)) == canonical(best.formula):
                 return self._reading_result(lifted, best, readings, ruled_out, start)  # the same, less where it starts
             unused = [m for m, role in zip(lifted.mentions, best.roles)
