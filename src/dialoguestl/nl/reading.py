@@ -27,7 +27,7 @@ from enum import Enum
 
 from dialoguestl.domain import Domain, Switch
 from dialoguestl.nl.grounding import Grounder
-from dialoguestl.nl.lexicon import no_time_limit, time_phrases
+from dialoguestl.nl.lexicon import lexicon, no_time_limit, time_phrases
 from dialoguestl.stl import INF, Always, And, Atom, Eventually, Formula, Not, Or, Param, Until, canonical
 from dialoguestl.stl.ast import UNBOUNDED, children, map_children, preorder
 
@@ -48,17 +48,16 @@ class Role(str, Enum):
 
 
 STEPS = (Role.STEP, Role.STAY, Role.EXCEPT)  # the roles linked to the step said before
-# A thing the formula leaves out is labelled where the robot starts when one of these words
-# comes just before it ("from the blue room", "you start in yellow"), else not part of the task.
-START_WORDS = frozenset({"from", "start", "starting", "startin", "begin", "beginning", "leave", "leaving", "out",
-                         "exit", "in"})
-# Words that make a thing named again a return to it ("then back to red"), not the same step said twice.
-RETURN_WORDS = frozenset({"again", "back", "return", "returning", "returns", "revisit", "twice"})
+_WORDS = lexicon()["reading"]  # (each list's use: the lexicon's "reading" entry)
+START_WORDS = frozenset(_WORDS["start"])
+RETURN_WORDS = frozenset(_WORDS["return"])
+PLACE_WORDS = frozenset(_WORDS["place"])
+AGAIN = frozenset(_WORDS["again"])
+CLAUSE_ENDS = frozenset(_WORDS["clause_ends"])
+LISTING = frozenset(_WORDS["listing"])
+PRONOUNS = frozenset(_WORDS["pronouns"])
 SET_ASIDE = {Role.START: "where the robot starts", Role.PLACE: "where the thing named before it is",
              Role.NONE: "not part of the task"}
-# A thing the formula leaves out is labelled where the thing before it is when only these words
-# stand between them ("the lights in the meeting room", "the blinds of the office").
-PLACE_WORDS = frozenset({"in", "of", "at", "inside", "on", "by", "near", "the", "'s"})
 
 
 class Link(str, Enum):
@@ -213,31 +212,20 @@ class Lifter:
 
     def _state(self, tokens: Sequence[str], start: int, end: int, switch: Switch, width: int = 4,
                alone: bool = True) -> Atom | None:
-        """The state the words nearest a switch's name say ("turn the lights off", "close the blinds")."""
-        nearest: tuple[int, str] | None = None
-        for atom, words in switch.states.values():
-            for at in (*range(max(0, start - width), start), *range(end, min(len(tokens), end + width))):
-                if tokens[at] in words:
-                    distance = start - at if at < start else at - end + 1
-                    if nearest is None or distance < nearest[0]:
-                        nearest = (distance, atom)
-        if nearest is None:  # further, within the clause ("the lights of the meeting room are on")
-            left = next((at for at in range(start - 1, -1, -1) if tokens[at] in CLAUSE_ENDS), -1)
-            right = next((at for at in range(end, len(tokens)) if tokens[at] in CLAUSE_ENDS), len(tokens))
-            for atom, words in switch.states.values():
-                for at in (*range(left + 1, start), *range(end, right)):
-                    distance = start - at if at < start else at - end + 1
-                    if tokens[at] in words and (nearest is None or distance < nearest[0]):
-                        nearest = (distance, atom)
-        if nearest is None and alone:  # a name that is a state's word too, said alone: that state ("lock it")
-            said = set(tokens[start:end])
-            nearest = next(((0, atom) for atom, words in switch.states.values() if said & set(words)), None)
-        return Atom(nearest[1]) if nearest else None
-
-
-# The words right before or after a state said alone that make it the switch named last
-# set again ("switch the lights on then back off", "turn the printer off and then on again").
-AGAIN = frozenset({"then", "back", "again", "later", "afterwards", "after"})
+        """The state the words nearest a switch's name say ("turn the lights off", "close the
+        blinds"): within ``width`` words, else within its clause ("the lights of the meeting
+        room are on"), else, ``alone``, the name itself where it is a state's word ("lock it")."""
+        left = next((at for at in range(start - 1, -1, -1) if tokens[at] in CLAUSE_ENDS), -1)
+        right = next((at for at in range(end, len(tokens)) if tokens[at] in CLAUSE_ENDS), len(tokens))
+        for low, high in ((max(0, start - width), min(len(tokens), end + width)), (left + 1, right)):
+            said = [(start - at if at < start else at - end + 1, atom) for atom, words in switch.states.values()
+                    for at in (*range(low, start), *range(end, high)) if tokens[at] in words]
+            if said:
+                return Atom(min(said, key=lambda pair: pair[0])[1])
+        if alone:
+            named = set(tokens[start:end])
+            return next((Atom(atom) for atom, words in switch.states.values() if named & set(words)), None)
+        return None
 
 
 def _state_again(tokens: Sequence[str], at: int, switch: Switch) -> Atom | None:
@@ -246,13 +234,6 @@ def _state_again(tokens: Sequence[str], at: int, switch: Switch) -> Atom | None:
     if not beside & AGAIN:
         return None
     return next((Atom(atom) for atom, words in switch.states.values() if tokens[at] in words), None)
-
-
-CLAUSE_ENDS = frozenset({".", ",", ";", ":", "!", "?", "and", "then", "but"})
-# Pronouns that stand for the switch named last when a state is said beside them ("turn them off").
-PRONOUNS = frozenset({"it", "them", "em", "'em"})
-# Words that join the things of one list ("the stove, the oven and the fan").
-LISTING = frozenset({",", "and", "or", "the", "a", "an", "both", "either", "also", "&", "n", "+"})
 
 
 def _states_shared(tokens: Sequence[str], mentions: list[Mention]) -> list[Mention]:
