@@ -23,8 +23,9 @@ from dialoguestl.domain.benchmark import is_invariant
 from dialoguestl.rl.planner import plan
 from dialoguestl.stl import atoms, finite_reading, parse, satisfies
 
-CHOICE = re.compile(r"\((\w+\(\w+\)) \| (\w+\(\w+\))\)")
-EVENTUALLY = re.compile(r"F\[0,inf\]\((\w+\(\w+\))\)")
+ATOM = r"\w+\([^()]*\)"  # an atom with its arguments: robotIn(blue), itemIn(meds, ward)
+CHOICE = re.compile(rf"\(({ATOM}) \| ({ATOM})\)")
+EVENTUALLY = re.compile(rf"F\[0,inf\]\(({ATOM})\)")
 
 
 def demonstrations(world, target: str, settings: dict, kind: str) -> tuple[list, list]:

@@ -219,3 +219,60 @@ def test_items_and_devices_from_a_file():
     assert world.signal(Atom("lampOn", ()), world.initial_state({"lamp": "on"})) == 1.0
     result = Session(world, "take the key, then turn on the light", [walk], OracleUser(target, world)).run()
     assert canonical(result.formula) == canonical(target) and not result.exchanges
+
+
+DEPOT = {
+    "name": "depot", "untimed": True,
+    "map": ["#########", "#AAA.BBB#", "#########"],
+    "rooms": [{"name": "store", "mark": "A", "english": "store room"},
+              {"name": "office", "mark": "B", "english": "office"}],
+    "items": [{"name": "mug", "at": [1, 1], "english": "mug"}],
+    "start": {"at": [4, 1]},
+    "atoms": {
+        "robotIn": {"kind": "in_room", "holds": "the robot is in the {room}", "fails": "the robot is not in the {room}"},
+        "holding": {"kind": "holding", "holds": "the robot holds the {item}", "fails": "the robot does not hold the {item}"},
+        "itemIn": {"kind": "item_in_room", "holds": "the {item} is in the {room}", "fails": "the {item} is not in the {room}"},
+    },
+}
+
+
+def test_where_an_item_lies_is_an_atom_of_the_item_and_the_room():
+    world = read_world(DEPOT, "depot")
+    delivered = Atom("itemIn", ("mug", "office"))
+    assert [p.type for p in world.atom_specs["itemIn"].params] == ["item", "room"]
+    assert str(world.phrase(delivered).holds) == "the mug is in the office"
+    # minus the actions to make it hold: to the mug (3) and pick it up, to the office (4), drop it
+    assert world.signal(delivered, world.initial_state()) == -(3 + 1 + 4 + 1)
+    assert world.signal(Atom("itemIn", ("mug", "store")), world.initial_state()) == 1.0  # it lies there
+    walk = list(plan(world, parse("F[0,inf](itemIn(mug, office))")).actions)
+    assert walk == ["left", "left", "left", "pick:mug", "right", "right", "right", "right", "drop:mug"]
+    trace = world.replay(walk)
+    signal = [world.signal(delivered, state) for state in trace]
+    assert signal == [-9, -8, -7, -6, -5, -4, -3, -2, -1, 1]  # carried, it is not yet "in" the office
+    # the planner merges states by the items the atoms name, where they lie too
+    assert world.relevant_part(trace[4], [delivered]) != world.relevant_part(trace[0], [delivered])
+
+
+def test_an_item_atom_needs_its_things_and_names_its_placeholders():
+    for edit, message in [
+        (lambda d: d.pop("items"), "atoms.holding.kind: holding needs items, and the world has none"),
+        (lambda d: d["atoms"]["itemIn"].update(kind="item_at_landmark"),
+         "atoms.itemIn.kind: item_at_landmark needs landmarks, and the world has none"),
+        (lambda d: d["atoms"]["itemIn"].update(holds="the {thing} is in the {room}"),
+         "atoms.itemIn.holds: {thing} is not a placeholder here (use {item} or {room})"),
+    ]:
+        description = json.loads(json.dumps(DEPOT))
+        edit(description)
+        with pytest.raises(WorldError) as error:
+            read_world(description, "depot")
+        assert message in str(error.value), str(error.value)
+
+
+def test_a_delivery_is_read_learned_and_planned_in_a_file_world():
+    world = read_world(DEPOT, "depot")
+    target = parse("F[0,inf](itemIn(mug, office))")
+    walk = list(plan(world, target).actions)
+    for sentence in ("bring the mug to the office", "pick up the mug and take it to the office",
+                     "mug to office pls"):
+        result = Session(world, sentence, [walk], OracleUser(target, world)).run()
+        assert canonical(result.formula) == canonical(target) and not result.exchanges, sentence

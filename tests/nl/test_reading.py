@@ -235,3 +235,41 @@ def test_a_devices_state_is_read_within_its_clause_past_where_it_is():
     office = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent))
     lifted = office.lift("the lights of the meeting room are on. switch them off")
     assert [str(m.atom) for m in lifted.mentions] == ["lightsOn", "robotIn(meeting)", "lightsOff"]
+
+
+@pytest.fixture(scope="module")
+def hotel():
+    from pathlib import Path
+
+    return language_for(load_domain("benchmarks/worlds/hotel.json", Path(__file__).parent.parent.parent))
+
+
+@pytest.mark.parametrize("sentence, atoms", [
+    ("bring the kettle to room 12", ["itemIn(kettle,r12)"]),
+    ("grab the towels and take them over to room 16", ["itemIn(towels,r16)"]),
+    ("the suitcase needs to go to room 14 asap", ["itemIn(suitcase,r14)"]),
+    ("kettle 2 rm 16 pls", ["itemIn(kettle,r16)"]),
+    ("you put suitcase in room 12", ["itemIn(suitcase,r12)"]),
+    ("take the tray from the kitchen to room 14", ["robotIn(kitchen)", "itemIn(tray,r14)"]),
+    ("take the tray to room 12 or room 14", ["itemIn(tray,r12)", "itemIn(tray,r14)"]),
+    ("bring the kettle and the towels to room 16", ["itemIn(kettle,r16)", "itemIn(towels,r16)"]),
+    ("drop the towels off in the laundry, then go to the lobby", ["itemIn(towels,laundry)", "robotIn(lobby)"]),
+    # where the thing lies says which one, not where it goes; other verbs take nothing anywhere
+    ("take the kettle in the kitchen", ["holding(kettle)", "robotIn(kitchen)"]),
+    ("pick up the towels and go to room 12", ["holding(towels)", "robotIn(r12)"]),
+])
+def test_a_thing_taken_to_a_place_is_one_mention_of_where_it_lies(hotel, sentence, atoms):
+    lifted = hotel.lift(sentence)
+    assert [str(m.atom) for m in lifted.mentions] == atoms
+    delivered = [m for m in lifted.mentions if m.atom.name == "itemIn"]
+    # what it also names (the thing held, the place reached) is covered, not dropped
+    assert all({a.name for a in m.covers} == {"holding", "robotIn"} for m in delivered)
+
+
+def test_a_delivery_composes_with_the_roles_of_its_place(hotel):
+    lifted = hotel.lift("bring the kettle to room 12")  # (read as "... to any room but room 12")
+    formula = compose(lifted, [Role.EXCEPT], [], hotel.domain)
+    others = [v.symbol for v in hotel.domain.values["room"] if v.symbol != "r12"]
+    assert canonical(formula) == canonical(parse(
+        "F[0,inf](" + " | ".join(f"itemIn(kettle, {room})" for room in others) + ")"))
+    assert labels(lifted, formula, hotel.domain) == ((Role.EXCEPT,), ())

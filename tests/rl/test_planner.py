@@ -102,3 +102,17 @@ def test_the_search_stops_at_its_limits():
     reports = []
     timed = plan(Blind(world), longer, seconds=0.001, progress_report=lambda n, bound: reports.append((n, bound)))
     assert timed.stopped == "time limit" and reports and reports[-1][0] > 0
+
+
+def test_what_a_step_brings_about_later_counts_in_the_bound():
+    """"Be in room 12 within 40 s, and from then keep the light on for 30 s": the 30 samples the
+    keeping needs after the step are counted, so the search goes straight to the plan
+    instead of trying every time of arrival (which took it past 100,000 nodes)."""
+    from pathlib import Path
+
+    hotel = load_domain("benchmarks/worlds/hotel.json", Path(__file__).parent.parent.parent)
+    formula = parse("F[0,40](robotIn(r12) & G[0,30](lightOn))")
+    found = plan(hotel, formula, max_nodes=5_000)
+    walk = plan(hotel, parse("F[0,40](robotIn(r12))")).actions
+    assert found.actions is not None and len(found.actions) == len(walk) + 30
+    assert satisfies(finite_reading(formula), hotel.signals(hotel.replay(list(found.actions)), formula))

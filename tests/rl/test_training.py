@@ -79,3 +79,19 @@ def test_a_no_limit_task_in_the_paper_world_trains_to_the_planners_optimum():
     training = train_dqn(world, task, steps=5_000, seed=0, stop_length=len(optimum.actions))
     result = evaluate(greedy_policy(training.model, env), env)
     assert result.success_rate == 1.0 and result.done_at == len(optimum.actions) == 7
+
+
+def test_dqn_learns_to_carry_an_item_to_a_room():
+    """Where an item lies is a signal like the others (minus the actions to carry it there),
+    so DQN learns the planner's fetch-and-deliver: to the mug, pick it up, to the office, drop."""
+    from dialoguestl.domain.world.world import read_world
+    from dialoguestl.rl.planner import plan
+    from tests.domain.test_world_files import DEPOT
+
+    world = read_world(DEPOT, "depot")
+    task = parse("F[0,inf](itemIn(mug, office))")
+    optimum = plan(world, task).actions
+    training = train_dqn(world, task, steps=6_000, seed=0, stop_length=len(optimum))
+    env = make_env(world, task)
+    result = evaluate(greedy_policy(training.model, env), env)
+    assert result.success_rate == 1.0 and tuple(result.actions) == optimum

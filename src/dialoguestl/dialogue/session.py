@@ -274,7 +274,7 @@ class Session:
             shape = unbounded(ruled.formula)  # (a reading's bounds are filled in last)
             rules = canonical(shape)
             used = set(atoms(ruled.formula))
-            said = {m.atom for m in lifted.mentions} | {
+            said = {m.atom for m in lifted.mentions} | {atom for m in lifted.mentions for atom in m.covers} | {
                 other for m in lifted.mentions if isinstance(other := self.domain.complement(m.atom), Atom)}
             if used - said:
                 return None  # (the rules read a thing the lifting did not: theirs is the fuller reading)

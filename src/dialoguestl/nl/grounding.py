@@ -23,6 +23,7 @@ _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
 _EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _BETWEEN = _QUALIFYING | _ON_THE_WAY
+_HYPHEN = re.compile(r"(?<=\w)-(?=\w)")  # (the normaliser reads "x-ray" as "x ray")
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _LISTING = frozenset({"", "and", "or", "then", "them", "to", "and then", "or else"})  # words between listed things
 _STOP_WORDS = STOP_WORDS  # spaCy's: words that name nothing alone ("it" of "IT room", "the")
@@ -70,7 +71,7 @@ class Grounder:
         self.phrase_values: dict[str, list[tuple[tuple[str, ...], set]]] = {}
         # the one-word names of every thing and every switch: never a part of another's name alone
         whole = {name.lower() for values in domain.values.values() for value in values
-                 for name in (value.english, *value.words) if len(name.split()) == 1}
+                 for name in (value.english, *value.words) if len(_HYPHEN.sub(" ", name).split()) == 1}
         whole |= {name.lower() for switch in domain.switches() for name in (switch.english, *switch.words)
                   if len(name.split()) == 1}
         for type_name, values in domain.values.items():
@@ -78,15 +79,17 @@ class Grounder:
             phrases: dict[tuple[str, ...], set] = {}
             parts: dict[str, set] = {}  # the words of names of several words
             for value in values:
-                for name in (value.english, *value.words):
-                    words = name.split()
+                for written in (value.english, *value.words):
+                    words = _HYPHEN.sub(" ", written).split()  # as a sentence is read: "x-ray room", "x ray room"
                     while len(words) > 1 and words[0] in _ARTICLES:  # "the crate": the crate
                         words = words[1:]
                     name = " ".join(words)
                     if len(words) > 1:
                         phrases.setdefault(tuple(words), set()).add(value.symbol)
+                        hyphened = {piece for word in written.split() if "-" in word for piece in word.split("-")}
                         for word in words:
-                            parts.setdefault(word, set()).add(value.symbol)
+                            if word not in hyphened:  # ("walk" of "walk-in cold room" names nothing alone)
+                                parts.setdefault(word, set()).add(value.symbol)
                     elif not name.isdigit():
                         index.setdefault(name, set()).add(value.symbol)
             # each word of a longer name alone too ("rma" of "rma area"), unless it is another's whole
@@ -320,9 +323,12 @@ class Grounder:
         return None
 
     def mention_at(self, tokens: Sequence[str], start: int) -> tuple[int, Mention] | None:
-        """The mention that starts at token ``start``, if one does, and the token after it."""
+        """The mention that starts at token ``start``, if one does, and the token after it: of
+        the things of every kind named there, the longest name ("the mail tray", an item,
+        not "mail" of the mail room)."""
         if self.numbered and (numbered := self._numbered(tokens, start)) is not None:
             return numbered
+        found = None
         for type_name, index in self.word_values.items():
             end = start
             candidates: set | None = None
@@ -339,10 +345,10 @@ class Grounder:
                     break
                 candidates = narrowed
                 end += 1
-            if end > start and candidates:
+            if end > start and candidates and (found is None or end > found[0]):
                 ordered = tuple(s for s in self.order[type_name] if s in candidates)
-                return end, Mention(type_name, " ".join(tokens[start:end]), ordered)
-        return None
+                found = end, Mention(type_name, " ".join(tokens[start:end]), ordered)
+        return found
 
 
 def _whichever(before: Sequence[str]) -> bool:

@@ -13,7 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from importlib import resources
 
-from dialoguestl.nl.lexicon import lexicon
+from dialoguestl.nl.lexicon import alternatives, lexicon
 
 MAX_LENGTH = 500
 
@@ -23,8 +23,8 @@ _CONTRACTIONS = [(re.compile(entry["pattern"]), entry["replacement"]) for entry 
 _UNITS = {kind: _REWRITES["numbers"][kind] for kind in ("ones", "tens", "scales")}
 _NUMBER_WORD = "|".join(sorted((*_UNITS["ones"], *_UNITS["tens"], *_UNITS["scales"], "a", "an", "and"), key=len, reverse=True))
 _NUMBER_RUN = re.compile(rf"\b(?:{_NUMBER_WORD})(?:[\s-]+(?:{_NUMBER_WORD}))*\b")
-_SECONDS = r"(?:seconds?|secs?|s|sec\.?|timesteps?|time steps?|steps?)"
-_MINUTES = r"(?:minutes?|mins?|m)"
+_SECONDS = rf"(?:{alternatives(lexicon()['time']['units']['seconds'])})"
+_MINUTES = rf"(?:{alternatives(lexicon()['time']['units']['minutes'])})"
 _DURATION = re.compile(rf"\b(\d+)\s*(?:({_MINUTES})|{_SECONDS})(?![a-z])")
 _COORDINATE_WORDS = "(?:" + "|".join(sorted(lexicon()["coordinate_words"], key=len, reverse=True)) + ")"
 _CELL_PREPOSITIONS = "|".join(re.escape(w) for w in lexicon()["cell_prepositions"]["words"])

@@ -56,6 +56,9 @@ AGAIN = frozenset(_WORDS["again"])
 CLAUSE_ENDS = frozenset(_WORDS["clause_ends"])
 LISTING = frozenset(_WORDS["listing"])
 PRONOUNS = frozenset(_WORDS["pronouns"])
+_DELIVERY = {key: frozenset(words) for key, words in _WORDS["delivery"].items() if key != "about"}
+_GOES_ALONE = frozenset({"to", "2", "up", "back"})  # words of "goes" that say no going alone ("the mug to ...")
+_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their"})
 SET_ASIDE = {Role.START: "where the robot starts", Role.PLACE: "where the thing named before it is",
              Role.NONE: "not part of the task"}
 
@@ -78,6 +81,7 @@ class Mention:
     type: str
     value: object
     atom: Atom  # (a switch named with no state of its own: None, while it is lifted)
+    covers: tuple[Atom, ...] = ()  # the atoms of what else it names: an item taken to a place, held and reached
 
 
 @dataclass(frozen=True)
@@ -143,9 +147,15 @@ class Lifter:
         switched = {atom for switch in self.switches for atom, _ in switch.states.values()}
         by_type: dict[str, list[str]] = {}
         self.liftable = True
+        self.placed: dict[tuple[str, str], str] = {}  # (a thing's type, a place's type) -> where it lies
+        self._start = None  # the world's start state, once asked for
         for name, spec in domain.atom_specs.items():
-            if len(spec.params) == 1:
-                by_type.setdefault(spec.params[0].type, []).append(name)
+            types = tuple(param.type for param in spec.params)
+            if len(types) == 1:
+                by_type.setdefault(types[0], []).append(name)
+            elif len(types) == 2 and types[0] != types[1] and set(types) <= set(grounder.word_values) \
+                    and types not in self.placed:
+                self.placed[types] = name  # "bring the mug to the office": itemIn(mug, office)
             elif spec.params or name not in switched:
                 # a cell (two numbers) is not one thing said; an atom of no thing the domain
                 # names as a switch ("the kettle is on") is said in words it has not named
@@ -155,7 +165,7 @@ class Lifter:
         names = {}
         for switch in self.switches:
             for name in (switch.english, *switch.words):
-                words = tuple(w for w in name.lower().split() if w not in ("the", "a", "an"))
+                words = tuple(w for w in name.lower().replace("-", " ").split() if w not in ("the", "a", "an"))
                 names.setdefault(words, switch)
         self.switch_names = sorted(names.items(), key=lambda item: -len(item[0]))  # the longest first
 
@@ -199,10 +209,106 @@ class Lifter:
                 value = mention.candidates[0]
                 mentions.append(Mention(at, end, mention.type, value, Atom(self.atom_of[mention.type], (value,))))
             at = end
-        mentions = _states_shared(tokens, mentions)
+        mentions = self._deliveries(tokens, _states_shared(tokens, mentions))
         if not mentions or any(m.atom is None for m in mentions):
             return None  # a switch named, but not which state: the rules read it
         return Lifted(tuple(tokens), tuple(mentions), times, no_time_limit(" ".join(tokens)))
+
+    def _deliveries(self, tokens: Sequence[str], mentions: list[Mention]) -> list[Mention]:
+        """Each thing taken to a place ("bring the mug to the office", "pick up the mug and
+        take it to the office", "the mug and the bowl go to the dining room", "take the pan
+        to the sink or the counter") as the atom of where it lies, on the place's mention
+        (on the things', for several things taken to one place); the thing's mention, or
+        the place's, is then part of that one and goes (see the lexicon's "delivery")."""
+        if not self.placed:
+            return mentions
+        mentions = list(mentions)
+        number = 0
+        while number < len(mentions):
+            found = self._delivery(tokens, mentions, number)
+            if found is None:
+                number += 1
+                continue
+            things, places, atom_name = found
+            held = [Atom(self.atom_of[mentions[t].type], (mentions[t].value,)) for t in things
+                    if mentions[t].type in self.atom_of]
+            reached = [Atom(self.atom_of[mentions[p].type], (mentions[p].value,)) for p in places
+                       if mentions[p].type in self.atom_of]
+            carriers, gone = (things, places) if len(things) > 1 else (places, things)
+            if len(things) > 1 and len(places) > 1:
+                number = places[-1] + 1  # (several things to several places: which to which?)
+                continue
+            for carrier in carriers:
+                thing = mentions[things[0] if carrier in places else carrier].value
+                place = mentions[places[0] if carrier in things else carrier].value
+                mentions[carrier] = replace(mentions[carrier], atom=Atom(atom_name, (thing, place)),
+                                            covers=tuple(dict.fromkeys((*held, *reached))))
+            for at in sorted(gone, reverse=True):
+                del mentions[at]
+            number = max(carriers) + 1 - sum(1 for at in gone if at < max(carriers))
+        return mentions
+
+    def _delivery(self, tokens: Sequence[str], mentions: list[Mention], number: int):
+        """The things taken to the place of mention ``number`` and the places listed with it
+        (mention numbers), with the atom of where a thing lies; None if it is no such place."""
+        place = mentions[number]
+        kinds = {thing: name for (thing, where), name in self.placed.items() if where == place.type}
+        if not kinds or place.atom is None or place.covers:
+            return None
+        start = mentions[number - 1].end if number else 0
+        at = place.start
+        while at > start and tokens[at - 1] in _DETERMINERS or at > start + 1 and tokens[at - 1] == "'s":
+            at -= 2 if tokens[at - 1] == "'s" else 1  # "the boss 's office"
+        if at == start or not (tokens[at - 1] in _DELIVERY["to"] or tokens[at - 1] in _DELIVERY["at"]):
+            return None
+        towards = tokens[at - 1] in _DELIVERY["to"]
+        at -= 1
+        while at > start and tokens[at - 1] in _DELIVERY["along"]:
+            at -= 1
+        pronoun = at > start + 1 and tokens[at - 1] in PRONOUNS and tokens[at - 2] in _DELIVERY["verbs"]
+        if pronoun or at > start and tokens[at - 1] in _DELIVERY["verbs"]:
+            # "... and bring it (or bring) to the office": the thing named last
+            things = [next((t for t in range(number - 1, -1, -1) if mentions[t].type in kinds), None)]
+            if things[0] is None:
+                return None
+        else:
+            said_from = at
+            while at > start and tokens[at - 1] in _DELIVERY["goes"]:
+                at -= 1  # "the mug goes to the office", "the files need to be in the lab"
+            goes = bool(set(tokens[at:said_from]) - _GOES_ALONE)
+            earlier = number - 1
+            if at != start and earlier >= 0:
+                return None
+            if earlier >= 1 and mentions[earlier].type not in kinds:  # "from the kitchen to the office"
+                before = tokens[mentions[earlier - 1].end:mentions[earlier].start]
+                if before and before[0] in _DELIVERY["from"] and set(before) <= _DELIVERY["from"] | _DETERMINERS:
+                    earlier -= 1
+            if earlier < 0 or mentions[earlier].type not in kinds:
+                return None
+            things = [earlier]
+            while things[0] > 0 and mentions[things[0] - 1].type == mentions[earlier].type and \
+                    set(tokens[mentions[things[0] - 1].end:mentions[things[0]].start]) <= LISTING:
+                things.insert(0, things[0] - 1)  # "the mug and the bowl"
+            first = mentions[things[0]].start
+            clause = next((t + 1 for t in range(first - 1, -1, -1) if tokens[t] in CLAUSE_ENDS - {"and"}), 0)
+            before = set(tokens[clause:first])
+            if not (before & _DELIVERY["verbs"] or goes or before <= _DELIVERY["fillers"] | LISTING):
+                return None  # a thing named with another verb ("pick up the mug in the kitchen")
+        kind = mentions[things[0]].type
+        if not towards and any(self._lies_at_start(Atom(kinds[kind], (mentions[t].value, place.value)))
+                               for t in things):
+            return None  # "take the mug in the kitchen", where it is: which mug, not where to
+        places = [number]
+        while places[-1] + 1 < len(mentions) and mentions[places[-1] + 1].type == place.type and \
+                set(tokens[mentions[places[-1]].end:mentions[places[-1] + 1].start]) <= LISTING:
+            places.append(places[-1] + 1)  # "to the sink or the counter"
+        return things, places, kinds[kind]
+
+    def _lies_at_start(self, atom: Atom) -> bool:
+        """Whether the thing already lies at the place where the world starts."""
+        if self._start is None:
+            self._start = self.domain.initial_state()
+        return self.domain.signal(atom, self._start) >= 0
 
     def _switch_at(self, tokens: Sequence[str], at: int) -> tuple[int, Switch] | None:
         for words, switch in self.switch_names:
@@ -276,6 +382,12 @@ def _durations(tokens: Sequence[str]) -> tuple[Duration, ...]:
     return tuple(found)
 
 
+def _naming(mention: Mention, value: object) -> Atom:
+    """The mention's atom said of another thing of its kind ("any room but the office":
+    itemIn(mug, office) of each other room)."""
+    return Atom(mention.atom.name, tuple(value if arg == mention.value else arg for arg in mention.atom.args))
+
+
 def step_mentions(roles: Sequence[Role]) -> list[int]:
     """The mentions that are steps, in the order they are said: a link joins each to the one before."""
     return [number for number, role in enumerate(roles) if role in STEPS]
@@ -332,8 +444,8 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
         if roles[number] != Role.EXCEPT:
             return [mention.atom]
         others = [value.symbol for value in domain.values[mention.type] if value.symbol != mention.value]
-        return [Or(tuple(Atom(mention.atom.name, (value,)) for value in others))] if len(others) > 1 else \
-            [Atom(mention.atom.name, (value,)) for value in others]
+        return [Or(tuple(_naming(mention, value) for value in others))] if len(others) > 1 else \
+            [_naming(mention, value) for value in others]
 
     def group_formula(group: int) -> Formula:
         parts = list(dict.fromkeys(part for number in groups[group] for part in literal(number)))
@@ -511,12 +623,12 @@ def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role,
     for number, mention in enumerate(lifted.mentions):
         if roles[number] != Role.NONE or mention.type not in domain.values:
             continue
-        others = {Atom(mention.atom.name, (v.symbol,)) for v in domain.values[mention.type] if v.symbol != mention.value}
+        others = {_naming(mention, v.symbol) for v in domain.values[mention.type] if v.symbol != mention.value}
         if others and all(atom in places and places[atom].role == Role.STEP for atom in others) and len(
                 {places[atom].group for atom in others}) == 1:
             roles[number] = Role.EXCEPT
     said = {m.atom for m in lifted.mentions}
-    excepted = {Atom(m.atom.name, (v.symbol,)) for m, r in zip(lifted.mentions, roles) if r == Role.EXCEPT
+    excepted = {_naming(m, v.symbol) for m, r in zip(lifted.mentions, roles) if r == Role.EXCEPT
                 for v in domain.values.get(m.type, ()) if v.symbol != m.value}
     if any(atom not in said and atom not in excepted for atom in places):
         return None  # the formula names a thing the sentence does not
@@ -568,7 +680,7 @@ def _step_place(places: dict, mention: Mention, role: Role, domain: Domain) -> _
     if role != Role.EXCEPT:
         return places.get(mention.atom)
     other = next((v.symbol for v in domain.values[mention.type] if v.symbol != mention.value), None)
-    return places.get(Atom(mention.atom.name, (other,)))
+    return places.get(_naming(mention, other))
 
 
 def _places(target: Formula) -> dict[Atom, _Place] | None:

@@ -189,7 +189,7 @@ def _actions_needed(residual: Formula, deficits: dict[str, int]) -> float:
             return math.inf
         case Eventually(interval, arg) | Until(interval, _, arg):
             earliest = max(1 + interval.lo, _earliest(arg, deficits))
-            return earliest if earliest <= 1 + interval.hi else math.inf
+            return earliest + _lasts(arg) if earliest <= 1 + interval.hi else math.inf
         case And(args):
             return max(_actions_needed(a, deficits) for a in args)
         case Or(args):
@@ -215,6 +215,20 @@ def _earliest(formula: Formula, deficits: dict[str, int]) -> float:
         case Not() | Implies() | Top():
             return 0
     return 0
+
+
+def _lasts(formula: Formula) -> int:
+    """A lower bound on the samples a trace needs after one at which ``formula`` holds:
+    what it brings about later must be seen ("deliver it, then keep the light on for 30
+    seconds": 30 more samples, by the finite reading's ``F[30,30](true)``)."""
+    match formula:
+        case Eventually(interval, arg) | Until(interval, _, arg):
+            return interval.lo + _lasts(arg)
+        case And(args):
+            return max(_lasts(a) for a in args)
+        case Or(args):
+            return min(_lasts(a) for a in args)
+    return 0  # an atom, an always (met by a trace that ends), negations and implications
 
 
 def _path(parents: dict, node) -> tuple[str, ...]:

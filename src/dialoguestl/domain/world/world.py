@@ -34,8 +34,11 @@ CLIMBS = {"ascend": 1, "descend": -1}
 WALL, OPEN = "#", "."
 MAX_SIDE = 60
 MAX_LEVELS = 9
-# atom kind -> the parameter type it takes (None: none) and which part of the world it names
-KINDS = {"in_room": "room", "on_level": "level", "at_landmark": "landmark", "holding": "item", "device": None}
+# atom kind -> the parameter types it takes, each naming a part of the world (a device's atoms: none)
+KINDS = {"in_room": ("room",), "on_level": ("level",), "at_landmark": ("landmark",), "holding": ("item",),
+         "device": (), "item_in_room": ("item", "room"), "item_at_landmark": ("item", "landmark"),
+         "item_on_level": ("item", "level")}
+PLACED = frozenset({"item_in_room", "item_at_landmark", "item_on_level"})  # where an item lies
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _NUMBER = re.compile(r"^[0-9]{1,12}$")  # ASCII digits only: "²".isdigit() is true, and int("²") fails
 MAX_NUMBER = 99  # the largest number a numbered thing may have
@@ -135,7 +138,7 @@ class FileWorld(Domain):
 
     @cached_property
     def values(self) -> Mapping[str, Sequence[Value]]:
-        used = {KINDS[kind.kind] for kind in self.atom_kinds} - {None}
+        used = {type_name for kind in self.atom_kinds for type_name in KINDS[kind.kind]}
         return {type_name: tuple(Value(t.symbol, t.english, t.words, t.number) for t in things)
                 for type_name, things in self._types.items() if type_name in used and things}
 
@@ -143,8 +146,7 @@ class FileWorld(Domain):
     def atom_specs(self) -> Mapping[str, AtomSpec]:
         specs = {}
         for kind in self.atom_kinds:
-            type_name = KINDS[kind.kind]
-            params = (ParamSpec(type_name, type_name),) if type_name else ()
+            params = tuple(ParamSpec(type_name, type_name) for type_name in KINDS[kind.kind])
             specs[kind.name] = AtomSpec(kind.name, params, kind.holds, kind.fails, self._signal(kind))
         return specs
 
@@ -274,6 +276,22 @@ class FileWorld(Domain):
                 return 1.0 if cell is None else -self.distance(state.robot, frozenset({cell})) - 1.0
 
             return holding
+        if kind.kind in PLACED:
+            place_type = KINDS[kind.kind][1]
+            places = {thing.symbol: thing.cells for thing in self._types[place_type]}
+
+            def lies_in(state: WorldState, item: str, place) -> float:
+                """1 where the item lies in the place; else the actions to carry it there and drop
+                it: to the item and pick it up (unless carried), to the place, and drop it."""
+                cells = places[place]
+                cell = dict(state.items)[item]
+                if cell is None:
+                    return -self.distance(state.robot, cells) - 1.0
+                if cell in cells:
+                    return 1.0
+                return -self.distance(state.robot, frozenset({cell})) - self.distance(cell, cells) - 2.0
+
+            return lies_in
         device = next(d for d in layout.devices if d.name == kind.device)
 
         def in_state(state: WorldState) -> float:
@@ -348,9 +366,10 @@ class FileWorld(Domain):
         return type(atom)(opposite, atom.args) if opposite else super().complement(atom)
 
     def relevant_part(self, state: WorldState, atoms) -> tuple:
-        """The robot's cell, the items the atoms name and the devices they name: an item
-        moves only when picked up or dropped, a device changes only by its own actions."""
-        items = {atom.args[0] for atom in atoms if self._kinds[atom.name].kind == "holding"}
+        """The robot's cell, the items the atoms name (held, or where they lie) and the devices
+        they name: an item moves only when picked up or dropped, a device changes only by its
+        own actions."""
+        items = {atom.args[0] for atom in atoms if self._kinds[atom.name].kind in ("holding", *PLACED)}
         devices = {self._kinds[atom.name].device for atom in atoms}
         return (state.robot, tuple(p for p in state.items if p[0] in items),
                 tuple(p for p in state.devices if p[0] in devices))
@@ -430,18 +449,25 @@ class FileWorld(Domain):
         templates = json.loads(resources.files("dialoguestl.domain.world").joinpath("phrases.json").read_text())
         out: dict[str, list[str]] = {}
         for kind in self.atom_kinds:
-            type_name = KINDS[kind.kind]
             if kind.kind == "device":
                 device = next(d for d in self.layout.devices if d.name == kind.device)
                 said = [t.format(device=device.english, state=kind.state) for t in templates["device"]]
                 said += [p.format(device=device.english) for p in kind.phrases]
             else:
-                things = self._types[type_name]  # each template said of one of them, in turn
-                said = [template.format(**{type_name: _name_of(things[n % len(things)], n, self.nouns[type_name],
-                                                               templates["ordinals"])})
+                said = [template.format(**self._said_of(kind, n, templates["ordinals"]))
                         for n, template in enumerate([*templates[kind.kind], *kind.phrases])]
             out[kind.name] = list(dict.fromkeys(said))
         out["none"] = list(templates["none"])
+        return out
+
+    def _said_of(self, kind: AtomKind, number: int, ordinals: Sequence[str]) -> dict[str, str]:
+        """The things the ``number``-th phrase of an atom kind names, one per parameter, in
+        turn: each thing of the first type, then of the second for each of those."""
+        out, turn = {}, number
+        for type_name in KINDS[kind.kind]:
+            things = self._types[type_name]
+            out[type_name] = _name_of(things[turn % len(things)], number, self.nouns[type_name], ordinals)
+            turn = number + turn // len(things)
         return out
 
     # Messages and pictures -------------------------------------------------------------
@@ -724,8 +750,8 @@ class _Reader:
     def atoms(self, entries: Mapping, layout: Layout) -> list[AtomKind]:
         if not entries:
             self.fail("atoms", "must name at least one atom")
-        parts = {"in_room": layout.rooms, "on_level": layout.level_things if layout.levels > 1 else (),
-                 "at_landmark": layout.landmarks, "holding": layout.items}
+        parts = {"room": layout.rooms, "level": layout.level_things if layout.levels > 1 else (),
+                 "landmark": layout.landmarks, "item": layout.items}
         out = []
         for atom, entry in entries.items():
             path = f"atoms.{atom}"
@@ -750,14 +776,14 @@ class _Reader:
                 state = self.need(entry, "state", path, str)
                 if state not in found.states:
                     self.fail(f"{path}.state", f"{state!r} is not one of {device}'s states {', '.join(found.states)}")
-            elif not parts[kind]:
-                self.fail(f"{path}.kind", f"{kind} needs {KINDS[kind]}s, and the world has none")
-            type_name = KINDS[kind]
+            for type_name in KINDS[kind]:
+                if not parts[type_name]:
+                    self.fail(f"{path}.kind", f"{kind} needs {type_name}s, and the world has none")
             for text, key in ((holds, "holds"), (fails, "fails"), *((p, "phrases") for p in phrases)):
                 if not isinstance(text, str):
                     self.fail(f"{path}.{key}", f"must be text, not {json.dumps(text)}")
-                placeholder = "device" if kind == "device" else type_name
-                allowed = {placeholder} if key == "phrases" or kind != "device" else set()
+                placeholders = ("device",) if kind == "device" else KINDS[kind]
+                allowed = set(placeholders) if key == "phrases" or kind != "device" else set()
                 try:
                     fields = [field for _, field, _, _ in Formatter().parse(text) if field is not None]
                 except ValueError as error:  # a lone brace
@@ -765,6 +791,6 @@ class _Reader:
                 for field in fields:
                     if field not in allowed:
                         self.fail(f"{path}.{key}", f"{{{short(field)}}} is not a placeholder here"
-                                  + (f" (use {{{placeholder}}})" if allowed else ""))
+                                  + (f" (use {' or '.join(f'{{{p}}}' for p in placeholders)})" if allowed else ""))
             out.append(AtomKind(atom, kind, holds, fails, device, state, phrases))
         return out
