@@ -26,6 +26,10 @@ HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
 HARDEST = "F[0,30](itemOnRobot(greenCube) & F[0,10](robotAt(0,0)))"
 GOALS = ["itemOnRobot(greenCube)", "robotSittingOnChair", "fireOff", "chargerPlugged"]
+# a step, then a state kept for a time after it (the hotel a helper wrote): the bound counts the
+# samples the keeping needs, or the search tries every time of arrival (past 100,000 nodes before)
+KEPT_AFTER = ["F[0,40](robotIn(r12) & G[0,30](lightOn))", "F[0,40](itemIn(towels, r12) & G[0,30](lightOn))",
+              "F[0,25](dishwasherOn & G[0,60](dishwasherOn))"]
 
 
 def sequence(goals: list[str], bound: int) -> str:
@@ -70,14 +74,17 @@ def main() -> None:
     horizon = [dict(measure(world, f"F[0,{b}](itemOnRobot(greenCube) & F[0,{b}](robotAt(0,0)))", {}), bound=b)
                for b in (10, 20, 30, 40, 60)]
     goals = [dict(measure(world, sequence(GOALS[:k], 40), {}), goals=k) for k in range(1, len(GOALS) + 1)]
+    hotel = load_domain("worlds/hotel.json", HERE)
+    kept = [dict(measure(hotel, text, {}), world="hotel") for text in KEPT_AFTER]
     report = {
         "benchmark": "planner", "command": "python benchmarks/planner.py", "machine": f"{platform.machine()}, 2 cores",
         "hardest_command": cli, "paper_tasks_and_hardest": rows, "by_bound": horizon, "by_goals": goals,
+        "kept_after_a_step": kept,
     }
     RESULTS.mkdir(exist_ok=True)
     (RESULTS / "planner.json").write_text(json.dumps(report, indent=2) + "\n")
     lines = ["| formula | plan length | states explored | seconds | search memory (MB) |", "|---|---|---|---|---|"]
-    for row in rows + horizon + goals:
+    for row in rows + horizon + goals + kept:
         lines.append(f"| `{row['formula']}` | {row['length']} | {row['explored']:,} | {row['seconds']} | "
                      f"{row['search_mb']} |")
     lines.append(f"\n`dialoguestl plan \"{HARDEST}\"`: {cli['seconds']} s, {cli['max_rss_mb']} MB resident "

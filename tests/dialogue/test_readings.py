@@ -174,3 +174,36 @@ def test_a_state_the_rules_read_as_the_opposite_of_one_said_is_no_thing_the_lift
     result = Session(office, sentence, [walk], OracleUser(target, office, start), overrides=start,
                      language=language_for(office)).run()
     assert canonical(result.formula, office.complement) == canonical(target, office.complement)
+
+
+@pytest.fixture(scope="module")
+def postoffice():
+    from pathlib import Path
+
+    return load_domain("benchmarks/worlds/postoffice.json", Path(__file__).parent.parent.parent)
+
+
+def test_a_thing_carried_there_and_never_put_down_is_read_by_the_next_lifting(postoffice):
+    """The first lifting takes the crate to the archive; the demonstration never drops it,
+    so every reading of it is ruled out and the lifting with no delivery is tried."""
+    language = language_for(postoffice)
+    sentence = "take the crate to the archive and keep it in your hands"
+    lifted = language.lift(sentence)
+    assert [str(m.atom) for m in lifted.mentions] == ["itemIn(crate,archive)"]
+    assert [str(m.atom) for m in lifted.plain.mentions] == ["holding(crate)", "robotIn(archive)"]
+    target = "F[0,inf](holding(crate) & robotIn(archive))"
+    result = session(postoffice, language, sentence, target).run()
+    assert canonical(result.formula) == canonical(parse(target))
+    delivered = "F[0,inf](itemIn(crate, archive))"  # and where it is put down, the delivery
+    result = session(postoffice, language, "carry the big crate into the archive", delivered).run()
+    assert canonical(result.formula) == canonical(parse(delivered)) and result.interactions == 0
+
+
+def test_an_atom_of_the_rules_over_things_the_lifting_names_is_nothing_it_missed(postoffice):
+    """The rules may tie a place to the item ("never the sorting room": the sack not in it);
+    the lifting names the sack and the sorting room too, so its reading is weighed."""
+    language = language_for(postoffice)
+    target = "F[0,inf](itemIn(sack, dock)) & G[0,inf](!(robotIn(sorting)))"
+    result = session(postoffice, language, "mail sack take to loading dock, and sorting room never go inside",
+                     target).run()
+    assert canonical(result.formula) == canonical(parse(target))

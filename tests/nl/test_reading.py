@@ -254,6 +254,10 @@ def hotel():
     ("take the tray to room 12 or room 14", ["itemIn(tray,r12)", "itemIn(tray,r14)"]),
     ("bring the kettle and the towels to room 16", ["itemIn(kettle,r16)", "itemIn(towels,r16)"]),
     ("drop the towels off in the laundry, then go to the lobby", ["itemIn(towels,laundry)", "robotIn(lobby)"]),
+    ("need the tray in room 12 within 60 secs", ["itemIn(tray,r12)"]),
+    ("bring the suitcase to room 12 or to room 14", ["itemIn(suitcase,r12)", "itemIn(suitcase,r14)"]),
+    ("tray to room 12 towels to room 14", ["itemIn(tray,r12)", "itemIn(towels,r14)"]),
+    ("take the kettle to room 12, and room 14 never go in", ["itemIn(kettle,r12)", "robotIn(r14)"]),
     # where the thing lies says which one, not where it goes; other verbs take nothing anywhere
     ("take the kettle in the kitchen", ["holding(kettle)", "robotIn(kitchen)"]),
     ("pick up the towels and go to room 12", ["holding(towels)", "robotIn(r12)"]),
@@ -273,3 +277,32 @@ def test_a_delivery_composes_with_the_roles_of_its_place(hotel):
     assert canonical(formula) == canonical(parse(
         "F[0,inf](" + " | ".join(f"itemIn(kettle, {room})" for room in others) + ")"))
     assert labels(lifted, formula, hotel.domain) == ((Role.EXCEPT,), ())
+
+
+def test_a_name_with_a_possessive_or_a_hyphen_is_read_as_a_sentence_is():
+    from pathlib import Path
+
+    root = Path(__file__).parent.parent.parent
+    post = language_for(load_domain("benchmarks/worlds/postoffice.json", root))
+    lifted = post.lift("bring the parcel to the manager's office")
+    assert [str(m.atom) for m in lifted.mentions] == ["itemIn(parcel,office)"]
+    assert " ".join(lifted.tokens[lifted.mentions[0].start:lifted.mentions[0].end]) == "manager 's office"
+    clinic = language_for(load_domain("benchmarks/worlds/clinic.json", root))
+    assert [str(m.atom) for m in clinic.lift("go to the x-ray room").mentions] == ["robotIn(xray)"]
+    bakery = language_for(load_domain("benchmarks/worlds/bakery.json", root))  # its "walk-in cold room"
+    assert bakery.grounder.mention_at("it will walk off".split(), 2) is None
+
+
+def test_a_thing_the_target_has_in_two_places_is_labelled_where_the_sentence_names_it_twice():
+    """"Turn the printer off, but not before the storage room": the printer's state is a step
+    and, until the storage room, kept away from; its two mentions take one place each."""
+    from pathlib import Path
+
+    office = load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent)
+    lifted = language_for(office).lift("switch the printer off, but do not switch it off until you have been in "
+                                       "the storage room")
+    assert [str(m.atom) for m in lifted.mentions] == ["printerOff", "printerOff", "robotIn(storage)"]
+    target = parse("!printerOff U[0,inf] robotIn(storage) & F[0,inf](printerOff)")
+    roles, links = labels(lifted, target, office)
+    assert roles == (Role.STEP, Role.OFF_UNTIL, Role.STEP) and links == (Link.ANY,)
+    assert canonical(compose(lifted, roles, links, office)) == canonical(target)

@@ -260,13 +260,13 @@ class Session:
             placed = [r for r in readings if not said_times(parametrised(r.formula), lifted, r.roles)[1]]
             readings = placed or readings
         if not readings:
-            return None
+            return None if lifted.plain is None else self._read_by_mentions(lifted.plain, ruled, start)
         verdicts = self.examples.ruling_out_each([self._as_checked(r, lifted) for r in readings])
         allowed = [r for r, wrong in zip(readings, verdicts) if wrong is None]
         ruled_out = [(str(r.formula), self.examples.items[wrong].description)
                      for r, wrong in zip(readings, verdicts) if wrong is not None][:SHOWN]
-        if not allowed:
-            return None
+        if not allowed:  # the next lifting, if there is one (a thing carried there, not put down)
+            return None if lifted.plain is None else self._read_by_mentions(lifted.plain, ruled, start)
         mass = sum(r.probability for r in allowed)
         allowed = [replace(r, probability=r.probability / mass) for r in allowed]
         best = allowed[0]
@@ -276,7 +276,7 @@ class Session:
             used = set(atoms(ruled.formula))
             said = {m.atom for m in lifted.mentions} | {atom for m in lifted.mentions for atom in m.covers} | {
                 other for m in lifted.mentions if isinstance(other := self.domain.complement(m.atom), Atom)}
-            if used - said:
+            if {t for atom in used for t in self._things(atom)} - {t for atom in said for t in self._things(atom)}:
                 return None  # (the rules read a thing the lifting did not: theirs is the fuller reading)
             if rules == canonical(best.formula):  # the same shape; in a timed world, each time said goes
                 # to the bound nearest it (the reading's bounds), not to its clause's
@@ -306,6 +306,12 @@ class Session:
             if ruled is not None and chosen.formula == unbounded(ruled.formula):
                 return ruled
         return self._reading_result(lifted, chosen, readings, ruled_out, start)
+
+    def _things(self, atom: Atom) -> tuple:
+        """What an atom names: each argument with its type (itemIn(mug, office): the mug, an
+        item, and the office, a room), or the atom itself where it has none (a device's state)."""
+        params = self.domain.atom_specs[atom.name].params
+        return tuple((param.type, arg) for param, arg in zip(params, atom.args)) or (atom.name,)
 
     def _as_checked(self, reading: Reading, lifted: Lifted) -> Formula:
         """A reading as the demonstrations judge it: in a timed world, with the times the

@@ -23,7 +23,8 @@ _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
 _EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _BETWEEN = _QUALIFYING | _ON_THE_WAY
-_HYPHEN = re.compile(r"(?<=\w)-(?=\w)")  # (the normaliser reads "x-ray" as "x ray")
+_HYPHEN = re.compile(r"(?<=\w)-(?=\w)|(?<=\w)(?='s\b)")  # a name's words as a sentence's are read: "x-ray
+# room" as "x ray room" (the normaliser's), "manager's office" as "manager 's office" (the parser's)
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _LISTING = frozenset({"", "and", "or", "then", "them", "to", "and then", "or else"})  # words between listed things
 _STOP_WORDS = STOP_WORDS  # spaCy's: words that name nothing alone ("it" of "IT room", "the")

@@ -21,6 +21,7 @@ scorer is trained on.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from enum import Enum
@@ -58,7 +59,7 @@ LISTING = frozenset(_WORDS["listing"])
 PRONOUNS = frozenset(_WORDS["pronouns"])
 _DELIVERY = {key: frozenset(words) for key, words in _WORDS["delivery"].items() if key != "about"}
 _GOES_ALONE = frozenset({"to", "2", "up", "back"})  # words of "goes" that say no going alone ("the mug to ...")
-_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their"})
+_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "either", "both"})
 SET_ASIDE = {Role.START: "where the robot starts", Role.PLACE: "where the thing named before it is",
              Role.NONE: "not part of the task"}
 
@@ -104,6 +105,8 @@ class Lifted:
     mentions: tuple[Mention, ...]
     times: tuple[Duration, ...] = ()
     open_time: bool = False
+    plain: Lifted | None = None  # the same words with no thing taken anywhere (held there, if the
+    # demonstrations never put it down): the next lifting to try
 
     def focused(self, focus: int) -> str:
         """The sentence with mention ``focus`` as X and the others as Y: what a role is read from."""
@@ -209,10 +212,12 @@ class Lifter:
                 value = mention.candidates[0]
                 mentions.append(Mention(at, end, mention.type, value, Atom(self.atom_of[mention.type], (value,))))
             at = end
-        mentions = self._deliveries(tokens, _states_shared(tokens, mentions))
+        mentions = _named_once(tokens, _states_shared(tokens, mentions))
         if not mentions or any(m.atom is None for m in mentions):
             return None  # a switch named, but not which state: the rules read it
-        return Lifted(tuple(tokens), tuple(mentions), times, no_time_limit(" ".join(tokens)))
+        lifted = Lifted(tuple(tokens), tuple(mentions), times, no_time_limit(" ".join(tokens)))
+        delivered = self._deliveries(tokens, mentions)
+        return lifted if delivered == mentions else replace(lifted, mentions=tuple(delivered), plain=lifted)
 
     def _deliveries(self, tokens: Sequence[str], mentions: list[Mention]) -> list[Mention]:
         """Each thing taken to a place ("bring the mug to the office", "pick up the mug and
@@ -291,17 +296,21 @@ class Lifter:
                 things.insert(0, things[0] - 1)  # "the mug and the bowl"
             first = mentions[things[0]].start
             clause = next((t + 1 for t in range(first - 1, -1, -1) if tokens[t] in CLAUSE_ENDS - {"and"}), 0)
-            before = set(tokens[clause:first])
-            if not (before & _DELIVERY["verbs"] or goes or before <= _DELIVERY["fillers"] | LISTING):
+            near = max(clause, mentions[things[0] - 1].end) if things[0] > 0 else clause  # ("tray to room 12,
+            # towels to room 14": what is said since the thing named before)
+            if not (set(tokens[clause:first]) & _DELIVERY["verbs"] or goes
+                    or set(tokens[near:first]) <= _DELIVERY["fillers"] | LISTING):
                 return None  # a thing named with another verb ("pick up the mug in the kitchen")
         kind = mentions[things[0]].type
         if not towards and any(self._lies_at_start(Atom(kinds[kind], (mentions[t].value, place.value)))
                                for t in things):
             return None  # "take the mug in the kitchen", where it is: which mug, not where to
         places = [number]
+        joining = LISTING | _DELIVERY["to"] | _DELIVERY["at"] | _DETERMINERS
         while places[-1] + 1 < len(mentions) and mentions[places[-1] + 1].type == place.type and \
-                set(tokens[mentions[places[-1]].end:mentions[places[-1] + 1].start]) <= LISTING:
-            places.append(places[-1] + 1)  # "to the sink or the counter"
+                "or" in (between := tokens[mentions[places[-1]].end:mentions[places[-1] + 1].start]) and \
+                set(between) <= joining:
+            places.append(places[-1] + 1)  # "to the sink or the counter", "in the dock or in the mail room"
         return things, places, kinds[kind]
 
     def _lies_at_start(self, atom: Atom) -> bool:
@@ -364,6 +373,20 @@ def _states_shared(tokens: Sequence[str], mentions: list[Mention]) -> list[Menti
                     mentions[number] = replace(mention, atom=Atom(mention.value.states[state][0]))
                     break
     return [replace(m, value=m.value.english) if m.type == "switch" else m for m in mentions]
+
+
+def _named_once(tokens: Sequence[str], mentions: list[Mention]) -> list[Mention]:
+    """A thing named twice in a row, joined by "of" or nothing ("the tray of breakfast",
+    "the medicine box meds"), as one mention of it."""
+    out: list[Mention] = []
+    for mention in mentions:
+        last = out[-1] if out else None
+        if last is not None and last.type == mention.type == "item" and last.value == mention.value and \
+                set(tokens[last.end:mention.start]) <= {"of", "for"}:
+            out[-1] = replace(last, end=mention.end)
+            continue
+        out.append(mention)
+    return out
 
 
 def _durations(tokens: Sequence[str]) -> tuple[Duration, ...]:
@@ -603,14 +626,33 @@ def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role,
     """The roles and links that compose into ``target`` (canonically), or None if no
     reading of these mentions does (the target names a thing the sentence does not, or
     has a shape compose does not build). A state the target names by its opposite is
-    taken as the sentence says it ("keep the oven off" for ``!ovenOn``)."""
+    taken as the sentence says it ("keep the oven off" for ``!ovenOn``). A thing the
+    target has in two places ("turn the printer off, but not before the storage room":
+    ``!printerOff U robotIn(storage) & F printerOff``) may be either where the sentence
+    names it more than once: each way is tried, the first place first."""
     target = _as_said(target, {m.atom for m in lifted.mentions}, domain)
-    places = _places(canonical(target))
-    if places is None:
+    found = _places(canonical(target))
+    if found is None:
         return None
+    places, also = found
+    ways = [(places.get(m.atom), *also.get(m.atom, ())) for m in lifted.mentions]
+    for assigned in itertools.islice(itertools.product(*ways), MAX_WAYS):
+        labelled = _labelled(lifted, target, domain, places, assigned)
+        if labelled is not None:
+            return labelled
+    return None
+
+
+MAX_WAYS = 16  # ways of placing things named more than once, tried in labels
+
+
+def _labelled(lifted: Lifted, target: Formula, domain: Domain, places: dict, assigned: Sequence) \
+        -> tuple[tuple[Role, ...], tuple[Link, ...]] | None:
+    """The roles and links of one way of placing each mention (``assigned``: its place in the
+    target, or None), if they compose into the target."""
     roles: list[Role] = []
     for number, mention in enumerate(lifted.mentions):
-        place = places.get(mention.atom)
+        place = assigned[number]
         before = set(lifted.tokens[max(0, mention.start - 3):mention.start])
         earlier = lifted.mentions[number - 1] if number else None
         locates = earlier is not None and set(lifted.tokens[earlier.end:mention.start]) <= PLACE_WORDS and \
@@ -639,8 +681,8 @@ def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role,
         if a.atom == b.atom:
             links.append(Link.SAME)
             continue
-        pa = _step_place(places, a, roles[before], domain)
-        pb = _step_place(places, b, roles[after], domain)
+        pa = assigned[before] if roles[before] != Role.EXCEPT else _step_place(places, a, domain)
+        pb = assigned[after] if roles[after] != Role.EXCEPT else _step_place(places, b, domain)
         if pa is None or pb is None:
             return None
         if pa.chain != pb.chain:
@@ -676,16 +718,24 @@ def _as_said(formula: Formula, said: set[Atom], domain: Domain) -> Formula:
     return walk(formula)
 
 
-def _step_place(places: dict, mention: Mention, role: Role, domain: Domain) -> _Place | None:
-    if role != Role.EXCEPT:
-        return places.get(mention.atom)
+def _step_place(places: dict, mention: Mention, domain: Domain) -> _Place | None:
+    """Where a thing said as excepted is in the target: where any other of its kind is."""
     other = next((v.symbol for v in domain.values[mention.type] if v.symbol != mention.value), None)
     return places.get(_naming(mention, other))
 
 
-def _places(target: Formula) -> dict[Atom, _Place] | None:
-    """Each atom of a target in the shapes compose builds, with its role and its place."""
+def _places(target: Formula) -> tuple[dict[Atom, _Place], dict[Atom, list[_Place]]] | None:
+    """Each atom of a target in the shapes compose builds, with its role and its place (the
+    first, in pre-order), and the other places of an atom the target has in more than one."""
     places: dict[Atom, _Place] = {}
+    also: dict[Atom, list[_Place]] = {}
+
+    def put(atom: Atom, place: _Place) -> None:
+        if atom not in places:
+            places[atom] = place
+        elif place not in (places[atom], *also.get(atom, ())):
+            also.setdefault(atom, []).append(place)
+
     parts = target.args if isinstance(target, And) else (target,)
     chain = 0
     groups = 0
@@ -696,12 +746,12 @@ def _places(target: Formula) -> dict[Atom, _Place] | None:
         if isinstance(formula, Always) and not stay:
             return step_group(formula.arg, chain, position, stay=True)
         if isinstance(formula, Atom):
-            places.setdefault(formula, _Place(role, chain, position))
+            put(formula, _Place(role, chain, position))
             return True
         if isinstance(formula, (Or, And)) and all(isinstance(a, Atom) for a in formula.args):
             groups += 1
             for atom in formula.args:
-                places.setdefault(atom, _Place(role, chain, position, groups, type(formula)))
+                put(atom, _Place(role, chain, position, groups, type(formula)))
             return True
         return False
 
@@ -729,18 +779,18 @@ def _places(target: Formula) -> dict[Atom, _Place] | None:
             inner = part.arg.args if isinstance(part.arg, And) else (part.arg,)
             for literal in inner:
                 if isinstance(literal, Not) and isinstance(literal.arg, Atom):
-                    places.setdefault(literal.arg, _Place(Role.AVOID))
+                    put(literal.arg, _Place(Role.AVOID))
                 elif isinstance(literal, Atom):
-                    places.setdefault(literal, _Place(Role.KEEP))
+                    put(literal, _Place(Role.KEEP))
                 else:
                     return None
         elif isinstance(part, Until):
             left = part.left.args if isinstance(part.left, And) else (part.left,)
             for literal in left:
                 if isinstance(literal, Not) and isinstance(literal.arg, Atom):
-                    places.setdefault(literal.arg, _Place(Role.OFF_UNTIL))
+                    put(literal.arg, _Place(Role.OFF_UNTIL))
                 elif isinstance(literal, Atom):
-                    places.setdefault(literal, _Place(Role.IN_UNTIL))
+                    put(literal, _Place(Role.IN_UNTIL))
                 else:
                     return None
             if not walk_chain(part.right, chain):
@@ -748,7 +798,7 @@ def _places(target: Formula) -> dict[Atom, _Place] | None:
             chain += 1
         else:
             return None
-    return places
+    return places, also
 
 
 def without_start(formula: Formula, holds_at_start) -> Formula:
