@@ -258,6 +258,11 @@ def hotel():
     ("bring the suitcase to room 12 or to room 14", ["itemIn(suitcase,r12)", "itemIn(suitcase,r14)"]),
     ("tray to room 12 towels to room 14", ["itemIn(tray,r12)", "itemIn(towels,r14)"]),
     ("take the kettle to room 12, and room 14 never go in", ["itemIn(kettle,r12)", "robotIn(r14)"]),
+    ("towels in rm 12 within 30 secs from now and tray in rm 16", ["itemIn(towels,r12)", "itemIn(tray,r16)"]),
+    ("could you put the kettle either in room 12 or in room 14", ["itemIn(kettle,r12)", "itemIn(kettle,r14)"]),
+    ("keep out of room 14 until the towels have been delivered to room 16", ["robotIn(r14)", "itemIn(towels,r16)"]),
+    ("bring the tray of breakfast to room 12", ["itemIn(tray,r12)"]),
+    ("switch on the do not disturb sign", ["signOn"]),  # ("not" alone names no switch)
     # where the thing lies says which one, not where it goes; other verbs take nothing anywhere
     ("take the kettle in the kitchen", ["holding(kettle)", "robotIn(kitchen)"]),
     ("pick up the towels and go to room 12", ["holding(towels)", "robotIn(r12)"]),

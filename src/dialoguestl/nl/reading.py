@@ -26,6 +26,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from enum import Enum
 
+from spacy.lang.en.stop_words import STOP_WORDS
+
 from dialoguestl.domain import Domain, Switch
 from dialoguestl.nl.grounding import Grounder
 from dialoguestl.nl.lexicon import lexicon, no_time_limit, time_phrases
@@ -169,7 +171,8 @@ class Lifter:
         for switch in self.switches:
             for name in (switch.english, *switch.words):
                 words = tuple(w for w in name.lower().replace("-", " ").split() if w not in ("the", "a", "an"))
-                names.setdefault(words, switch)
+                if len(words) > 1 or words and words[0] not in STOP_WORDS:  # ("not" of "do not disturb sign")
+                    names.setdefault(words, switch)
         self.switch_names = sorted(names.items(), key=lambda item: -len(item[0]))  # the longest first
 
     def lift(self, tokens: Sequence[str]) -> Lifted | None:
@@ -216,10 +219,10 @@ class Lifter:
         if not mentions or any(m.atom is None for m in mentions):
             return None  # a switch named, but not which state: the rules read it
         lifted = Lifted(tuple(tokens), tuple(mentions), times, no_time_limit(" ".join(tokens)))
-        delivered = self._deliveries(tokens, mentions)
+        delivered = self._deliveries(tokens, mentions, timed)
         return lifted if delivered == mentions else replace(lifted, mentions=tuple(delivered), plain=lifted)
 
-    def _deliveries(self, tokens: Sequence[str], mentions: list[Mention]) -> list[Mention]:
+    def _deliveries(self, tokens: Sequence[str], mentions: list[Mention], timed: set[int]) -> list[Mention]:
         """Each thing taken to a place ("bring the mug to the office", "pick up the mug and
         take it to the office", "the mug and the bowl go to the dining room", "take the pan
         to the sink or the counter") as the atom of where it lies, on the place's mention
@@ -230,7 +233,7 @@ class Lifter:
         mentions = list(mentions)
         number = 0
         while number < len(mentions):
-            found = self._delivery(tokens, mentions, number)
+            found = self._delivery(tokens, mentions, number, timed)
             if found is None:
                 number += 1
                 continue
@@ -253,7 +256,7 @@ class Lifter:
             number = max(carriers) + 1 - sum(1 for at in gone if at < max(carriers))
         return mentions
 
-    def _delivery(self, tokens: Sequence[str], mentions: list[Mention], number: int):
+    def _delivery(self, tokens: Sequence[str], mentions: list[Mention], number: int, timed: set[int]):
         """The things taken to the place of mention ``number`` and the places listed with it
         (mention numbers), with the atom of where a thing lies; None if it is no such place."""
         place = mentions[number]
@@ -297,9 +300,10 @@ class Lifter:
             first = mentions[things[0]].start
             clause = next((t + 1 for t in range(first - 1, -1, -1) if tokens[t] in CLAUSE_ENDS - {"and"}), 0)
             near = max(clause, mentions[things[0] - 1].end) if things[0] > 0 else clause  # ("tray to room 12,
-            # towels to room 14": what is said since the thing named before)
+            # towels to room 14": what is said since the thing named before, less the times said)
             if not (set(tokens[clause:first]) & _DELIVERY["verbs"] or goes
-                    or set(tokens[near:first]) <= _DELIVERY["fillers"] | LISTING):
+                    or {t for at, t in enumerate(tokens[near:first], near) if at not in timed}
+                    <= _DELIVERY["fillers"] | LISTING):
                 return None  # a thing named with another verb ("pick up the mug in the kitchen")
         kind = mentions[things[0]].type
         if not towards and any(self._lies_at_start(Atom(kinds[kind], (mentions[t].value, place.value)))
