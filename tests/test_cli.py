@@ -217,7 +217,11 @@ def test_plan_prints_the_shortest_sequence_or_a_proof(capsys):
     assert main(["plan", "F[0,5](fireOff)"]) == 0
     assert capsys.readouterr().out.startswith("3 actions: left left fireOff")
     assert main(["plan", "F[0,3](itemOnRobot(purpleCube))"]) == 1
-    assert "no plan exists within the horizon of 3 steps" in capsys.readouterr().out
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.startswith("dialoguestl: no plan exists within the horizon of 3 steps")
+    assert main(["plan", "F[0,3](itemOnRobot(purpleCube))", "--json"]) == 1  # why, in the JSON and on stderr
+    captured = capsys.readouterr()
+    assert json.loads(captured.out)["why"].startswith("no plan exists") and captured.err.count("\n") == 1
     assert main(["plan", "F[0,3](flying)"]) == 2
     assert "unknown atom 'flying'" in capsys.readouterr().err
 

@@ -404,14 +404,19 @@ def _plan_command(args: argparse.Namespace) -> int:
     result = plan(domain, formula, overrides, seconds=args.seconds, progress_report=report)
     if report:
         print("\r\033[K", end="", file=sys.stderr)
-    if args.json:
-        print(json.dumps({"formula": str(formula), "actions": result.actions, "explored": result.explored,
-                          "horizon": result.horizon, "complete": result.complete, "stopped": result.stopped}, indent=2))
-        return 0 if result.actions is not None else 1
+    why = None
     if result.actions is None:
         proof = "no plan exists" if result.complete else f"no plan found (the search stopped at its {result.stopped})"
-        print(f"{proof} within the horizon of {result.horizon} steps ({result.explored:,} states explored)")
+        why = f"{proof} within the horizon of {result.horizon} steps ({result.explored:,} states explored)"
+    if args.json:
+        print(json.dumps({"formula": str(formula), "actions": result.actions, "explored": result.explored,
+                          "horizon": result.horizon, "complete": result.complete, "stopped": result.stopped,
+                          "why": why}, indent=2))
+    if why is not None:
+        print(f"dialoguestl: {why}", file=sys.stderr)
         return 1
+    if args.json:
+        return 0
     print(f"{len(result.actions)} actions: {' '.join(result.actions) or '(none: the start already satisfies it)'}")
     print(f"({result.explored:,} states explored, horizon {result.horizon})")
     return 0

@@ -114,6 +114,8 @@ def test_every_landmark_lies_inside_a_room(drone):
     (lambda d: d.update(untimed="yes"), "untimed: must be true or false, not \"yes\""),
     (lambda d: d["rooms"][1].update(color="green"), "rooms[1].color: is not a field here; the fields are name, mark"),
     (lambda d: d["atoms"]["robotIn"].update(phrase=["go to {room}"]), "atoms.robotIn.phrase: is not a field here"),
+    (lambda d: d["map"].__setitem__(6, "#YYY#GGGGG#"),
+     "rooms[3].mark: the robot can never reach the yellow room from the start"),
 ])
 def test_a_malformed_world_names_the_field(tmp_path, capsys, edit, message):
     description = shipped("cleanup")
@@ -276,3 +278,12 @@ def test_a_delivery_is_read_learned_and_planned_in_a_file_world():
                      "mug to office pls"):
         result = Session(world, sentence, [walk], OracleUser(target, world)).run()
         assert canonical(result.formula) == canonical(target) and not result.exchanges, sentence
+
+
+def test_two_devices_sharing_an_action_is_an_error_naming_the_field():
+    description = json.loads(json.dumps(WORKSHOP))
+    description["map"] = ["#######", "#.....#", "#.....#", "#######"]
+    description["devices"].append({"name": "fan", "at": [5, 2], "english": "fan", "states": ["off", "on"],
+                                   "actions": {"lampOn": "on", "fanOff": "off"}})
+    with pytest.raises(WorldError, match=r"devices\[1\]\.actions\.lampOn: is also an action of the device 'lamp'"):
+        read_world(description, "workshop")

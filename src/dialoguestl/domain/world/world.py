@@ -630,9 +630,12 @@ class _Reader:
         self.unique([*rooms], "rooms")
         self.unique([*landmarks], "landmarks")
         self.unique([*items, *devices], "items and devices")
+        self.actions_unique(devices)
         start_in = self.need(description, "start", "", dict)
         self.known(start_in, "start", ("at",))
         start = self.cell(start_in, "start", open_cells, levels)
+        self.reachable(start, open_cells, [("rooms", rooms), ("landmarks", landmarks), ("items", items),
+                                           ("devices", devices)])
         layout = Layout(width, height, levels, frozenset(open_cells), tuple(rooms), level_things, landmarks, items,
                         devices, start)
         atoms = self.atoms(self.need(description, "atoms", "", dict), layout)
@@ -739,6 +742,34 @@ class _Reader:
         if start not in states:
             self.fail(f"{path}.state", f"{start!r} is not one of the states {', '.join(states)}")
         return replace(point, states=tuple(states), actions=dict(actions), start=start)
+
+    def actions_unique(self, devices: Sequence[Thing]) -> None:
+        """No two devices share an action (one of them could never be used)."""
+        owner: dict[str, str] = {}
+        for number, device in enumerate(devices):
+            for action in device.actions:
+                if action in owner:
+                    self.fail(f"devices[{number}].actions.{action}", f"is also an action of the device {owner[action]!r}; "
+                                                                     "each device needs actions of its own")
+                owner[action] = device.name
+
+    def reachable(self, start: Position, open_cells: set[Position], kinds) -> None:
+        """Every room, landmark, item and device has a cell the robot can reach from the start
+        (moving between open cells, and up or down onto an open cell of the next level)."""
+        found, queue = {start}, deque([start])
+        while queue:
+            level, x, y = queue.popleft()
+            for near in ((level, x + 1, y), (level, x - 1, y), (level, x, y + 1), (level, x, y - 1),
+                         (level + 1, x, y), (level - 1, x, y)):
+                if near in open_cells and near not in found:
+                    found.add(near)
+                    queue.append(near)
+        for path, things in kinds:
+            for number, thing in enumerate(things):
+                if not thing.cells & found:
+                    field = "mark" if path == "rooms" else "at"
+                    self.fail(f"{path}[{number}].{field}", f"the robot can never reach the {thing.english} from the "
+                                                           "start (no way through open cells)")
 
     def unique(self, things: Sequence[Thing], path: str) -> None:
         seen = set()
