@@ -71,6 +71,9 @@ def test_world_says_what_a_world_holds_and_prints_its_file(capsys):
     out = capsys.readouterr().out
     assert "atoms       robotIn, robotOnFloor, robotAtLandmark" in out
     assert "settings    room=blue|green|orange|purple|red|yellow; floor=1|2|3" in out
+    assert out.startswith("world       drone (untimed: no time limits)\n")
+    assert main(["world", "paper"]) == 0  # whether a world is timed, and what a second is
+    assert capsys.readouterr().out.startswith("world       paper (timed: one action is one second of a time limit)\n")
     assert main(["world", "cleanup", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["atoms"]["robotIn"]["kind"] == "in_room"
     assert main(["world", "paper", "--json"]) == 2

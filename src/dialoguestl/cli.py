@@ -195,7 +195,8 @@ def _world_command(args: argparse.Namespace) -> int:
             raise UsageError(f"world {args.world!r} is not in the world-file format (docs/world-format.md)")
         print(json.dumps(description, indent=1, ensure_ascii=False))
         return 0
-    print(f"world       {domain.name}{' (untimed: no time limits)' if domain.untimed else ''}")
+    timing = "untimed: no time limits" if domain.untimed else "timed: one action is one second of a time limit"
+    print(f"world       {domain.name} ({timing})")
     for type_name, values in domain.values.items():
         if all(value.words for value in values):
             print(f"{type_name:<11} {', '.join(value.english for value in values)}")
