@@ -260,13 +260,13 @@ class Session:
             placed = [r for r in readings if not said_times(parametrised(r.formula), lifted, r.roles)[1]]
             readings = placed or readings
         if not readings:
-            return None if lifted.plain is None else self._read_by_mentions(lifted.plain, ruled, start)
+            return self._read_next(lifted, ruled, start)
         verdicts = self.examples.ruling_out_each([self._as_checked(r, lifted) for r in readings])
         allowed = [r for r, wrong in zip(readings, verdicts) if wrong is None]
         ruled_out = [(str(r.formula), self.examples.items[wrong].description)
                      for r, wrong in zip(readings, verdicts) if wrong is not None][:SHOWN]
-        if not allowed:  # the next lifting, if there is one (a thing carried there, not put down)
-            return None if lifted.plain is None else self._read_by_mentions(lifted.plain, ruled, start)
+        if not allowed:
+            return self._read_next(lifted, ruled, start)
         mass = sum(r.probability for r in allowed)
         allowed = [replace(r, probability=r.probability / mass) for r in allowed]
         best = allowed[0]
@@ -306,6 +306,10 @@ class Session:
             if ruled is not None and chosen.formula == unbounded(ruled.formula):
                 return ruled
         return self._reading_result(lifted, chosen, readings, ruled_out, start)
+
+    def _read_next(self, lifted: Lifted, ruled: Result | None, start: float) -> Result | None:
+        """The next lifting's reading, if there is one (a thing carried there, not put down)."""
+        return None if lifted.plain is None else self._read_by_mentions(lifted.plain, ruled, start)
 
     def _things(self, atom: Atom) -> tuple:
         """What an atom names: each argument with its type (itemIn(mug, office): the mug, an

@@ -23,8 +23,13 @@ _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
 _EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _BETWEEN = _QUALIFYING | _ON_THE_WAY
-_HYPHEN = re.compile(r"(?<=\w)-(?=\w)|(?<=\w)(?='s\b)")  # a name's words as a sentence's are read: "x-ray
-# room" as "x ray room" (the normaliser's), "manager's office" as "manager 's office" (the parser's)
+_SPLIT = re.compile(r"(?<=\w)-(?=\w)|(?<=\w)(?='s\b)")
+
+
+def as_read(name: str) -> str:
+    """A name's words as a sentence's are read: "x-ray room" as "x ray room" (the
+    normaliser's), "manager's office" as "manager 's office" (the parser's)."""
+    return _SPLIT.sub(" ", name)
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _LISTING = frozenset({"", "and", "or", "then", "them", "to", "and then", "or else"})  # words between listed things
 _STOP_WORDS = STOP_WORDS  # spaCy's: words that name nothing alone ("it" of "IT room", "the")
@@ -72,7 +77,7 @@ class Grounder:
         self.phrase_values: dict[str, list[tuple[tuple[str, ...], set]]] = {}
         # the one-word names of every thing and every switch: never a part of another's name alone
         whole = {name.lower() for values in domain.values.values() for value in values
-                 for name in (value.english, *value.words) if len(_HYPHEN.sub(" ", name).split()) == 1}
+                 for name in (value.english, *value.words) if len(as_read(name).split()) == 1}
         whole |= {name.lower() for switch in domain.switches() for name in (switch.english, *switch.words)
                   if len(name.split()) == 1}
         for type_name, values in domain.values.items():
@@ -81,7 +86,7 @@ class Grounder:
             parts: dict[str, set] = {}  # the words of names of several words
             for value in values:
                 for written in (value.english, *value.words):
-                    words = _HYPHEN.sub(" ", written).split()  # as a sentence is read: "x-ray room", "x ray room"
+                    words = as_read(written).split()
                     while len(words) > 1 and words[0] in _ARTICLES:  # "the crate": the crate
                         words = words[1:]
                     name = " ".join(words)

@@ -24,12 +24,13 @@ from __future__ import annotations
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property
 from enum import Enum
 
 from spacy.lang.en.stop_words import STOP_WORDS
 
 from dialoguestl.domain import Domain, Switch
-from dialoguestl.nl.grounding import Grounder
+from dialoguestl.nl.grounding import Grounder, as_read
 from dialoguestl.nl.lexicon import lexicon, no_time_limit, time_phrases
 from dialoguestl.stl import INF, Always, And, Atom, Eventually, Formula, Not, Or, Param, Until, canonical
 from dialoguestl.stl.ast import UNBOUNDED, children, map_children, preorder
@@ -60,8 +61,6 @@ CLAUSE_ENDS = frozenset(_WORDS["clause_ends"])
 LISTING = frozenset(_WORDS["listing"])
 PRONOUNS = frozenset(_WORDS["pronouns"])
 _DELIVERY = {key: frozenset(words) for key, words in _WORDS["delivery"].items() if key != "about"}
-_GOES_ALONE = frozenset({"to", "2", "up", "back"})  # words of "goes" that say no going alone ("the mug to ...")
-_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "either", "both"})
 SET_ASIDE = {Role.START: "where the robot starts", Role.PLACE: "where the thing named before it is",
              Role.NONE: "not part of the task"}
 
@@ -153,7 +152,6 @@ class Lifter:
         by_type: dict[str, list[str]] = {}
         self.liftable = True
         self.placed: dict[tuple[str, str], str] = {}  # (a thing's type, a place's type) -> where it lies
-        self._start = None  # the world's start state, once asked for
         for name, spec in domain.atom_specs.items():
             types = tuple(param.type for param in spec.params)
             if len(types) == 1:
@@ -170,7 +168,7 @@ class Lifter:
         names = {}
         for switch in self.switches:
             for name in (switch.english, *switch.words):
-                words = tuple(w for w in name.lower().replace("-", " ").split() if w not in ("the", "a", "an"))
+                words = tuple(w for w in as_read(name.lower()).split() if w not in ("the", "a", "an"))
                 if len(words) > 1 or words and words[0] not in STOP_WORDS:  # ("not" of "do not disturb sign")
                     names.setdefault(words, switch)
         self.switch_names = sorted(names.items(), key=lambda item: -len(item[0]))  # the longest first
@@ -265,7 +263,7 @@ class Lifter:
             return None
         start = mentions[number - 1].end if number else 0
         at = place.start
-        while at > start and tokens[at - 1] in _DETERMINERS or at > start + 1 and tokens[at - 1] == "'s":
+        while at > start and tokens[at - 1] in _DELIVERY["determiners"] or at > start + 1 and tokens[at - 1] == "'s":
             at -= 2 if tokens[at - 1] == "'s" else 1  # "the boss 's office"
         if at == start or not (tokens[at - 1] in _DELIVERY["to"] or tokens[at - 1] in _DELIVERY["at"]):
             return None
@@ -283,13 +281,14 @@ class Lifter:
             said_from = at
             while at > start and tokens[at - 1] in _DELIVERY["goes"]:
                 at -= 1  # "the mug goes to the office", "the files need to be in the lab"
-            goes = bool(set(tokens[at:said_from]) - _GOES_ALONE)
+            goes = bool(set(tokens[at:said_from]) - _DELIVERY["goes_alone"])
             earlier = number - 1
             if at != start and earlier >= 0:
                 return None
             if earlier >= 1 and mentions[earlier].type not in kinds:  # "from the kitchen to the office"
                 before = tokens[mentions[earlier - 1].end:mentions[earlier].start]
-                if before and before[0] in _DELIVERY["from"] and set(before) <= _DELIVERY["from"] | _DETERMINERS:
+                if before and before[0] in _DELIVERY["from"] and \
+                        set(before) <= _DELIVERY["from"] | _DELIVERY["determiners"]:
                     earlier -= 1
             if earlier < 0 or mentions[earlier].type not in kinds:
                 return None
@@ -310,17 +309,19 @@ class Lifter:
                                for t in things):
             return None  # "take the mug in the kitchen", where it is: which mug, not where to
         places = [number]
-        joining = LISTING | _DELIVERY["to"] | _DELIVERY["at"] | _DETERMINERS
+        joining = LISTING | _DELIVERY["to"] | _DELIVERY["at"] | _DELIVERY["determiners"]
         while places[-1] + 1 < len(mentions) and mentions[places[-1] + 1].type == place.type and \
                 "or" in (between := tokens[mentions[places[-1]].end:mentions[places[-1] + 1].start]) and \
                 set(between) <= joining:
             places.append(places[-1] + 1)  # "to the sink or the counter", "in the dock or in the mail room"
         return things, places, kinds[kind]
 
+    @cached_property
+    def _start(self):
+        return self.domain.initial_state()
+
     def _lies_at_start(self, atom: Atom) -> bool:
         """Whether the thing already lies at the place where the world starts."""
-        if self._start is None:
-            self._start = self.domain.initial_state()
         return self.domain.signal(atom, self._start) >= 0
 
     def _switch_at(self, tokens: Sequence[str], at: int) -> tuple[int, Switch] | None:

@@ -634,13 +634,12 @@ class _Reader:
         start_in = self.need(description, "start", "", dict)
         self.known(start_in, "start", ("at",))
         start = self.cell(start_in, "start", open_cells, levels)
-        self.reachable(start, open_cells, [("rooms", rooms), ("landmarks", landmarks), ("items", items),
-                                           ("devices", devices)])
         layout = Layout(width, height, levels, frozenset(open_cells), tuple(rooms), level_things, landmarks, items,
                         devices, start)
         atoms = self.atoms(self.need(description, "atoms", "", dict), layout)
         world_name = self.need(description, "name", "", str, name)
         world = FileWorld(layout, atoms, world_name, untimed, description, nouns)
+        self.reachable(world, [("rooms", rooms), ("landmarks", landmarks), ("items", items), ("devices", devices)])
         world.short_words = self.language(self.need(description, "language", "", dict, {}))
         return world
 
@@ -753,20 +752,13 @@ class _Reader:
                                                                      "each device needs actions of its own")
                 owner[action] = device.name
 
-    def reachable(self, start: Position, open_cells: set[Position], kinds) -> None:
+    def reachable(self, world: FileWorld, kinds) -> None:
         """Every room, landmark, item and device has a cell the robot can reach from the start
-        (moving between open cells, and up or down onto an open cell of the next level)."""
-        found, queue = {start}, deque([start])
-        while queue:
-            level, x, y = queue.popleft()
-            for near in ((level, x + 1, y), (level, x - 1, y), (level, x, y + 1), (level, x, y - 1),
-                         (level + 1, x, y), (level - 1, x, y)):
-                if near in open_cells and near not in found:
-                    found.add(near)
-                    queue.append(near)
+        (the world's own search: between open cells, and up or down onto the next level)."""
+        found = world._search(frozenset({world.layout.start}))  # (every move can be undone)
         for path, things in kinds:
             for number, thing in enumerate(things):
-                if not thing.cells & found:
+                if not any(cell in found for cell in thing.cells):
                     field = "mark" if path == "rooms" else "at"
                     self.fail(f"{path}[{number}].{field}", f"the robot can never reach the {thing.english} from the "
                                                            "start (no way through open cells)")
