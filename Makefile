@@ -43,7 +43,8 @@ bench: setup
 		dev_paper_outside_2 dev_paper_outside_3 dev_paper_outside_4 dev_paper_outside_5 dev_paper_outside_6 dev_paper_outside_7 dev_paper_outside_8 dev_paper_outside_9 dev_paper_outside_10 dev_paper_outside_11 \
 		cleanup_dev drone_dev cleanup_crowd_dev heldout heldout_paper cleanup_heldout drone_heldout \
 		cleanup_dev_2 drone_dev_2 warehouse_dev office_dev bakery_dev lab_dev postoffice_dev hotel_dev cleanup_heldout_2 drone_heldout_2 \
-		clinic_heldout kitchen_heldout garage_heldout clinic_deliveries_heldout kitchen_deliveries_heldout museum_heldout; do \
+		clinic_heldout kitchen_heldout garage_heldout clinic_deliveries_heldout kitchen_deliveries_heldout museum_heldout \
+		small_office_dev library_dev lifts_heldout; do \
 		$(VENV)/bin/dialoguestl bench benchmarks/$$set.json --json benchmarks/results/$$set.json \
 			--markdown benchmarks/results/$$set.md > /dev/null && grep '^| overall' benchmarks/results/$$set.md \
 			|| exit 1; done  # the held-out sets' misses are not for reading

@@ -186,6 +186,20 @@ def test_learn_errors_are_one_line(capsys, tmp_path):
     assert "formula ends early" in capsys.readouterr().err
 
 
+def test_a_failed_learn_tells_the_questions_and_answers_that_led_there(capsys):
+    """The oracle's task is none the sentence can say: each answer rules a reading out, and
+    when none is left the exchanges are printed before the one error line."""
+    argv = ["learn", RUNNING_SENTENCE, "--state", "lamp=off", "--demo", str(DEMO), "--user", "oracle:F[0,15](fireOff)"]
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    assert captured.out.startswith("Q: Within how many seconds should the task be done?\nA: 15\nQ: ")
+    assert "A: does not apply" in captured.out
+    assert captured.err.count("\n") == 1 and "does not apply, you said, so the task is not" in captured.err
+    assert main([*argv, "--json"]) == 2
+    told = json.loads(capsys.readouterr().out)
+    assert told["formula"] is None and told["questions"][0]["answer"] == 15 and "does not apply" in told["error"]
+
+
 def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_tasks_file):
     tasks = json.loads(paper_tasks_file.read_text())
     small = {"world": "paper", "tasks": [tasks["tasks"][2], tasks["tasks"][6], tasks["tasks"][7]]}
@@ -201,6 +215,10 @@ def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_tasks_file):
     rows = report["sentences"]
     assert [r["correct"] for r in rows] == [True, True, True]
     assert {"task", "sentence", "predicted", "correct", "enumerated", "interactions", "questions", "seconds"} <= set(rows[0])
+    for row in rows:  # each question with the oracle's answer
+        assert [e["question"] for e in row["exchanges"]] == row["questions"]
+        assert all({"kind", "question", "answer"} == set(e) for e in row["exchanges"])
+    assert any(row["exchanges"] for row in rows)
     assert report["overall"]["sentences"] == 3 and report["overall"]["success_rate"] == 1.0
     assert {"sentences", "success_rate", "mean_enumerated", "mean_interactions", "median_seconds", "mean_seconds"} <= set(
         report["tasks"][0])

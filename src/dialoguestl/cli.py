@@ -204,6 +204,10 @@ def _world_command(args: argparse.Namespace) -> int:
     print(f"actions     {' '.join(domain.actions)}")
     settings = "; ".join(f"{name}={'|'.join(words)}" for name, words in domain.settings.items())
     print(f"settings    {settings or 'none'}")
+    for line in getattr(domain, "physics", list)():
+        print(line)
+    for warning in getattr(domain, "warnings", ()):
+        print(f"warning     {warning}")
     print(domain.ascii_art([domain.initial_state()]))
     return 0
 
@@ -282,7 +286,7 @@ def _user(spec: str, domain, overrides):
 
 
 def _learn_command(args: argparse.Namespace) -> int:
-    from dialoguestl.dialogue import Session
+    from dialoguestl.dialogue import AnswerError, Session, SessionError
 
     domain = load_domain(args.world or "paper", Path.cwd())
     overrides = _overrides(args.state)
@@ -290,16 +294,22 @@ def _learn_command(args: argparse.Namespace) -> int:
     positives = [load_demo(path) for path in args.demo]
     negatives = [load_demo(path) for path in args.negative or []]
     user = _user(args.user, domain, overrides)
-    result = Session(domain, args.sentence, positives, user, negatives, overrides,
-                     untimed=True if args.untimed else None).run()
+    session = Session(domain, args.sentence, positives, user, negatives, overrides,
+                      untimed=True if args.untimed else None)
+    try:
+        result = session.run()
+    except (SessionError, AnswerError) as error:  # the story first, the questions and answers that led there, then the error
+        if args.json:
+            print(json.dumps({"formula": None, "error": str(error),
+                              "questions": [e.to_json() for e in session.exchanges]}, indent=2))
+        elif args.user != "terminal":  # (at the terminal the user saw them)
+            _print_exchanges(session.exchanges)
+        raise
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
         return 0
     if args.user != "terminal":
-        for exchange in result.exchanges:
-            answer = exchange.answer
-            shown = ("yes" if answer else "no") if isinstance(answer, bool) else answer
-            print(f"Q: {exchange.question.text}\nA: {shown}")
+        _print_exchanges(result.exchanges)
     print(f"formula       {result.formula}")
     print(f"english       {result.english}")
     if result.ruled_out:
@@ -310,6 +320,14 @@ def _learn_command(args: argparse.Namespace) -> int:
         print(f"note          {note}")
     print(f"interactions  {result.interactions}, candidates enumerated {result.enumerated}, {result.seconds * 1e3:.0f} ms")
     return 0
+
+
+def _print_exchanges(exchanges) -> None:
+    for exchange in exchanges:
+        answer = exchange.answer
+        shown = ("yes" if answer else "no") if isinstance(answer, bool) else answer
+        print(f"Q: {exchange.question.text}\nA: {shown}")
+    sys.stdout.flush()  # (before the error line on stderr)
 
 
 def _bench_command(args: argparse.Namespace) -> int:

@@ -287,3 +287,21 @@ def test_two_devices_sharing_an_action_is_an_error_naming_the_field():
                                    "actions": {"lampOn": "on", "fanOff": "off"}})
     with pytest.raises(WorldError, match=r"devices\[1\]\.actions\.lampOn: is also an action of the device 'lamp'"):
         read_world(description, "workshop")
+
+
+def test_the_format_documents_worlds_that_load():
+    """Each whole world in docs/world-format.md reads, and the office example is the shipped
+    file's own plan, lift and door."""
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).parents[2]
+    blocks = [json.loads(b) for b in re.findall(r"```json\n(.*?)```", (root / "docs" / "world-format.md").read_text(),
+                                                re.S) if b.lstrip().startswith("{\n")]
+    worlds = {block["name"]: read_world(block, block["name"]) for block in blocks}
+    assert set(worlds) == {"small_office", "cleanup"}
+    shipped_office = read_world(json.loads((root / "examples" / "small_office.json").read_text()), "small_office")
+    documented = worlds["small_office"].layout
+    assert (documented.open, documented.lifts, documented.start) == (
+        shipped_office.layout.open, shipped_office.layout.lifts, shipped_office.layout.start)
+    assert worlds["small_office"].doors.keys() == shipped_office.doors.keys()

@@ -69,3 +69,24 @@ def test_a_reading_question_is_answered_with_the_choice_buttons(client, drone, m
     chosen = next(c for c in question["choices"] if c["value"] == str(ordered))
     done = client.post(f"/api/sessions/{view['id']}/answers", json={"answer": chosen["value"], "question": 1}).json()
     assert done["result"]["formula"] == str(ordered)
+
+
+def test_a_delivery_through_a_lift_and_a_door_in_the_example_office(tmp_path):
+    """The README's example world on the page: its door's actions have a key, a delivery's
+    dialogue ends with where the item lies, and the picture shows the door opened."""
+    from pathlib import Path
+
+    office = load_domain(str(Path(__file__).parents[2] / "examples" / "small_office.json"), Path.cwd())
+    with TestClient(create_app(tmp_path / "s.sqlite3", office, language_for(office)), base_url=LOCAL) as client:
+        world = client.get("/api/world").json()
+        assert ["openDoor", "closeDoor"] in world["keys"].values()
+        target = parse("F[0,inf](itemIn(laptop, meeting))")
+        walk = list(plan(office, target).actions)
+        body = {"sentence": "take the laptop to the meeting room", "demos": [{"actions": walk, "positive": True}],
+                "settings": {}}
+        view = client.post("/api/sessions", json=body).json()
+        assert view["status"] == "done" and view["result"]["formula"] == str(target), view
+        # just before and just after opening: the robot stands still, only the door changes
+        pictures = [client.post("/api/world/picture", json={"settings": {}, "actions": walk[:n]}).content
+                    for n in (walk.index("openDoor"), walk.index("openDoor") + 1)]
+        assert pictures[0] != pictures[1]

@@ -28,19 +28,21 @@ def run_benchmark(benchmark: Benchmark) -> dict:
             user = OracleUser(task.target, benchmark.domain, task.overrides)
             began = time.perf_counter()
             row = {"task": task.id, "type": task.type, "sentence": sentence, "predicted": None, "correct": False,
-                   "enumerated": 0, "interactions": 0, "questions": [], "error": None}
+                   "enumerated": 0, "interactions": 0, "questions": [], "exchanges": [], "error": None}
             session = None
             try:
                 session = Session(benchmark.domain, sentence, task.positives, user, task.negatives, task.overrides, language)
                 result = session.run()
                 row.update(predicted=str(result.formula), correct=_same(result.formula, task.target, benchmark.domain),
                            enumerated=result.enumerated, interactions=result.interactions,
-                           questions=[e.question.text for e in result.exchanges])
+                           questions=[e.question.text for e in result.exchanges],
+                           exchanges=[e.to_json() for e in result.exchanges])
             except Exception as error:  # a sentence that makes the system fail is recorded, and the run goes on
                 row["error"] = f"{type(error).__name__}: {error}"
                 if session is not None:
                     row["interactions"] = len(session.exchanges)
                     row["questions"] = [e.question.text for e in session.exchanges]
+                    row["exchanges"] = [e.to_json() for e in session.exchanges]  # what led to the error
             row["seconds"] = time.perf_counter() - began
             rows.append(row)
     tasks = []

@@ -17,6 +17,7 @@ WALL = (70, 70, 78)
 GRID = (205, 200, 190)
 PATH = (30, 30, 30)
 ROBOT = (20, 20, 20)
+DOOR = (120, 72, 40)  # a closed door's frame
 
 
 def _origin(world: FileWorld, level: int) -> tuple[int, int]:
@@ -68,9 +69,18 @@ def draw(world: FileWorld, trace: Sequence[WorldState], current: bool = False) -
             cells = sorted((c for c in room.cells if c[0] == level), key=lambda c: (c[2], c[1]))
             x0, y0, _, _ = _box(world, cells[0])
             pen.text((x0 + 3, y0 + 2), room.name, fill=tuple(c * 11 // 20 for c in _tint(room.colour, 1.0)), font=font)
+    for lift in layout.lifts or ():  # two arrows, up and down, at the right of each of its cells
+        for cell in lift.cells:
+            _, y = _centre(world, cell)
+            x = _box(world, cell)[2] - 8
+            for sign in (-1, 1):
+                tip = y + sign * 14
+                pen.polygon([(x - 5, tip - sign * 7), (x + 5, tip - sign * 7), (x, tip)], fill=(70, 70, 90))
     devices = dict(state.devices)
     for device in layout.devices:
         cell = next(iter(device.cells))
+        if device.passable and devices[device.name] not in device.passable:  # a closed door: a bar across its cell
+            pen.rectangle(_box(world, cell, 2), fill=DOOR)
         pen.rectangle(_box(world, cell, 6), fill=(250, 250, 250), outline=(40, 40, 40))
         pen.text(_centre(world, cell), f"{device.name}\n{devices[device.name]}", fill=(20, 20, 20), font=font,
                  anchor="mm", align="center")
@@ -99,22 +109,47 @@ def _path(world: FileWorld, pen: ImageDraw.ImageDraw, trace: Sequence[WorldState
                 pen.ellipse(_box(world, cell, 5), outline=PATH, width=2)
 
 
+# Symbols for the things of a world that no room's mark takes, tried in turn after a thing's
+# own first choice; the characters of the picture itself are never among them.
+_SYMBOLS = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789&%$!?+~^<>=/|"
+_DRAWN = {"#": "wall", ".": "floor", "*": "the path", "@": "the robot now"}
+
+
+def symbols(world: FileWorld) -> dict[str, str]:
+    """Each landmark, item, device and lift's symbol in the text picture (by its name): its
+    number, or its name's first letter in lower case, or '=' for a lift, unless a room's mark
+    or another thing has it, else the first free one."""
+    layout = world.layout
+    taken = {room.mark for room in layout.rooms} | set(_DRAWN)
+    out = {}
+    things = [(mark, mark.name[0]) for mark in layout.landmarks]
+    things += [(thing, thing.name[0].lower()) for thing in (*layout.items, *layout.devices)]
+    things += [(lift, "=") for lift in layout.lifts or ()]
+    for thing, first in things:
+        symbol = next(c for c in (first, *_SYMBOLS) if c not in taken)
+        taken.add(symbol)
+        out[thing.name] = symbol
+    return out
+
+
 def ascii_art(world: FileWorld, trace: Sequence[WorldState]) -> str:
-    """Each level as rows of characters: ``#`` wall, a room's mark (its name's first letter
-    in lower case), ``.`` open floor, a landmark's name, ``*`` the path, ``@`` the robot now."""
+    """Each level as rows of characters, the trace's last state: ``#`` wall, ``.`` open floor,
+    each room by its own mark, ``*`` the path, ``@`` the robot now, and landmarks, items (where
+    they lie), devices and lifts by symbols no mark has; a legend under it says which is what."""
     layout = world.layout
     state, visited = trace[-1], {s.robot for s in trace}
-    marks: dict[Position, str] = {}
-    for room in layout.rooms:
-        for cell in room.cells:
-            marks[cell] = room.name[0].lower()
+    symbol = symbols(world)
+    rooms: dict[Position, str] = {cell: room.mark for room in layout.rooms for cell in room.cells}
+    things: dict[Position, str] = {}
+    for lift in layout.lifts or ():
+        things |= {cell: symbol[lift.name] for cell in lift.cells}
     for mark in layout.landmarks:
-        marks[next(iter(mark.cells))] = mark.name[0]
+        things[next(iter(mark.cells))] = symbol[mark.name]
     for device in layout.devices:
-        marks[next(iter(device.cells))] = device.name[0].upper()
+        things[next(iter(device.cells))] = symbol[device.name]
     for name, cell in state.items:
         if cell is not None:
-            marks[cell] = name[0].upper()
+            things[cell] = symbol[name]
     rows = []
     for y in range(layout.height):
         parts = []
@@ -126,13 +161,33 @@ def ascii_art(world: FileWorld, trace: Sequence[WorldState]) -> str:
                     row += "@"
                 elif cell not in layout.open:
                     row += "#"
-                elif cell in visited and cell not in marks:
+                elif cell in things:
+                    row += things[cell]
+                elif cell in visited:
                     row += "*"
                 else:
-                    row += marks.get(cell, ".")
+                    row += rooms.get(cell, ".")
             parts.append(row)
         rows.append("   ".join(parts))
     if layout.levels > 1:
         header = "   ".join(t.english.ljust(layout.width) for t in layout.level_things)
         rows.insert(0, header.rstrip())
-    return "\n".join(rows)
+    devices = dict(state.devices)
+    legend = [f"{room.mark} {room.english}" for room in layout.rooms]
+    legend += [f"{symbol[mark.name]} {mark.english}" for mark in layout.landmarks]
+    legend += [f"{symbol[item.name]} {item.english}" for item in layout.items]
+    legend += [f"{symbol[device.name]} {device.english} ({devices[device.name]})" for device in layout.devices]
+    legend += [f"{symbol[lift.name]} {lift.english}" for lift in layout.lifts or ()]
+    legend += [f"{c} {meaning}" for c, meaning in _DRAWN.items()]
+    return "\n".join([*rows, *_packed(legend, max(72, len(rows[-1])))])
+
+
+def _packed(entries: Sequence[str], width: int) -> list[str]:
+    """The entries in lines of at most ``width`` characters, none split."""
+    lines = [""]
+    for entry in entries:
+        if lines[-1] and len(lines[-1]) + 2 + len(entry) > width:
+            lines[-1] += ","
+            lines.append("")
+        lines[-1] += f", {entry}" if lines[-1] else entry
+    return lines

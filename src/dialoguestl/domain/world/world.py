@@ -11,10 +11,10 @@ where ``a`` holds and the planner's lower bound is the signal itself.
 
 from __future__ import annotations
 
+import heapq
 import json
 import math
 import re
-from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import cached_property
@@ -61,6 +61,8 @@ class Thing:
     states: tuple[str, ...] = ()  # a device's states
     actions: Mapping[str, str] | None = None  # a device's action -> the state it sets
     start: str | None = None  # a device's state at the start
+    passable: tuple[str, ...] = ()  # a door's states that let the robot onto its cell
+    mark: str | None = None  # a room's character in the map
 
     @property
     def symbol(self) -> str | int:
@@ -80,6 +82,7 @@ class Layout:
     items: tuple[Thing, ...]
     devices: tuple[Thing, ...]
     start: Position
+    lifts: tuple[Thing, ...] | None = None  # where the robot may climb (each a cell on its levels); None: anywhere
 
 
 # Words of a device's actions and phrases that say no state of their own ("turn_on", "keep the
@@ -120,8 +123,9 @@ class FileWorld(Domain):
         self.untimed = untimed
         self.description = description  # as read: what `dialoguestl world` prints
         self.nouns = nouns  # parameter type -> the nouns every one of its things answers to
-        self._distances: dict[frozenset[Position], dict[Position, int]] = {}
+        self._distances: dict[tuple[frozenset[Position], frozenset[Position]], dict[Position, int]] = {}
         self.short_words: Mapping[str, str] = {}  # the file's abbreviations ("fl": "floor")
+        self.warnings: tuple[str, ...] = ()  # what the file may not mean, each naming its field
 
     @classmethod
     def built_in(cls, name: str) -> FileWorld:
@@ -205,15 +209,9 @@ class FileWorld(Domain):
 
     def step(self, state: WorldState, action: str) -> WorldState:
         where = f"at {self.describe_position(state.robot)}"
-        if action in MOVES:
-            dx, dy = MOVES[action]
-            level, x, y = state.robot
-            target = (level, x + dx, y + dy)
-            return replace(state, robot=target) if target in self.layout.open else state
-        if action in CLIMBS and self.layout.levels > 1:
-            level, x, y = state.robot
-            target = (level + CLIMBS[action], x, y)
-            return replace(state, robot=target) if target in self.layout.open else state
+        if action in MOVES or (action in CLIMBS and self.layout.levels > 1):
+            target = self._moved(state.robot, action)
+            return replace(state, robot=target) if target is not None and target not in self._closed(state) else state
         if action == self.idle_action:
             return state
         verb, _, name = action.partition(":")
@@ -222,58 +220,127 @@ class FileWorld(Domain):
             return replace(state, items=tuple(items.items()))
         for device in self.layout.devices:
             if action in device.actions:
-                if state.robot not in device.cells:
+                if state.robot not in self.controls[device.name]:
                     cell = self.describe_position(next(iter(device.cells)))
-                    raise DemoError(f"'{action}' {where}: the {device.english} is at {cell}")
+                    beside = " or beside it" if device.passable else ""
+                    raise DemoError(f"'{action}' {where}: the {device.english} is at {cell}; act on its cell{beside}")
                 devices = dict(state.devices)
                 devices[device.name] = device.actions[action]
                 return replace(state, devices=tuple(devices.items()))
         raise DemoError(f"unknown action {action!r} {where}; actions are {', '.join(self.actions)}")
 
+    def _moved(self, cell: Position, action: str) -> Position | None:
+        """Where a move or a climb from ``cell`` leads, doors aside: None into a wall, off the
+        grid, or up or down where there is no lift."""
+        level, x, y = cell
+        if action in MOVES:
+            dx, dy = MOVES[action]
+            target = (level, x + dx, y + dy)
+        else:
+            target = (level + CLIMBS[action], x, y)
+            if self._lift_cells is not None and not (cell in self._lift_cells and target in self._lift_cells):
+                return None
+        return target if target in self.layout.open else None
+
+    @cached_property
+    def _lift_cells(self) -> frozenset[Position] | None:
+        """The cells a climb may start and end on (one lift to a cell, so two cells above one
+        another in this set are of the same lift); None: every open cell."""
+        lifts = self.layout.lifts
+        return None if lifts is None else frozenset(cell for lift in lifts for cell in lift.cells)
+
+    @cached_property
+    def doors(self) -> dict[Position, Thing]:
+        """Each door's cell, to the door."""
+        return {next(iter(device.cells)): device for device in self.layout.devices if device.passable}
+
+    @cached_property
+    def controls(self) -> dict[str, frozenset[Position]]:
+        """Each device's cells its actions work on: its own, and a door's open neighbours too
+        (it is opened from either side)."""
+        out = {}
+        for device in self.layout.devices:
+            cells = set(device.cells)
+            if device.passable:
+                cells |= {near for cell in device.cells for move in MOVES if (near := self._moved(cell, move))}
+            out[device.name] = frozenset(cells)
+        return out
+
+    def _closed(self, state: WorldState) -> frozenset[Position]:
+        """The cells of the doors closed in ``state``."""
+        if not self.doors:
+            return frozenset()
+        devices = dict(state.devices)
+        return frozenset(cell for cell, door in self.doors.items() if devices[door.name] not in door.passable)
+
+    @cached_property
+    def _openable(self) -> frozenset[Position]:
+        """The cells of the doors some action opens."""
+        return frozenset(cell for cell, door in self.doors.items() if set(door.actions.values()) & set(door.passable))
+
+    @cached_property
+    def sealed(self) -> frozenset[Position]:
+        """The cells of the doors closed at the start that no action opens: walls for good."""
+        return self._closed(self.initial_state()) - self._openable
+
     # Signals ---------------------------------------------------------------------------
 
-    def distance(self, position: Position, targets: frozenset[Position]) -> float:
-        """The fewest actions from ``position`` to any of ``targets`` (inf if none is reachable)."""
-        return self._search(targets).get(position, math.inf)
+    def distance(self, position: Position, targets: frozenset[Position], state: WorldState | None = None) -> float:
+        """The fewest actions from ``position`` to any of ``targets`` (inf if none is reachable),
+        with the doors as they are in ``state``; without one, every door that can be opened
+        counts as open."""
+        closed = self.sealed if state is None else self._closed(state)
+        return self._search(targets, closed).get(position, math.inf)
 
-    def _search(self, targets: frozenset[Position]) -> dict[Position, int]:
-        """Each cell's fewest actions to the targets, by breadth-first search backwards from
-        them (every move can be undone); kept for the next call."""
-        if targets in self._distances:
-            return self._distances[targets]
+    def _search(self, targets: frozenset[Position], closed: frozenset[Position] = frozenset()) -> dict[Position, int]:
+        """Each cell's fewest actions to the targets, searched backwards from them (every move
+        can be undone): a step onto a ``closed`` door's cell costs one action more, the one
+        that opens it from beside it, or cannot be taken if no action opens it or the robot
+        climbs onto it. Kept for the next call."""
+        key = (targets, closed)
+        if key in self._distances:
+            return self._distances[key]
         found = {cell: 0 for cell in targets if cell in self.layout.open}
-        queue = deque(found)
-        steps = [(0, dx, dy) for dx, dy in MOVES.values()] + [(d, 0, 0) for d in CLIMBS.values()]
+        queue = [(0, cell) for cell in sorted(found)]
         while queue:
-            cell = queue.popleft()
-            for dl, dx, dy in steps:
-                near = (cell[0] + dl, cell[1] + dx, cell[2] + dy)
-                if near in self.layout.open and near not in found:
-                    found[near] = found[cell] + 1
-                    queue.append(near)
-        self._distances[targets] = found
+            steps, cell = heapq.heappop(queue)
+            if steps > found[cell]:
+                continue
+            cost = 1
+            if cell in closed:
+                if cell not in self._openable:
+                    continue
+                cost = 2
+            for action in (*MOVES, *(CLIMBS if self.layout.levels > 1 else ())):
+                near = self._moved(cell, action)
+                if near is None or (cost == 2 and action in CLIMBS):
+                    continue
+                if steps + cost < found.get(near, math.inf):
+                    found[near] = steps + cost
+                    heapq.heappush(queue, (steps + cost, near))
+        self._distances[key] = found
         return found
 
     def _signal(self, kind: AtomKind):
         layout = self.layout
 
-        def reach(position: Position, cells: frozenset[Position]) -> float:
-            return 1.0 if position in cells else -self.distance(position, cells)
+        def reach(state: WorldState, cells: frozenset[Position]) -> float:
+            return 1.0 if state.robot in cells else -self.distance(state.robot, cells, state)
 
         if kind.kind == "in_room":
             cells = {room.name: room.cells for room in layout.rooms}
-            return lambda state, room: reach(state.robot, cells[room])
+            return lambda state, room: reach(state, cells[room])
         if kind.kind == "on_level":
             cells = {thing.number: thing.cells for thing in layout.level_things}
-            return lambda state, level: reach(state.robot, cells[level])
+            return lambda state, level: reach(state, cells[level])
         if kind.kind == "at_landmark":
             cells = {mark.symbol: mark.cells for mark in layout.landmarks}
-            return lambda state, mark: reach(state.robot, cells[mark])
+            return lambda state, mark: reach(state, cells[mark])
 
         if kind.kind == "holding":
             def holding(state: WorldState, item: str) -> float:
                 cell = dict(state.items)[item]
-                return 1.0 if cell is None else -self.distance(state.robot, frozenset({cell})) - 1.0
+                return 1.0 if cell is None else -self.distance(state.robot, frozenset({cell}), state) - 1.0
 
             return holding
         if kind.kind in PLACED:
@@ -286,18 +353,19 @@ class FileWorld(Domain):
                 cells = places[place]
                 cell = dict(state.items)[item]
                 if cell is None:
-                    return -self.distance(state.robot, cells) - 1.0
+                    return -self.distance(state.robot, cells, state) - 1.0
                 if cell in cells:
                     return 1.0
-                return -self.distance(state.robot, frozenset({cell})) - self.distance(cell, cells) - 2.0
+                return -self.distance(state.robot, frozenset({cell}), state) - self.distance(cell, cells) - 2.0
 
             return lies_in
         device = next(d for d in layout.devices if d.name == kind.device)
+        controls = self.controls[device.name]
 
         def in_state(state: WorldState) -> float:
             if dict(state.devices)[device.name] == kind.state:
                 return 1.0
-            return -self.distance(state.robot, device.cells) - 1.0
+            return -self.distance(state.robot, controls, state) - 1.0
 
         return in_state
 
@@ -366,17 +434,17 @@ class FileWorld(Domain):
         return type(atom)(opposite, atom.args) if opposite else super().complement(atom)
 
     def relevant_part(self, state: WorldState, atoms) -> tuple:
-        """The robot's cell, the items the atoms name (held, or where they lie) and the devices
-        they name: an item moves only when picked up or dropped, a device changes only by its
-        own actions."""
+        """The robot's cell, the items the atoms name (held, or where they lie), the devices
+        they name and the doors: an item moves only when picked up or dropped, a device
+        changes only by its own actions, and a door says where the robot can go."""
         items = {atom.args[0] for atom in atoms if self._kinds[atom.name].kind in ("holding", *PLACED)}
-        devices = {self._kinds[atom.name].device for atom in atoms}
+        devices = {self._kinds[atom.name].device for atom in atoms} | {door.name for door in self.doors.values()}
         return (state.robot, tuple(p for p in state.items if p[0] in items),
                 tuple(p for p in state.devices if p[0] in devices))
 
     def reach_steps(self) -> int:
         """Twice the farthest any open cell is from the start (every move can be undone)."""
-        return 2 * max(d for d in self._search(frozenset({self.layout.start})).values())
+        return 2 * max(d for d in self._search(frozenset({self.layout.start}), self.sealed).values())
 
     @cached_property
     def _kinds(self) -> dict[str, AtomKind]:
@@ -440,8 +508,10 @@ class FileWorld(Domain):
         return np.array(values, dtype=np.float32)
 
     def randomize(self, state: WorldState, rng: np.random.Generator) -> WorldState:
-        """The robot on a random open cell."""
-        return replace(state, robot=self._cells[int(rng.integers(len(self._cells)))])
+        """The robot on a random open cell (not in a closed doorway)."""
+        closed = self._closed(state)
+        cells = [cell for cell in self._cells if cell not in closed] if closed else self._cells
+        return replace(state, robot=cells[int(rng.integers(len(cells)))])
 
     def training_phrases(self) -> Mapping[str, Sequence[str]]:
         """Each atom's phrases: the file's own, and the templates of its kind
@@ -471,6 +541,22 @@ class FileWorld(Domain):
         return out
 
     # Messages and pictures -------------------------------------------------------------
+
+    def physics(self) -> list[str]:
+        """What `dialoguestl world` says of where the robot may climb and which doors block it."""
+        lines = []
+        layout = self.layout
+        if layout.levels > 1 and layout.lifts is None:
+            lines.append("climbs      anywhere: up or down onto the same cell, where it is open (the file names no lifts)")
+        for lift in layout.lifts or ():
+            served = sorted(cell[0] + 1 for cell in lift.cells)
+            _, x, y = next(iter(lift.cells))
+            lines.append(f"climbs      at the {lift.english} ({x}, {y}), floors {served[0]} to {served[-1]}")
+        devices = dict(self.initial_state().devices)
+        for door in self.doors.values():
+            lines.append(f"door        the {door.english} at {self.describe_position(next(iter(door.cells)))}: passable "
+                         f"when {' or '.join(door.passable)} ({devices[door.name]} at the start)")
+        return lines
 
     def describe_position(self, position: Position) -> str:
         level, x, y = position
@@ -564,7 +650,7 @@ class _Reader:
             self.fail("the top level", "must be an object")
         for key in description:
             if key not in ("format", "name", "about", "untimed", "levels", "map", "nouns", "rooms", "landmarks",
-                           "items", "devices", "start", "atoms", "level_words", "language"):
+                           "items", "devices", "lifts", "start", "atoms", "level_words", "language"):
                 self.fail(key, "is not a field of a world file (see docs/world-format.md)")
         untimed = self.need(description, "untimed", "", bool, False)
         maps = self.need(description, "map", "", list)
@@ -610,7 +696,8 @@ class _Reader:
                     self.fail(f"{path}.colour", f"{short(colour)!r} is not a colour (a name such as 'red', or "
                                                 "'#rrggbb')")
             words = (*self.words(entry, path), *english.lower().split(), *nouns["room"])
-            rooms.append(Thing(room, english.lower(), tuple(dict.fromkeys(words)), colour, frozenset(cells)))
+            rooms.append(Thing(room, english.lower(), tuple(dict.fromkeys(words)), colour, frozenset(cells),
+                               mark=entry["mark"]))
         level_noun = (nouns["level"] or ("level",))[0]
         named = self.need(description, "level_words", "", dict, {})
         for key in named:
@@ -631,15 +718,23 @@ class _Reader:
         self.unique([*landmarks], "landmarks")
         self.unique([*items, *devices], "items and devices")
         self.actions_unique(devices)
+        lifts_in = self.need(description, "lifts", "", list, None)
+        lifts = None
+        if lifts_in is not None:
+            if levels == 1:
+                self.fail("lifts", "a world of one level has nothing to climb to")
+            lifts = tuple(self.lift(entry, f"lifts[{number}]", open_cells, levels) for number, entry in enumerate(lifts_in))
+            self.lifts_apart(lifts)
         start_in = self.need(description, "start", "", dict)
         self.known(start_in, "start", ("at",))
         start = self.cell(start_in, "start", open_cells, levels)
         layout = Layout(width, height, levels, frozenset(open_cells), tuple(rooms), level_things, landmarks, items,
-                        devices, start)
+                        devices, start, lifts)
         atoms = self.atoms(self.need(description, "atoms", "", dict), layout)
         world_name = self.need(description, "name", "", str, name)
         world = FileWorld(layout, atoms, world_name, untimed, description, nouns)
         self.reachable(world, [("rooms", rooms), ("landmarks", landmarks), ("items", items), ("devices", devices)])
+        world.warnings = self.warnings(world)
         world.short_words = self.language(self.need(description, "language", "", dict, {}))
         return world
 
@@ -715,7 +810,8 @@ class _Reader:
         if not isinstance(entry, Mapping):
             self.fail(path, "must be an object")
         device = path.startswith("devices")
-        self.known(entry, path, ("name", "at", "english", "words", *(("states", "state", "actions") if device else ())))
+        self.known(entry, path, ("name", "at", "english", "words",
+                                 *(("states", "state", "actions", "passable") if device else ())))
         symbol = self.name(entry, path, numbered)
         number = int(symbol) if numbered and _NUMBER.match(symbol) else None
         noun = nouns[0] if nouns else path.split("[")[0].rstrip("s")
@@ -740,7 +836,59 @@ class _Reader:
         start = self.need(entry, "state", path, str, states[0])
         if start not in states:
             self.fail(f"{path}.state", f"{start!r} is not one of the states {', '.join(states)}")
-        return replace(point, states=tuple(states), actions=dict(actions), start=start)
+        passable = self.need(entry, "passable", path, list, [])
+        for state in passable:
+            if state not in states:
+                self.fail(f"{path}.passable", f"{short(json.dumps(state))} is not one of the states {', '.join(states)}")
+        if passable and set(passable) == set(states):
+            self.fail(f"{path}.passable", "lists every state, so the door never blocks; list the states it lets "
+                                          "the robot through in (\"open\")")
+        return replace(point, states=tuple(states), actions=dict(actions), start=start,
+                       passable=tuple(dict.fromkeys(passable)))
+
+    def lift(self, entry: object, path: str, open_cells, levels: int) -> Thing:
+        """A lift or stairs: a cell of the plan and the levels it joins, in a run (default:
+        all); the robot climbs only between two of them."""
+        if not isinstance(entry, Mapping):
+            self.fail(path, "must be an object")
+        self.known(entry, path, ("at", "levels", "english", "words"))
+        at = self.need(entry, "at", path, list)
+        if len(at) != 2 or not all(isinstance(v, int) and not isinstance(v, bool) for v in at):
+            self.fail(f"{path}.at", f"must be [x, y] (its levels are in \"levels\"), not {short(json.dumps(at))}")
+        served = self.need(entry, "levels", path, list, list(range(1, levels + 1)))
+        if (len(served) < 2 or not all(isinstance(v, int) and not isinstance(v, bool) for v in served)
+                or sorted(served) != list(range(min(served), min(served) + len(served)))):
+            self.fail(f"{path}.levels", f"must be two or more levels in a run, such as [1, 2, 3], not "
+                                        f"{short(json.dumps(served))}")
+        if not (1 <= min(served) and max(served) <= levels):
+            self.fail(f"{path}.levels", f"are levels 1 to {levels}, not {short(json.dumps(served))}")
+        cells = frozenset((level - 1, at[0], at[1]) for level in served)
+        for level in sorted(served):
+            if (level - 1, at[0], at[1]) not in open_cells:
+                self.fail(f"{path}.at", f"{json.dumps(at)} is a wall or off the map on level {level}")
+        english = self.english(entry, path, "lift")
+        words = (*self.words(entry, path), *english.lower().split())
+        return Thing(f"lift{path.split('[')[1].rstrip(']')}", english.lower(), tuple(dict.fromkeys(words)), cells=cells)
+
+    def lifts_apart(self, lifts: Sequence[Thing]) -> None:
+        """No two lifts on one cell (their levels would merge into one lift)."""
+        seen: dict[tuple[int, int], int] = {}
+        for number, lift in enumerate(lifts):
+            _, x, y = next(iter(lift.cells))
+            if (x, y) in seen:
+                self.fail(f"lifts[{number}].at", f"[{x}, {y}] is also where lifts[{seen[x, y]}] is; give one lift "
+                                                 "all its levels")
+            seen[x, y] = number
+
+    def warnings(self, world: FileWorld) -> tuple[str, ...]:
+        """What a file may mean but likely does not: a door closed at the start that no
+        action opens (the robot can never pass it)."""
+        out = []
+        for number, device in enumerate(world.layout.devices):
+            if next(iter(device.cells)) in world.sealed:
+                out.append(f"devices[{number}].passable: the {device.english} is closed at the start and no action "
+                           "opens it, so the robot can never pass it")
+        return tuple(out)
 
     def actions_unique(self, devices: Sequence[Thing]) -> None:
         """No two devices share an action (one of them could never be used)."""
@@ -754,14 +902,18 @@ class _Reader:
 
     def reachable(self, world: FileWorld, kinds) -> None:
         """Every room, landmark, item and device has a cell the robot can reach from the start
-        (the world's own search: between open cells, and up or down onto the next level)."""
-        found = world._search(frozenset({world.layout.start}))  # (every move can be undone)
+        (the world's own search: between open cells, up or down where it may climb, and
+        through every door some action opens)."""
+        found = world._search(frozenset({world.layout.start}), world.sealed)  # (every move can be undone)
         for path, things in kinds:
             for number, thing in enumerate(things):
-                if not any(cell in found for cell in thing.cells):
+                cells = world.controls[thing.name] if path == "devices" else thing.cells
+                if not any(cell in found for cell in cells):
                     field = "mark" if path == "rooms" else "at"
+                    ways = "open cells" + (", lifts" if world.layout.lifts is not None else "") + (
+                        " and doors it can open" if world.doors else "")
                     self.fail(f"{path}[{number}].{field}", f"the robot can never reach the {thing.english} from the "
-                                                           "start (no way through open cells)")
+                                                           f"start (no way through {ways})")
 
     def unique(self, things: Sequence[Thing], path: str) -> None:
         seen = set()
