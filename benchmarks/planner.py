@@ -19,17 +19,31 @@ import tracemalloc
 from pathlib import Path
 
 from dialoguestl.domain import load_benchmark, load_domain
+from dialoguestl.domain.world import read_world
 from dialoguestl.rl.planner import plan
 from dialoguestl.stl import parse
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE / "worlds"))
+from scaled import scaled_drone  # noqa: E402  (the benchmark's own world maker)
 RESULTS = HERE / "results"
 HARDEST = "F[0,30](itemOnRobot(greenCube) & F[0,10](robotAt(0,0)))"
-GOALS = ["itemOnRobot(greenCube)", "robotSittingOnChair", "fireOff", "chargerPlugged"]
+GOALS = ["itemOnRobot(greenCube)", "robotSittingOnChair", "fireOff", "chargerPlugged", "lampOn", "doorOpen",
+         "itemOnRobot(key)", "itemOnRobot(purpleCube)"]
+GOAL_SETTINGS = {"lamp": "off", "fire": "on", "door": "closed"}  # (so that each step has something to do)
 # a step, then a state kept for a time after it (the hotel a helper wrote): the bound counts the
 # samples the keeping needs, or the search tries every time of arrival (past 100,000 nodes before)
 KEPT_AFTER = ["F[0,40](robotIn(r12) & G[0,30](lightOn))", "F[0,40](itemIn(towels, r12) & G[0,30](lightOn))",
               "F[0,25](dishwasherOn & G[0,60](dishwasherOn))"]
+
+
+# three things fetched, or delivered, in a given order in the two-floor clinic a helper wrote
+FETCHES = ["F[0,inf](itemOnRobot(meds) & F[0,inf](itemOnRobot(linen) & F[0,inf](itemOnRobot(files))))",
+           "F[0,inf](itemIn(meds, ward) & F[0,inf](itemIn(linen, ward) & F[0,inf](itemIn(files, ward))))"]
+LANDMARKS = [f"robotAtLandmark({n})" for n in range(1, 6)]
+# the drone world stretched (benchmarks/worlds/scaled.py): a 3-step and a 6-goal sequence
+BIG = [(40, 5, "F[0,inf](robotAtLandmark(1) & F[0,inf](robotAtLandmark(2) & F[0,inf](robotAtLandmark(3))))"),
+       (60, 5, "F[0,inf](" + " & F[0,inf](".join(LANDMARKS + ["robotOnFloor(1)"]) + ")" * 6)]
 
 
 def sequence(goals: list[str], bound: int) -> str:
@@ -40,18 +54,20 @@ def sequence(goals: list[str], bound: int) -> str:
     return f"F[0,{bound}]({text})"
 
 
-def measure(world, text: str, settings: dict) -> dict:
+def measure(world, text: str, settings: dict, memory: bool = True) -> dict:
+    """One plan's time, and (``memory``) its search's peak memory in a second run."""
     formula = parse(text)
     start = time.perf_counter()
     result = plan(world, formula, settings)
     seconds = time.perf_counter() - start
-    tracemalloc.start()
-    plan(world, formula, settings)
-    peak = tracemalloc.get_traced_memory()[1]
-    tracemalloc.stop()
-    return {"formula": text, "settings": settings, "seconds": round(seconds, 3), "explored": result.explored,
-            "length": None if result.actions is None else len(result.actions), "complete": result.complete,
-            "search_mb": round(peak / 1e6, 1)}
+    row = {"formula": text, "settings": settings, "seconds": round(seconds, 3), "explored": result.explored,
+           "length": None if result.actions is None else len(result.actions), "complete": result.complete}
+    if memory:
+        tracemalloc.start()
+        plan(world, formula, settings)
+        row["search_mb"] = round(tracemalloc.get_traced_memory()[1] / 1e6, 1)
+        tracemalloc.stop()
+    return row
 
 
 def command(text: str) -> dict:
@@ -73,20 +89,26 @@ def main() -> None:
     rows.append(dict(measure(world, HARDEST, {}), task="hardest"))
     horizon = [dict(measure(world, f"F[0,{b}](itemOnRobot(greenCube) & F[0,{b}](robotAt(0,0)))", {}), bound=b)
                for b in (10, 20, 30, 40, 60)]
-    goals = [dict(measure(world, sequence(GOALS[:k], 40), {}), goals=k) for k in range(1, len(GOALS) + 1)]
+    goals = [dict(measure(world, sequence(GOALS[:k], 40), GOAL_SETTINGS if k > 4 else {}), goals=k)
+             for k in range(1, len(GOALS) + 1)]
     hotel = load_domain("worlds/hotel.json", HERE)
     kept = [dict(measure(hotel, text, {}), world="hotel") for text in KEPT_AFTER]
+    clinic = load_domain("worlds/clinic.json", HERE)
+    fetches = [dict(measure(clinic, text, {}), world="clinic") for text in FETCHES]
+    big = [dict(measure(read_world(scaled_drone(side, floors), "big"), text, {}, memory=False),
+                world=f"drone {side}x{side}x{floors}") for side, floors, text in BIG]
     report = {
         "benchmark": "planner", "command": "python benchmarks/planner.py", "machine": f"{platform.machine()}, 2 cores",
         "hardest_command": cli, "paper_tasks_and_hardest": rows, "by_bound": horizon, "by_goals": goals,
-        "kept_after_a_step": kept,
+        "kept_after_a_step": kept, "ordered_fetches": fetches, "big_worlds": big,
     }
     RESULTS.mkdir(exist_ok=True)
     (RESULTS / "planner.json").write_text(json.dumps(report, indent=2) + "\n")
     lines = ["| formula | plan length | states explored | seconds | search memory (MB) |", "|---|---|---|---|---|"]
-    for row in rows + horizon + goals + kept:
-        lines.append(f"| `{row['formula']}` | {row['length']} | {row['explored']:,} | {row['seconds']} | "
-                     f"{row['search_mb']} |")
+    for row in rows + horizon + goals + kept + fetches + big:
+        where = f" ({row['world']})" if "world" in row else ""
+        lines.append(f"| `{row['formula']}`{where} | {row['length']} | {row['explored']:,} | {row['seconds']} | "
+                     f"{row.get('search_mb', '')} |")
     lines.append(f"\n`dialoguestl plan \"{HARDEST}\"`: {cli['seconds']} s, {cli['max_rss_mb']} MB resident "
                  f"(fresh process, imports included)")
     (RESULTS / "planner.md").write_text("\n".join(lines) + "\n")

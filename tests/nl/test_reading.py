@@ -233,8 +233,11 @@ def test_a_devices_state_is_read_within_its_clause_past_where_it_is():
     from pathlib import Path
 
     office = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent))
-    lifted = office.lift("the lights of the meeting room are on. switch them off")
+    lifted = office.lift("the lights near the meeting room are on. switch them off")
     assert [str(m.atom) for m in lifted.mentions] == ["lightsOn", "robotIn(meeting)", "lightsOff"]
+    # a device named after a thing, said with the thing after it, is one mention
+    lifted = office.lift("the lights of the meeting room are on. switch them off")
+    assert [str(m.atom) for m in lifted.mentions] == ["lightsOn", "lightsOff"]
 
 
 @pytest.fixture(scope="module")
@@ -311,3 +314,40 @@ def test_a_thing_the_target_has_in_two_places_is_labelled_where_the_sentence_nam
     roles, links = labels(lifted, target, office)
     assert roles == (Role.STEP, Role.OFF_UNTIL, Role.STEP) and links == (Link.ANY,)
     assert canonical(compose(lifted, roles, links, office)) == canonical(target)
+
+
+@pytest.fixture(scope="module")
+def office():
+    from pathlib import Path
+
+    return language_for(load_domain("examples/small_office.json", Path(__file__).parent.parent.parent))
+
+
+@pytest.mark.parametrize("sentence, atoms, covered", [
+    # a floor said on the way to a thing on it is part of that thing's mention
+    ("go up to floor 2 and leave the parcel in the office", ["itemIn(parcel,office)"], "onFloor(2)"),
+    ("pick up the parcel, take the lift upstairs and leave it in the office", ["itemIn(parcel,office)"], "onFloor(2)"),
+    ("go up to the second floor and open the meeting room door", ["doorOpen"], "onFloor(2)"),
+    ("bring the laptop to the meeting room on floor 2", ["itemIn(laptop,meeting)"], "onFloor(2)"),
+    ("go downstairs for the parcel", ["holding(parcel)"], "onFloor(1)"),  # (where it lies at the start)
+    # a lift's words between a thing taken and where to
+    ("take the laptop up in the lift to the office", ["itemIn(laptop,office)"], None),
+    # a step of its own: an order said between, a floor the thing is not on, a stay, a negation
+    ("go to floor 2 then the meeting room", ["onFloor(2)", "robotIn(meeting)"], None),
+    ("put the laptop in the lobby and head up to floor 2", ["itemIn(laptop,lobby)", "onFloor(2)"], None),
+    ("stay on floor 1 and go to the kitchen", ["onFloor(1)", "robotIn(kitchen)"], None),
+    ("go up to floor 2 but do not enter the office", ["onFloor(2)", "robotIn(office)"], None),
+])
+def test_a_floor_said_on_the_way_to_a_thing_on_it_is_part_of_its_mention(office, sentence, atoms, covered):
+    lifted = office.lift(sentence)
+    assert [str(m.atom) for m in lifted.mentions] == atoms
+    if covered is not None:
+        assert any(covered in map(str, m.covers) for m in lifted.mentions)
+
+
+def test_a_rooms_name_alone_is_no_switch_where_a_door_is_named_after_it():
+    from pathlib import Path
+
+    library = language_for(load_domain("benchmarks/worlds/library_dev.json", Path(__file__).parent.parent.parent))
+    lifted = library.lift("take the atlas to the archive, then close the archive door")
+    assert [str(m.atom) for m in lifted.mentions] == ["itemIn(atlas,archive)", "archiveClosed"]

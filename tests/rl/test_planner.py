@@ -34,6 +34,12 @@ class Blind:
     def steps_to_hold(self, atom, state):
         return 0
 
+    def steps_between(self, first, then):
+        return 0
+
+    def steps_apart(self, first, then, state):
+        return 0
+
 
 def naive_shortest(world, formula, settings):
     """The oracle: breadth-first search over whole (world state, residual) pairs, no
@@ -77,6 +83,10 @@ def naive_shortest(world, formula, settings):
     ("F[0,6](lampOn U[0,6] robotAt(1,2)) & G[0,6](!fireOff)", {"lamp": "on"}),
     ("!F[0,3](robotAt(3,4)) & F[0,6](robotAt(4,4))", {}),
     ("F[0,8](G[0,3](robotSittingOnChair))", {}),
+    # two things to do in whichever order the bound lets it (the lamp, then the fire, or the other way)
+    ("F[0,14](fireOff & F[0,14](lampOn))", {"lamp": "off"}),
+    ("F[0,16](lampOn) & F[0,16](itemOnRobot(key)) & F[0,16](robotSittingOnChair)", {"lamp": "off"}),
+    ("F[0,12](robotAt(1,1) & F[0,12](robotAt(5,1)))", {}),
 ])
 def test_the_search_finds_what_naive_breadth_first_search_finds(text, settings):
     world = load_domain("paper")
@@ -92,10 +102,38 @@ def test_the_search_finds_what_naive_breadth_first_search_finds(text, settings):
     assert informed.explored <= blind.explored
 
 
+@pytest.mark.parametrize(("world_name", "text"), [
+    ("drone", "F[0,inf](robotAtLandmark(1) & F[0,inf](robotAtLandmark(2) & F[0,inf](robotAtLandmark(3))))"),
+    ("drone", "F[0,inf](robotAtLandmark(3)) & F[0,inf](robotIn(purple))"),
+    ("cleanup", "F[0,inf](robotIn(red) & F[0,inf](robotIn(yellow) & F[0,inf](robotIn(blue))))"),
+])
+def test_a_sequences_bound_sees_the_way_between_its_steps(world_name, text):
+    """Where the robot is at one step bounds how far the next one is: as short a plan as blind
+    search finds, with far fewer states."""
+    world = load_domain(world_name)
+    formula = parse(text)
+    informed, blind = plan(world, formula), plan(Blind(world), formula)
+    assert informed.actions is not None and len(informed.actions) == len(blind.actions)
+    assert satisfies(finite_reading(formula), world.signals(world.replay(list(informed.actions)), formula))
+    assert informed.explored * 2 < blind.explored
+
+
+def test_an_ordered_fetch_is_bounded_by_every_thing_still_to_fetch():
+    from pathlib import Path
+
+    clinic = load_domain("benchmarks/worlds/clinic.json", Path(__file__).parent.parent.parent)
+    ordered = parse("F[0,inf](itemOnRobot(meds) & F[0,inf](itemOnRobot(linen) & F[0,inf](itemOnRobot(files))))")
+    found = plan(clinic, ordered, max_nodes=5_000)  # (past 120,000 states with only the next step's bound)
+    unordered = plan(clinic, parse("F[0,inf](itemOnRobot(meds)) & F[0,inf](itemOnRobot(linen)) & "
+                                   "F[0,inf](itemOnRobot(files))"))
+    assert found.actions is not None and len(found.actions) >= len(unordered.actions)
+    assert satisfies(finite_reading(ordered), clinic.signals(clinic.replay(list(found.actions)), ordered))
+
+
 def test_the_search_stops_at_its_limits():
     world = load_domain("paper")
     hard = parse("F[0,30](itemOnRobot(greenCube) & F[0,10](robotAt(0,0)))")
-    stopped = plan(world, hard, max_nodes=200)
+    stopped = plan(Blind(world), hard, max_nodes=200)
     assert stopped.actions is None and not stopped.complete and stopped.stopped == "node limit"
     longer = parse("F[0,40](itemOnRobot(greenCube) & F[0,40](robotSittingOnChair & F[0,40](fireOff & "
                    "F[0,40](chargerPlugged))))")

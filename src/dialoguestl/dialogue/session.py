@@ -276,8 +276,9 @@ class Session:
             used = set(atoms(ruled.formula))
             said = {m.atom for m in lifted.mentions} | {atom for m in lifted.mentions for atom in m.covers} | {
                 other for m in lifted.mentions if isinstance(other := self.domain.complement(m.atom), Atom)}
-            if {t for atom in used for t in self._things(atom)} - {t for atom in said for t in self._things(atom)}:
-                return None  # (the rules read a thing the lifting did not: theirs is the fuller reading)
+            missed = {t for atom in used for t in self._things(atom)} - {t for atom in said for t in self._things(atom)}
+            if any(self.language.lifter.names(thing, lifted) for thing in missed):
+                return None  # (the rules read a thing said that the lifting did not: theirs is the fuller reading)
             if rules == canonical(best.formula):  # the same shape; in a timed world, each time said goes
                 # to the bound nearest it (the reading's bounds), not to its clause's
                 return None if self.untimed else self._reading_result(lifted, best, readings, ruled_out, start)

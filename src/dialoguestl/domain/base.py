@@ -148,7 +148,15 @@ class Domain(ABC):
         return states
 
     def spec(self, atom: Atom) -> AtomSpec:
-        """The atom's declaration, its arguments checked against the parameter values."""
+        """The atom's declaration, its arguments checked against the parameter values (once
+        for each atom: the planner asks for the same few signals again and again)."""
+        checked = self.__dict__.setdefault("_checked_specs", {})
+        if atom in checked:
+            return checked[atom]
+        checked[atom] = self._checked_spec(atom)
+        return checked[atom]
+
+    def _checked_spec(self, atom: Atom) -> AtomSpec:
         spec = self.atom_specs.get(atom.name)
         if spec is None:
             raise DomainError(f"unknown atom {atom.name!r}; the {self.name} domain has {', '.join(self.atom_specs)}")
@@ -177,6 +185,19 @@ class Domain(ABC):
     def steps_to_hold(self, atom: Atom, state: State) -> int:
         """A lower bound on the actions after which ``atom`` can hold, from ``state`` (0 if
         it holds). The planner's heuristic; 0, the default, is always safe."""
+        return 0
+
+    def steps_apart(self, first: Atom, then: Atom, state: State) -> int:
+        """A lower bound on the actions from the moment ``first`` comes to hold to the moment
+        ``then`` does, where neither holds in ``state``: how far apart the cells are where the
+        robot makes each hold (the lamp's, the cube's). The planner's bound on doing several
+        things in whatever order; 0, the default, is always safe."""
+        return 0
+
+    def steps_between(self, first: Atom, then: Atom) -> int:
+        """A lower bound on the actions from any state where ``first`` holds to one where
+        ``then`` does: how far apart two places are. The planner's bound on a sequence; 0,
+        the default, is always safe."""
         return 0
 
     def signals(self, states: Sequence[State], formula_or_atoms: Formula | Sequence[Atom]) -> dict[str, np.ndarray]:
@@ -259,6 +280,17 @@ class Domain(ABC):
         """Words that name things of the world that are no parameter's value (a device: "the
         stove"), so that a reading of what a sentence names knows what it does not cover."""
         return frozenset()
+
+    def way_words(self) -> frozenset[str]:
+        """Words of the ways the robot goes by and that are no goal of their own (a lift, the
+        stairs): "take the lift up to the office" goes to the office."""
+        return frozenset()
+
+    def level_of(self, atom: Atom) -> int | None:
+        """The level (its number) the robot stands on whenever ``atom`` comes to hold by its
+        doing: "go up to floor 2 and drop it in the office" is the way to the office, if the
+        office is on floor 2. None where the domain has no levels, or there are several."""
+        return None
 
     def settings_of(self, state: State) -> dict[str, str]:
         """Each setting's word for ``state`` (what the start state is, shown beside what

@@ -61,6 +61,14 @@ CLAUSE_ENDS = frozenset(_WORDS["clause_ends"])
 LISTING = frozenset(_WORDS["listing"])
 PRONOUNS = frozenset(_WORDS["pronouns"])
 _DELIVERY = {key: frozenset(words) for key, words in _WORDS["delivery"].items() if key != "about"}
+_WAY = {key: frozenset(words) if key != "starting" else words for key, words in _WORDS["way"].items() if key != "about"}
+_NEEDING = tuple(tuple(phrase.split()) for phrase in _DELIVERY["needing"])
+_ORDERING = tuple(tuple(phrase.split()) for phrase in (*lexicon()["connectives"]["then"], *lexicon()["sequence_first"],
+                                                        *lexicon()["beforehand"], *_WAY["ordering"]))
+_NEGATING = tuple(tuple(phrase.split()) for phrase in (*lexicon()["negators"], *lexicon()["locative_negators"]))
+_STAYING = tuple(tuple(phrase.split()) for phrase in (*lexicon()["persisting"], *lexicon()["persisting_at"]["at"]))
+_STARTING = tuple(tuple(phrase.split()) for phrase in _WAY["starting"])
+SENTENCE_ENDS = frozenset({".", "?", "!", ";"})
 SET_ASIDE = {Role.START: "where the robot starts", Role.PLACE: "where the thing named before it is",
              Role.NONE: "not part of the task"}
 
@@ -166,12 +174,17 @@ class Lifter:
         self.atom_of = {type_name: names[0] for type_name, names in by_type.items() if len(names) == 1}
         self.liftable &= len(self.atom_of) == len(by_type)  # (an item may be held or somewhere: which?)
         names = {}
+        things = {value.english.lower() for values in domain.values.values() for value in values}
         for switch in self.switches:
             for name in (switch.english, *switch.words):
                 words = tuple(w for w in as_read(name.lower()).split() if w not in ("the", "a", "an"))
-                if len(words) > 1 or words and words[0] not in STOP_WORDS:  # ("not" of "do not disturb sign")
-                    names.setdefault(words, switch)
+                # (one word names no switch if it is a stop word, "not" of "do not disturb sign",
+                # or another thing's name, "archive" of "archive lights")
+                if len(words) > 1 or words and words[0] not in STOP_WORDS and words[0] not in things:
+                    for said in (words, *self._named_after(words)):
+                        names.setdefault(said, switch)
         self.switch_names = sorted(names.items(), key=lambda item: -len(item[0]))  # the longest first
+        self.way_words = domain.way_words()
 
     def lift(self, tokens: Sequence[str]) -> Lifted | None:
         if not self.liftable:
@@ -216,9 +229,89 @@ class Lifter:
         mentions = _named_once(tokens, _states_shared(tokens, mentions))
         if not mentions or any(m.atom is None for m in mentions):
             return None  # a switch named, but not which state: the rules read it
+        mentions = self._on_the_way(tokens, mentions)
         lifted = Lifted(tuple(tokens), tuple(mentions), times, no_time_limit(" ".join(tokens)))
-        delivered = self._deliveries(tokens, mentions, timed)
+        delivered = self._on_the_way(tokens, self._deliveries(tokens, mentions, timed), delivered=True)  # ("go up to floor 2
+        # and leave the parcel in the office": the floor is on the way to where the parcel goes)
         return lifted if delivered == mentions else replace(lifted, mentions=tuple(delivered), plain=lifted)
+
+    def _named_after(self, words: tuple[str, ...]) -> list[tuple[str, ...]]:
+        """A switch's name that begins with a thing's ("meeting room lights") said with the
+        thing's other names ("conference room lights") and after it ("lights of the meeting
+        room", "the lights in the conference room")."""
+        out = []
+        for values in self.domain.values.values():
+            for value in values:
+                own = tuple(as_read(value.english.lower()).split())
+                if len(own) >= len(words) or words[:len(own)] != own:
+                    continue
+                rest = words[len(own):]
+                others = {tuple(as_read(name.lower()).split()) for name in (value.english, *value.words)}
+                for other in sorted(o for o in others if o and not (len(o) == 1 and o[0] in STOP_WORDS | set(rest))):
+                    out.append((*other, *rest))
+                    out += [(*rest, joint, *determiner, *other) for joint in _WAY["naming"] for determiner in ((), ("the",))]
+        return out
+
+    def names(self, thing, lifted: Lifted) -> bool:
+        """Whether the words outside the lifting's mentions name the thing: a value with its
+        type, ``("room", "staff")``, as the grounder finds it, or a switch's state atom, by the
+        switch's name ("the lights of the meeting room" names the lights, not the room)."""
+        tokens = lifted.tokens
+        taken = {at for m in lifted.mentions for at in range(m.start, m.end)}
+        for at in range(len(tokens)):
+            if isinstance(thing, tuple):
+                found = self.grounder.mention_at(tokens, at)
+                ok = found is not None and found[1].type == thing[0] and thing[1] in found[1].candidates
+            else:
+                found = self._switch_at(tokens, at)
+                ok = found is not None and thing in (atom for atom, _ in found[1].states.values())
+            if ok and not taken & set(range(at, found[0])):
+                return True
+        return False
+
+    def _on_the_way(self, tokens: Sequence[str], mentions: list[Mention], delivered: bool = False) -> list[Mention]:
+        """Each level said of the thing named next to it ("the 2nd floor office", "the staff
+        room on floor 2": the two one mention), or on the way to the thing named next, where the
+        robot is on that level whenever it does it ("go up to floor 3 and leave it in the
+        archive"), as part of that thing's mention (see the lexicon's "way"). Before the
+        deliveries are read (not ``delivered``) a level is not yet on the way to a place a thing
+        may be taken to: it may be the way to where the thing goes."""
+        mentions = list(mentions)
+        number = 0
+        while number < len(mentions):
+            level = mentions[number]
+            said_before = tokens[mentions[number - 1].end if number else 0:level.start]
+            if level.type != "level" or _says(said_before, (*_NEGATING, *_STAYING, *_STARTING)):
+                number += 1  # ("stay on floor 1 and ...", "you are on floor 2 now")
+                continue
+            before = mentions[number - 1] if number else None
+            after = mentions[number + 1] if number + 1 < len(mentions) else None
+            between = tokens[level.end:after.start] if after is not None else ()
+            merged = None
+            if after is not None and self._lies_on(after, level) and set(between) <= _WAY["describing"] - {","}:
+                on, merged = number + 1, (level.start, after.end)  # "the 2nd floor office"
+            elif before is not None and self._lies_on(before, level) and \
+                    set(tokens[before.end:level.start]) <= _WAY["describing"]:
+                on, merged = number - 1, (before.start, level.end)  # "the staff room on floor 2"
+            elif after is not None and self._lies_on(after, level) and (delivered or after.type not in self._places) \
+                    and not _says(between, (*_ORDERING, *_NEGATING, *_STARTING)) and not set(between) & SENTENCE_ENDS:
+                on = number + 1  # "take the lift up to floor 3 and leave it in the archive"
+            else:
+                number += 1
+                continue
+            span = {} if merged is None else {"start": merged[0], "end": merged[1]}
+            mentions[on] = replace(mentions[on], covers=tuple(dict.fromkeys((*mentions[on].covers, level.atom))), **span)
+            del mentions[number]
+        return mentions
+
+    @cached_property
+    def _places(self) -> frozenset[str]:
+        """The types of the places things are taken to."""
+        return frozenset(where for _, where in self.placed)
+
+    def _lies_on(self, mention: Mention, level: Mention) -> bool:
+        return mention.atom is not None and mention.type != "level" and \
+            self.domain.level_of(mention.atom) == level.value
 
     def _deliveries(self, tokens: Sequence[str], mentions: list[Mention], timed: set[int]) -> list[Mention]:
         """Each thing taken to a place ("bring the mug to the office", "pick up the mug and
@@ -231,7 +324,7 @@ class Lifter:
         mentions = list(mentions)
         number = 0
         while number < len(mentions):
-            found = self._delivery(tokens, mentions, number, timed)
+            found = self._delivery(tokens, mentions, number, timed) or self._needed(tokens, mentions, number)
             if found is None:
                 number += 1
                 continue
@@ -244,23 +337,38 @@ class Lifter:
             if len(things) > 1 and len(places) > 1:
                 number = places[-1] + 1  # (several things to several places: which to which?)
                 continue
+            covered = [atom for at in (*things, *places) for atom in mentions[at].covers]  # (a level on the way)
             for carrier in carriers:
                 thing = mentions[things[0] if carrier in places else carrier].value
                 place = mentions[places[0] if carrier in things else carrier].value
                 mentions[carrier] = replace(mentions[carrier], atom=Atom(atom_name, (thing, place)),
-                                            covers=tuple(dict.fromkeys((*held, *reached))))
+                                            covers=tuple(dict.fromkeys((*held, *reached, *covered))))
             for at in sorted(gone, reverse=True):
                 del mentions[at]
             number = max(carriers) + 1 - sum(1 for at in gone if at < max(carriers))
         return mentions
+
+    def _needed(self, tokens: Sequence[str], mentions: list[Mention], number: int):
+        """A place said to need a thing ("the office needs that parcel", "room 12 wants the
+        towels"): the thing taken there, as :meth:`_delivery` gives it."""
+        place = mentions[number]
+        kinds = {thing: name for (thing, where), name in self.placed.items() if where == place.type}
+        if not kinds or place.atom is None or place.atom.name != self.atom_of.get(place.type) or \
+                number + 1 == len(mentions) or mentions[number + 1].type not in kinds:
+            return None
+        between = tuple(tokens[place.end:mentions[number + 1].start])
+        for phrase in _NEEDING:
+            if between[:len(phrase)] == phrase and set(between[len(phrase):]) <= _DELIVERY["determiners"] | {"that", "this"}:
+                return [number + 1], [number], kinds[mentions[number + 1].type]
+        return None
 
     def _delivery(self, tokens: Sequence[str], mentions: list[Mention], number: int, timed: set[int]):
         """The things taken to the place of mention ``number`` and the places listed with it
         (mention numbers), with the atom of where a thing lies; None if it is no such place."""
         place = mentions[number]
         kinds = {thing: name for (thing, where), name in self.placed.items() if where == place.type}
-        if not kinds or place.atom is None or place.covers:
-            return None
+        if not kinds or place.atom is None or place.atom.name != self.atom_of.get(place.type):
+            return None  # (not a place, or taken there already)
         start = mentions[number - 1].end if number else 0
         at = place.start
         while at > start and tokens[at - 1] in _DELIVERY["determiners"] or at > start + 1 and tokens[at - 1] == "'s":
@@ -271,6 +379,13 @@ class Lifter:
         at -= 1
         while at > start and tokens[at - 1] in _DELIVERY["along"]:
             at -= 1
+        if place.type != "level":  # "take the laptop up in the lift to the office"
+            back = at
+            while back > start and (tokens[back - 1] in self.way_words or tokens[back - 1] in _WAY["along"]
+                                    or tokens[back - 1] in _DELIVERY["along"]):
+                back -= 1
+            if self.way_words & set(tokens[back:at]):
+                at = back
         pronoun = at > start + 1 and tokens[at - 1] in PRONOUNS and tokens[at - 2] in _DELIVERY["verbs"]
         if pronoun or at > start and tokens[at - 1] in _DELIVERY["verbs"]:
             # "... and bring it (or bring) to the office": the thing named last
@@ -392,6 +507,12 @@ def _named_once(tokens: Sequence[str], mentions: list[Mention]) -> list[Mention]
             continue
         out.append(mention)
     return out
+
+
+def _says(words: Sequence[str], phrases: Sequence[tuple[str, ...]]) -> bool:
+    """Whether one of the phrases (each as its words) stands among the words."""
+    words = tuple(words)
+    return any(words[at:at + len(phrase)] == phrase for phrase in phrases for at in range(len(words) - len(phrase) + 1))
 
 
 def _durations(tokens: Sequence[str]) -> tuple[Duration, ...]:

@@ -61,9 +61,32 @@ def plan(domain: Domain, formula: Formula, overrides: dict | None = None, start=
             progressed[key] = progress(residual, dict(zip(names, valuation)))
         return progressed[key]
 
+    between: dict = {}
+
+    def gap(first: Atom, then: Atom) -> int:  # (the same few pairs, asked again and again)
+        if (first, then) not in between:
+            between[first, then] = domain.steps_between(first, then)
+        return between[first, then]
+
+    lasting: dict = {}
+
+    def lasts(formula: Formula) -> float:  # (a residual's, the same at every state)
+        if formula not in lasting:
+            lasting[formula] = _lasts(formula, gap)
+        return lasting[formula]
+
+    needed: dict = {}
+
     def estimate(state, residual) -> float:
-        deficits = {name: domain.steps_to_hold(a, state) for name, a in zip(names, wanted)}
-        return _actions_needed(residual, deficits)
+        deficits = {a: domain.steps_to_hold(a, state) for a in wanted}
+        key = (residual, *deficits.values())  # (states at the same distances from every atom: one bound)
+        if key not in needed:
+            needed[key] = _actions_needed(residual, deficits, lasts)
+        # two things still to be made to hold, in whichever order: the way to one, then to the other
+        pending = [a for a in _must(residual) if deficits[a] > 0]
+        both = max((min(deficits[a] + domain.steps_apart(a, b, state), deficits[b] + domain.steps_apart(b, a, state))
+                    for a, b in itertools.combinations(pending, 2)), default=0)
+        return max(needed[key], both)
 
     def key(state, residual) -> tuple:  # states the atoms cannot tell apart are one node
         return domain.relevant_part(state, wanted), residual
@@ -178,7 +201,7 @@ def _shape(residual: Formula, positive: bool = True) -> tuple[tuple, tuple]:
     return (str(residual),), ()
 
 
-def _actions_needed(residual: Formula, deficits: dict[str, int]) -> float:
+def _actions_needed(residual: Formula, deficits: dict[Atom, int], lasts: Callable[[Formula], float]) -> float:
     """A lower bound on the actions before the trace may end with the residual met. The
     residual is about the samples from the next one on (one action away); an atom can
     hold no earlier than its deficit (actions) from now."""
@@ -189,19 +212,39 @@ def _actions_needed(residual: Formula, deficits: dict[str, int]) -> float:
             return math.inf
         case Eventually(interval, arg) | Until(interval, _, arg):
             earliest = max(1 + interval.lo, _earliest(arg, deficits))
-            return earliest + _lasts(arg) if earliest <= 1 + interval.hi else math.inf
+            if earliest > 1 + interval.hi:
+                return math.inf
+            # each atom that must hold at some later sample, whatever the order (a later step's
+            # deficit, which the earliest sample of the first step does not see)
+            return max(earliest + lasts(arg), max((deficits[a] for a in _must(arg)), default=0))
         case And(args):
-            return max(_actions_needed(a, deficits) for a in args)
+            return max(_actions_needed(a, deficits, lasts) for a in args)
         case Or(args):
-            return min(_actions_needed(a, deficits) for a in args)
+            return min(_actions_needed(a, deficits, lasts) for a in args)
     return 0  # negations and implications: no bound
 
 
-def _earliest(formula: Formula, deficits: dict[str, int]) -> float:
+@lru_cache(maxsize=100_000)
+def _must(formula: Formula) -> frozenset[Atom]:
+    """The atoms that hold at some sample from now on in every trace that satisfies the
+    formula (each step of a sequence, each part of a conjunction, what every choice has)."""
+    match formula:
+        case Atom():
+            return frozenset({formula})
+        case And(args):
+            return frozenset().union(*map(_must, args))
+        case Or(args):
+            return frozenset.intersection(*map(_must, args))
+        case Eventually(_, arg) | Until(_, _, arg):
+            return _must(arg)
+    return frozenset()  # an always holds from now (its atoms' deficits are 0), negations: nothing
+
+
+def _earliest(formula: Formula, deficits: dict[Atom, int]) -> float:
     """A lower bound on the first sample (0 is now) at which ``formula`` can hold."""
     match formula:
         case Atom():
-            return deficits[str(formula)]
+            return deficits[formula]
         case Bottom():
             return math.inf
         case And(args):
@@ -217,18 +260,34 @@ def _earliest(formula: Formula, deficits: dict[str, int]) -> float:
     return 0
 
 
-def _lasts(formula: Formula) -> int:
+def _lasts(formula: Formula, gap: Callable[[Atom, Atom], int], now: tuple[Atom, ...] = ()) -> float:
     """A lower bound on the samples a trace needs after one at which ``formula`` holds:
     what it brings about later must be seen ("deliver it, then keep the light on for 30
-    seconds": 30 more samples, by the finite reading's ``F[30,30](true)``)."""
+    seconds": 30 more samples, by the finite reading's ``F[30,30](true)``), and no sooner
+    than the way from where the robot is then (``now``: the atoms holding with it) to where
+    the next step holds ("landmark 1, then landmark 2": the way between them)."""
     match formula:
         case Eventually(interval, arg) | Until(interval, _, arg):
-            return interval.lo + _lasts(arg)
+            return max(interval.lo, _wait(now, arg, gap)) + _lasts(arg, gap)
         case And(args):
-            return max(_lasts(a) for a in args)
+            here = (*now, *(a for a in args if isinstance(a, Atom)))
+            return max(_lasts(a, gap, here) for a in args)
         case Or(args):
-            return min(_lasts(a) for a in args)
+            return min(_lasts(a, gap, now) for a in args)
     return 0  # an atom, an always (met by a trace that ends), negations and implications
+
+
+def _wait(now: tuple[Atom, ...], formula: Formula, gap: Callable[[Atom, Atom], int]) -> float:
+    """A lower bound on the actions from a state where the atoms ``now`` hold to one where
+    ``formula`` does."""
+    match formula:
+        case Atom():
+            return max((gap(a, formula) for a in now), default=0)
+        case And(args):
+            return max(_wait(now, a, gap) for a in args)
+        case Or(args):
+            return min(_wait(now, a, gap) for a in args)
+    return 0
 
 
 def _path(parents: dict, node) -> tuple[str, ...]:

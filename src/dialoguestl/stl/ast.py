@@ -82,12 +82,38 @@ class Formula:
     def __repr__(self) -> str:
         return f"{type(self).__name__}({str(self)!r})"
 
+    def __getstate__(self) -> dict:  # (a pickled node's hash is not kept: strings hash anew in each process)
+        return {key: value for key, value in self.__dict__.items() if key != "_hash"}
 
+    def __setstate__(self, state: dict) -> None:
+        for key, value in state.items():
+            object.__setattr__(self, key, value)
+
+
+def _hashed_once(cls):
+    """A node class whose hash is computed once per node: formulas are dict keys again and
+    again (the planner's residuals, the monitor's cache), and hashing a tree walks all of it."""
+    computed = cls.__hash__
+
+    def __hash__(self) -> int:
+        try:
+            return self.__dict__["_hash"]
+        except KeyError:
+            value = computed(self)
+            object.__setattr__(self, "_hash", value)  # (not a field: equality and printing ignore it)
+            return value
+
+    cls.__hash__ = __hash__
+    return cls
+
+
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Top(Formula):
     pass
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Bottom(Formula):
     pass
@@ -97,6 +123,7 @@ TRUE = Top()
 FALSE = Bottom()
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Atom(Formula):
     name: str
@@ -111,11 +138,13 @@ class Atom(Formula):
                 raise ValueError(f"atom argument {arg!r} must be a name, a whole number >= 0 or a Param")
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Not(Formula):
     arg: Formula
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class And(Formula):
     args: tuple[Formula, ...]
@@ -125,6 +154,7 @@ class And(Formula):
             raise ValueError("'&' needs at least two operands")
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Or(Formula):
     args: tuple[Formula, ...]
@@ -134,24 +164,28 @@ class Or(Formula):
             raise ValueError("'|' needs at least two operands")
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Implies(Formula):
     left: Formula
     right: Formula
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Eventually(Formula):
     interval: Interval
     arg: Formula
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Always(Formula):
     interval: Interval
     arg: Formula
 
 
+@_hashed_once
 @dataclass(frozen=True, repr=False)
 class Until(Formula):
     interval: Interval

@@ -220,6 +220,14 @@ class GridWorld(Domain):
         the shortfall below 0 is a lower bound on the actions still needed."""
         return max(0, math.ceil(-self.signal(atom, state)))
 
+    def steps_apart(self, first, then, state: GridState) -> int:
+        """From the cell where ``first`` is made to hold to where ``then`` is, and the action
+        that makes ``then`` hold (none to be at a cell)."""
+        here, there = _made_at(first, state, self.layout), _made_at(then, state, self.layout)
+        if here is None or there is None:
+            return 0
+        return _distance(here, there) + (then.name != "robotAt")
+
     def reach_steps(self) -> int:
         """Twice the farthest cell is from the start (the robot may step onto any cell of the
         grid), and one more to stand up: an unbounded task's episode ("no limit")."""
@@ -305,6 +313,21 @@ class GridWorld(Domain):
         from dialoguestl.domain.paper.render import ascii_art
 
         return ascii_art(self, trace)
+
+
+def _made_at(atom, state: GridState, layout: Layout) -> tuple[int, int] | None:
+    """The cell where the robot stands when its action (or its arrival) makes the atom hold:
+    a cell, where an item lies (to pick it up) or is dropped, an object's; None for others."""
+    if atom.name in ("robotAt", "itemAt"):
+        return tuple(atom.args[-2:])
+    if atom.name == "itemOnRobot":
+        return state.item_cell(atom.args[0])
+    return layout.objects.get(_OBJECT_OF.get(atom.name))
+
+
+_OBJECT_OF = {"lampOn": "lamp", "lampOff": "lamp", "fireOn": "fire", "fireOff": "fire", "doorOpen": "door",
+              "doorClosed": "door", "chargerPlugged": "charger", "chargerUnplugged": "charger",
+              "robotSittingOnChair": "chair", "robotStandingUp": "chair"}
 
 
 def _signal_functions(layout: Layout) -> dict:

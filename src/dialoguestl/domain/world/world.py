@@ -126,6 +126,8 @@ class FileWorld(Domain):
         self._distances: dict[tuple[frozenset[Position], frozenset[Position]], dict[Position, int]] = {}
         self.short_words: Mapping[str, str] = {}  # the file's abbreviations ("fl": "floor")
         self.warnings: tuple[str, ...] = ()  # what the file may not mean, each naming its field
+        self._between: dict = {}  # (atom, atom) -> steps_between
+        self._apart: dict = {}  # (cells, cells) -> the fewest actions from the first to the second
 
     @classmethod
     def built_in(cls, name: str) -> FileWorld:
@@ -376,6 +378,30 @@ class FileWorld(Domain):
         """The devices' names and words: things atoms talk about without naming them."""
         return frozenset(word for device in self.layout.devices for word in (*device.english.split(), *device.words))
 
+    def way_words(self) -> frozenset[str]:
+        """The lifts' and stairs' words."""
+        return frozenset(word for lift in self.layout.lifts or () for name in (lift.english, *lift.words)
+                         for word in name.lower().split())
+
+    def level_of(self, atom) -> int | None:
+        """Where the robot stands when the atom comes to hold: in the room or at the landmark;
+        where an item lies at the start, to pick it up; in the place an item is dropped; where
+        a device is worked."""
+        kind = self._kinds.get(atom.name)
+        if kind is None or self.layout.levels == 1:
+            return None
+        if kind.kind == "on_level":
+            return int(atom.args[0])
+        if kind.kind == "device":
+            cells = self.controls[kind.device]
+        elif kind.kind == "holding":
+            cells = next(item.cells for item in self.layout.items if item.name == atom.args[0])
+        else:
+            place_type = KINDS[kind.kind][-1]
+            cells = next(thing.cells for thing in self._types[place_type] if thing.symbol == atom.args[-1])
+        levels = {cell[0] + 1 for cell in cells}
+        return levels.pop() if len(levels) == 1 else None
+
     @cached_property
     def _switches(self) -> tuple[Switch, ...]:
         """Each device with the words of each state: its name, its actions' words ("unlockDoor",
@@ -449,6 +475,56 @@ class FileWorld(Domain):
     @cached_property
     def _kinds(self) -> dict[str, AtomKind]:
         return {kind.name: kind for kind in self.atom_kinds}
+
+    def steps_apart(self, first, then, state: WorldState) -> int:
+        """From where ``first`` is made to hold to where ``then`` is (closed doors as open), and
+        the action that makes ``then`` hold: a pick, a drop, a device's (none to arrive)."""
+        here, there = self._made_at(first, state), self._made_at(then, state)
+        if here is None or there is None:
+            return 0
+        key = (here, there)
+        if key not in self._apart:
+            found = self._search(there, self.sealed)
+            self._apart[key] = min((found.get(cell, math.inf) for cell in here), default=0)
+        return self._apart[key] + (self._kinds[then.name].kind not in ("in_room", "at_landmark", "on_level"))
+
+    def _made_at(self, atom, state: WorldState) -> frozenset[Position] | None:
+        """The cells the robot stands on when it makes the atom hold: the place it arrives
+        at, where the item lies (to pick it up), where it is dropped, where a device is worked."""
+        kind = self._kinds.get(atom.name)
+        if kind is None:
+            return None
+        if kind.kind == "holding":
+            cell = dict(state.items)[atom.args[0]]
+            return None if cell is None else frozenset({cell})
+        if kind.kind == "device":
+            return self.controls[kind.device]
+        if kind.kind in PLACED:
+            place_type = KINDS[kind.kind][1]
+            return next(thing.cells for thing in self._types[place_type] if thing.symbol == atom.args[1])
+        return self._robot_cells(atom)
+
+    def steps_between(self, first, then) -> int:
+        """Between two atoms of where the robot is (a room, a landmark, a level): the fewest
+        actions from a cell of the first to one of the second (closed doors as open); 0 for
+        the others, which may hold anywhere."""
+        key = (first, then)
+        if key not in self._between:
+            cells = [self._robot_cells(atom) for atom in key]
+            if None in cells or cells[0] & cells[1]:
+                self._between[key] = 0
+            else:
+                found = self._search(cells[1], self.sealed)
+                self._between[key] = min((found.get(cell, math.inf) for cell in cells[0]), default=0)
+        return self._between[key]
+
+    def _robot_cells(self, atom) -> frozenset[Position] | None:
+        """The cells the robot is on while a position atom holds; None for other atoms."""
+        kind = self._kinds.get(atom.name)
+        if kind is None or kind.kind not in ("in_room", "at_landmark", "on_level"):
+            return None
+        things = self._types[KINDS[kind.kind][0]]
+        return next(thing.cells for thing in things if thing.symbol == atom.args[0])
 
     def steps_to_hold(self, atom, state: WorldState) -> int:
         """The signal below 0 is the actions still needed (see the module's docstring)."""
