@@ -128,3 +128,31 @@ def test_potential_points_at_the_next_obligation(world):
     assert distance_to_satisfaction(parse("F[0,5](fireOff)"), signal) == -3.0
     near = world.step(start, "left")
     assert distance_to_satisfaction(parse("F[0,5](fireOff)"), lambda a: world.signal(a, near)) == -2.0
+
+
+def test_a_world_files_observation_does_not_grow_with_the_map():
+    """Coordinates, each atom's nearness and compass, items and devices: as many numbers on
+    the drone world stretched to 60x60 cells on 5 floors as on 20x20 on 5 (a one-hot cell
+    was 14,900 numbers there)."""
+    import sys
+    from pathlib import Path
+
+    from dialoguestl.domain.world import read_world
+
+    sys.path.insert(0, str(Path(__file__).parents[2] / "benchmarks" / "worlds"))
+    from scaled import scaled_drone
+
+    task = parse("F[0,inf](robotAtLandmark(1) & F[0,inf](robotAtLandmark(2)))")
+    small, big = (STLEnv(read_world(scaled_drone(side, 5), "big"), task) for side in (20, 60))
+    assert small.observation_space.shape == big.observation_space.shape
+    assert big.observation_space.shape[0] < 40
+    observation, _ = big.reset(seed=0)
+    assert big.observation_space.contains(observation)
+    # the compass to landmark 1 (in the red room, off the corridor): the moves that bring it nearer
+    world = big.domain
+    moves = ["up", "down", "left", "right", "ascend", "descend"]
+    compass = observation[3 + 2: 3 + 2 + len(moves)]
+    start = world.initial_state()
+    nearer = [world.steps_to_hold(parse("robotAtLandmark(1)"), world.step(start, m)) <
+              world.steps_to_hold(parse("robotAtLandmark(1)"), start) for m in moves]
+    assert list(compass) == [float(n) for n in nearer] and sum(compass) == 1.0

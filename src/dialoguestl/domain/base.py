@@ -322,8 +322,9 @@ class Domain(ABC):
             return possible[0]
         raise errors[0]
 
-    def features(self, state: State) -> np.ndarray:
-        """The state as numbers in [0, 1], for learning."""
+    def features(self, state: State, atoms: Sequence[Atom] = ()) -> np.ndarray:
+        """The state as numbers in [0, 1], for learning a task over ``atoms`` (as many numbers
+        for every state of one task)."""
         raise NotImplementedError(f"the {self.name} domain has no numeric features")
 
     def randomize(self, state: State, rng: np.random.Generator) -> State:

@@ -94,7 +94,7 @@ class STLEnv(gym.Env):
         self.skeletons = [canonical(_skeleton(node)) for node in self.nodes]
         self.budgets = [node.interval.hi if node.interval.hi != INF else self.horizon for node in self.nodes]
         start = domain.initial_state(self.overrides)
-        size = len(domain.features(start)) + 1 + len(self.nodes)
+        size = len(domain.features(start, self.atoms)) + 1 + len(self.nodes)
         self.observation_space = gym.spaces.Box(0.0, 1.0, shape=(size,), dtype=np.float32)
         self.action_space = gym.spaces.Discrete(len(domain.actions))
         self.trace: list = []
@@ -166,7 +166,7 @@ class STLEnv(gym.Env):
         return {str(atom): self.domain.signal(atom, state) >= 0 for atom in self.atoms}
 
     def _observation(self) -> np.ndarray:
-        world = self.domain.features(self.trace[-1])
+        world = self.domain.features(self.trace[-1], self.atoms)
         t = (len(self.trace) - 1) / max(self.horizon, 1)
         flags = np.zeros(len(self.nodes), dtype=np.float32)
         for node in _active(self.residual):

@@ -61,32 +61,7 @@ def plan(domain: Domain, formula: Formula, overrides: dict | None = None, start=
             progressed[key] = progress(residual, dict(zip(names, valuation)))
         return progressed[key]
 
-    between: dict = {}
-
-    def gap(first: Atom, then: Atom) -> int:  # (the same few pairs, asked again and again)
-        if (first, then) not in between:
-            between[first, then] = domain.steps_between(first, then)
-        return between[first, then]
-
-    lasting: dict = {}
-
-    def lasts(formula: Formula) -> float:  # (a residual's, the same at every state)
-        if formula not in lasting:
-            lasting[formula] = _lasts(formula, gap)
-        return lasting[formula]
-
-    needed: dict = {}
-
-    def estimate(state, residual) -> float:
-        deficits = {a: domain.steps_to_hold(a, state) for a in wanted}
-        key = (residual, *deficits.values())  # (states at the same distances from every atom: one bound)
-        if key not in needed:
-            needed[key] = _actions_needed(residual, deficits, lasts)
-        # two things still to be made to hold, in whichever order: the way to one, then to the other
-        pending = [a for a in _must(residual) if deficits[a] > 0]
-        both = max((min(deficits[a] + domain.steps_apart(a, b, state), deficits[b] + domain.steps_apart(b, a, state))
-                    for a, b in itertools.combinations(pending, 2)), default=0)
-        return max(needed[key], both)
+    estimate = Bound(domain, wanted)
 
     def key(state, residual) -> tuple:  # states the atoms cannot tell apart are one node
         return domain.relevant_part(state, wanted), residual
@@ -155,6 +130,43 @@ def plan(domain: Domain, formula: Formula, overrides: dict | None = None, start=
             parents[child_key] = (node_key, action)
             heapq.heappush(queue, (total, -(depth + 1), next(order), child))
     return Plan(None, len(parents), limit, True)
+
+
+class Bound:
+    """The planner's lower bound on the actions still needed before a trace may end with a
+    residual met, from a state: each pending obligation's atoms' deficits
+    (:meth:`Domain.steps_to_hold`), the way between the steps of a sequence of places
+    (:meth:`Domain.steps_between`), and between two things still to be made to hold, in
+    whichever order (:meth:`Domain.steps_apart`). Admissible: no plan is shorter."""
+
+    def __init__(self, domain: Domain, wanted) -> None:
+        self.domain = domain
+        self.wanted = tuple(wanted)
+        self._between: dict = {}
+        self._lasting: dict = {}
+        self._needed: dict = {}
+
+    def _gap(self, first: Atom, then: Atom) -> int:  # (the same few pairs, asked again and again)
+        if (first, then) not in self._between:
+            self._between[first, then] = self.domain.steps_between(first, then)
+        return self._between[first, then]
+
+    def _lasts(self, formula: Formula) -> float:  # (a residual's, the same at every state)
+        if formula not in self._lasting:
+            self._lasting[formula] = _lasts(formula, self._gap)
+        return self._lasting[formula]
+
+    def __call__(self, state, residual: Formula) -> float:
+        domain = self.domain
+        deficits = {a: domain.steps_to_hold(a, state) for a in self.wanted}
+        key = (residual, *deficits.values())  # (states at the same distances from every atom: one bound)
+        if key not in self._needed:
+            self._needed[key] = _actions_needed(residual, deficits, self._lasts)
+        # two things still to be made to hold, in whichever order: the way to one, then to the other
+        pending = [a for a in _must(residual) if deficits[a] > 0]
+        both = max((min(deficits[a] + domain.steps_apart(a, b, state), deficits[b] + domain.steps_apart(b, a, state))
+                    for a, b in itertools.combinations(pending, 2)), default=0)
+        return max(self._needed[key], both)
 
 
 @dataclass

@@ -272,7 +272,7 @@ class GridWorld(Domain):
             "c": ("plugCharger", "unplugCharger"), "s": ("sit",), "u": ("standUp",), "w": (self.idle_action,),
         }
 
-    def features(self, state: GridState) -> np.ndarray:
+    def features(self, state: GridState, atoms=()) -> np.ndarray:
         """The robot's cell one-hot (a network tells neighbouring cells apart far more easily
         than from two coordinates) and as coordinates, each item's cell and whether it is
         carried, each object's state."""

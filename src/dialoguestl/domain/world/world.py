@@ -563,18 +563,21 @@ class FileWorld(Domain):
     def _cells(self) -> list[Position]:
         return sorted(self.layout.open)
 
-    @cached_property
-    def _cell_index(self) -> dict[Position, int]:
-        return {cell: number for number, cell in enumerate(self._cells)}
-
-    def features(self, state: WorldState) -> np.ndarray:
-        """The robot's cell one-hot and as coordinates, each item's cell and whether it is
-        carried, each device's state one-hot."""
+    def features(self, state: WorldState, atoms=()) -> np.ndarray:
+        """As many numbers whatever the map's size: the robot's cell as coordinates; for each
+        of the task's atoms, whether it holds, how near it is (1 / (1 + the actions still
+        needed)) and which moves bring it nearer (a compass to each); each item's cell and
+        whether it is carried; each device's state one-hot."""
         layout = self.layout
-        one_hot = np.zeros(len(self._cells))
-        one_hot[self._cell_index[state.robot]] = 1.0
         scale = (max(layout.levels - 1, 1), max(layout.width - 1, 1), max(layout.height - 1, 1))
-        values = [*one_hot, *(c / s for c, s in zip(state.robot, scale))]
+        values = [c / s for c, s in zip(state.robot, scale)]
+        moves = [*MOVES, *(CLIMBS if layout.levels > 1 else ())]
+        for atom in atoms:
+            steps = self.steps_to_hold(atom, state)
+            values += [float(steps == 0), 1.0 / (1.0 + steps)]
+            for move in moves:
+                after = self.step(state, move)
+                values.append(float(after != state and self.steps_to_hold(atom, after) < steps))
         for _, cell in state.items:
             here = cell if cell is not None else state.robot
             values += [*(c / s for c, s in zip(here, scale)), float(cell is None)]
