@@ -351,3 +351,14 @@ def test_a_rooms_name_alone_is_no_switch_where_a_door_is_named_after_it():
     library = language_for(load_domain("benchmarks/worlds/library_dev.json", Path(__file__).parent.parent.parent))
     lifted = library.lift("take the atlas to the archive, then close the archive door")
     assert [str(m.atom) for m in lifted.mentions] == ["itemIn(atlas,archive)", "archiveClosed"]
+
+
+def test_a_name_two_devices_share_is_the_one_whose_thing_was_named_before_it():
+    """"The door" of a library with two: the staff room's after the staff room is named;
+    with nothing said before it, which one is not guessed (the lifting leaves it)."""
+    from pathlib import Path
+
+    library = language_for(load_domain("benchmarks/worlds/library_dev.json", Path(__file__).parent.parent.parent))
+    lifted = library.lift("box of returns to staff room close door after")
+    assert [str(m.atom) for m in lifted.mentions] == ["itemIn(box,staff)", "staffClosed"]
+    assert library.lift("open the door") is None

@@ -182,8 +182,11 @@ class Lifter:
                 # or another thing's name, "archive" of "archive lights")
                 if len(words) > 1 or words and words[0] not in STOP_WORDS and words[0] not in things:
                     for said in (words, *self._named_after(words)):
-                        names.setdefault(said, switch)
-        self.switch_names = sorted(names.items(), key=lambda item: -len(item[0]))  # the longest first
+                        names.setdefault(said, {})[switch.english] = switch
+        # a name of several switches ("the door", of two doors) is the one the sentence names
+        # a thing of before it ("the staff room ... the door"), else none: which, is not guessed
+        self.switch_names = sorted(((words, tuple(found.values())) for words, found in names.items()),
+                                   key=lambda item: -len(item[0]))  # the longest first
         self.way_words = domain.way_words()
 
     def lift(self, tokens: Sequence[str]) -> Lifted | None:
@@ -209,11 +212,14 @@ class Lifter:
                 continue
             found = self.grounder.mention_at(tokens, at)
             switch = self._switch_at(tokens, at)
-            atom = None if switch is None else self._state(tokens, at, switch[0], switch[1])
+            if switch is not None and switch[1] is None and (found is None or switch[0] > found[0]):
+                return None  # a name several switches share, none said before it: which? (the rules read it)
+            atom = None if switch is None or switch[1] is None else self._state(tokens, at, switch[0], switch[1])
             # a switch's name, if longer than a thing's there ("the kitchen light", not "the
             # kitchen"), or as long and said with one of its states ("turn the printer off")
             listed = before is not None and mentions[-1].type == "switch" and set(tokens[mentions[-1].end:at]) <= LISTING
-            if switch is not None and (found is None or switch[0] > found[0] or switch[0] == found[0] and (atom or listed)):
+            if switch is not None and switch[1] is not None and (
+                    found is None or switch[0] > found[0] or switch[0] == found[0] and (atom or listed)):
                 end, thing = switch
                 mentions.append(Mention(at, end, "switch", thing, atom))
                 at = end
@@ -241,12 +247,14 @@ class Lifter:
         room", "the lights in the conference room")."""
         out = []
         for values in self.domain.values.values():
+            nouns = set.intersection(*({w.lower() for w in (v.english, *v.words)} for v in values))  # ("room")
             for value in values:
                 own = tuple(as_read(value.english.lower()).split())
                 if len(own) >= len(words) or words[:len(own)] != own:
                     continue
                 rest = words[len(own):]
-                others = {tuple(as_read(name.lower()).split()) for name in (value.english, *value.words)}
+                others = {tuple(as_read(name.lower()).split()) for name in (value.english, *value.words)
+                          if name.lower() not in nouns}
                 for other in sorted(o for o in others if o and not (len(o) == 1 and o[0] in STOP_WORDS | set(rest))):
                     out.append((*other, *rest))
                     out += [(*rest, joint, *determiner, *other) for joint in _WAY["naming"] for determiner in ((), ("the",))]
@@ -264,7 +272,7 @@ class Lifter:
                 ok = found is not None and found[1].type == thing[0] and thing[1] in found[1].candidates
             else:
                 found = self._switch_at(tokens, at)
-                ok = found is not None and thing in (atom for atom, _ in found[1].states.values())
+                ok = found is not None and found[1] is not None and thing in (atom for atom, _ in found[1].states.values())
             if ok and not taken & set(range(at, found[0])):
                 return True
         return False
@@ -439,11 +447,25 @@ class Lifter:
         """Whether the thing already lies at the place where the world starts."""
         return self.domain.signal(atom, self._start) >= 0
 
-    def _switch_at(self, tokens: Sequence[str], at: int) -> tuple[int, Switch] | None:
-        for words, switch in self.switch_names:
+    def _switch_at(self, tokens: Sequence[str], at: int) -> tuple[int, Switch | None] | None:
+        """The switch named at ``at`` and the token after its name; a name several switches
+        share is the one whose own words were said last before it (None if none was)."""
+        for words, switches in self.switch_names:
             if tuple(tokens[at:at + len(words)]) == words:
-                return at + len(words), switch
+                if len(switches) == 1:
+                    return at + len(words), switches[0]
+                own = {switch.english: self._own_name_words(switch) - set(words) for switch in switches}
+                shared = set.intersection(*own.values())
+                for before in range(at - 1, -1, -1):
+                    said = [switch for switch in switches if tokens[before] in own[switch.english] - shared]
+                    if len(said) == 1:
+                        return at + len(words), said[0]
+                return at + len(words), None
         return None
+
+    def _own_name_words(self, switch: Switch) -> set[str]:
+        return {w for name in (switch.english, *switch.words) for w in as_read(name.lower()).split()
+                if w not in STOP_WORDS}
 
     def _state(self, tokens: Sequence[str], start: int, end: int, switch: Switch, width: int = 4,
                alone: bool = True) -> Atom | None:
