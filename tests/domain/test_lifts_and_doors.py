@@ -101,7 +101,7 @@ def test_a_closed_door_blocks_in_the_learning_environment():
     assert satisfies(parse("F[0,inf](robotIn(east))"), hall.signals(env.trace, parse("F[0,inf](robotIn(east))")))
 
 
-def test_a_room_behind_a_door_that_never_opens_is_an_error_and_one_that_opens_is_fine():
+def test_a_room_behind_a_door_that_never_opens_is_an_error_and_one_that_opens_is_fine(tmp_path, capsys):
     sealed = copy(HALL)
     sealed["devices"][0]["actions"] = {"closeDoor": "closed"}
     with pytest.raises(WorldError, match=r"rooms\[1\]\.mark: the robot can never reach the east room from the start "
@@ -113,6 +113,10 @@ def test_a_room_behind_a_door_that_never_opens_is_an_error_and_one_that_opens_is
     side["devices"][0]["actions"] = {"closeDoor": "closed"}
     assert read_world(side, "hall").warnings == (
         "devices[0].passable: the door is closed at the start and no action opens it, so the robot can never pass it",)
+    path = tmp_path / "side.json"
+    path.write_text(json.dumps(side))
+    assert main(["world", str(path)]) == 0  # (a warning is said, and the world loads)
+    assert "warning     devices[0].passable: the door is closed at the start" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("world, edit, message", [

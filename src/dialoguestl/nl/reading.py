@@ -183,8 +183,8 @@ class Lifter:
                 if len(words) > 1 or words and words[0] not in STOP_WORDS and words[0] not in things:
                     for said in (words, *self._named_after(words)):
                         names.setdefault(said, {})[switch.english] = switch
-        # a name of several switches ("the door", of two doors) is the one the sentence names
-        # a thing of before it ("the staff room ... the door"), else none: which, is not guessed
+        # a name of several switches ("the lights", of two rooms' lights) is the one the sentence
+        # names a thing of before it ("the staff room ... the lights"), else none: which, is not guessed
         self.switch_names = sorted(((words, tuple(found.values())) for words, found in names.items()),
                                    key=lambda item: -len(item[0]))  # the longest first
         self.way_words = domain.way_words()
