@@ -124,10 +124,8 @@ def test_abbreviations_and_numbers_listed_after_a_numbered_thing():
         "robotOnFloor(1)", "robotOnFloor(2)", "robotOnFloor(3)"]
 
 
-def test_a_switch_is_lifted_with_the_state_its_words_say():
-    from pathlib import Path
-
-    clinic = language_for(load_domain("benchmarks/worlds/clinic.json", Path(__file__).parent.parent.parent))
+def test_a_switch_is_lifted_with_the_state_its_words_say(language_of):
+    clinic = language_of("benchmarks/worlds/clinic.json")
     assert [str(m.atom) for m in clinic.lift("unlock the lab door then go to the lab").mentions] == [
         "labDoorUnlocked", "robotIn(lab)"]
     assert [str(m.atom) for m in clinic.lift("turn the scanner off and go to the ward").mentions] == [
@@ -191,10 +189,8 @@ def test_a_bound_no_time_is_said_for_is_left_to_ask_and_a_time_no_bound_fits_is_
     assert [t.seconds for t in unused] == [30]  # "for 30 seconds" is no deadline: this reading drops it
 
 
-def test_a_switch_named_again_by_a_pronoun_or_by_its_state_alone_is_a_mention():
-    from pathlib import Path
-
-    office = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent))
+def test_a_switch_named_again_by_a_pronoun_or_by_its_state_alone_is_a_mention(language_of):
+    office = language_of("benchmarks/worlds/office.json")
     said = [str(m.atom) for m in office.lift("The meeting room lights are on. Turn them off, then close the blinds").mentions]
     assert said == ["lightsOn", "lightsOff", "blindsClosed"]  # (a state described, then the step)
     assert [str(m.atom) for m in office.lift("switch the lights on then back off").mentions] == ["lightsOn", "lightsOff"]
@@ -219,20 +215,16 @@ def test_a_state_the_target_names_by_its_opposite_is_labelled_as_the_sentence_sa
     assert roles == (Role.IN_UNTIL, Role.STEP)
 
 
-def test_a_word_of_a_rooms_name_is_no_mention_alone_where_it_is_a_devices_whole_name():
-    from pathlib import Path
-
-    office = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent))
+def test_a_word_of_a_rooms_name_is_no_mention_alone_where_it_is_a_devices_whole_name(language_of):
+    office = language_of("benchmarks/worlds/office.json")
     assert [str(m.atom) for m in office.lift("restart the printer: switch it off, then back on").mentions][-1] == \
         "printerOn"
     assert all(m.type == "switch" for m in office.lift("restart the printer: switch it off, then back on").mentions)
     assert [str(m.atom) for m in office.lift("go to the printer room").mentions] == ["robotIn(copy)"]
 
 
-def test_a_devices_state_is_read_within_its_clause_past_where_it_is():
-    from pathlib import Path
-
-    office = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent))
+def test_a_devices_state_is_read_within_its_clause_past_where_it_is(language_of):
+    office = language_of("benchmarks/worlds/office.json")
     lifted = office.lift("the lights near the meeting room are on. switch them off")
     assert [str(m.atom) for m in lifted.mentions] == ["lightsOn", "robotIn(meeting)", "lightsOff"]
     # a device named after a thing, said with the thing after it, is one mention
@@ -241,10 +233,8 @@ def test_a_devices_state_is_read_within_its_clause_past_where_it_is():
 
 
 @pytest.fixture(scope="module")
-def hotel():
-    from pathlib import Path
-
-    return language_for(load_domain("benchmarks/worlds/hotel.json", Path(__file__).parent.parent.parent))
+def hotel(language_of):
+    return language_of("benchmarks/worlds/hotel.json")
 
 
 @pytest.mark.parametrize("sentence, atoms", [
@@ -317,10 +307,8 @@ def test_a_thing_the_target_has_in_two_places_is_labelled_where_the_sentence_nam
 
 
 @pytest.fixture(scope="module")
-def office():
-    from pathlib import Path
-
-    return language_for(load_domain("examples/small_office.json", Path(__file__).parent.parent.parent))
+def office(language_of):
+    return language_of("examples/small_office.json")
 
 
 @pytest.mark.parametrize("sentence, atoms, covered", [
@@ -345,20 +333,16 @@ def test_a_floor_said_on_the_way_to_a_thing_on_it_is_part_of_its_mention(office,
         assert any(covered in map(str, m.covers) for m in lifted.mentions)
 
 
-def test_a_rooms_name_alone_is_no_switch_where_a_door_is_named_after_it():
-    from pathlib import Path
-
-    library = language_for(load_domain("benchmarks/worlds/library_dev.json", Path(__file__).parent.parent.parent))
+def test_a_rooms_name_alone_is_no_switch_where_a_door_is_named_after_it(language_of):
+    library = language_of("benchmarks/worlds/library_dev.json")
     lifted = library.lift("take the atlas to the archive, then close the archive door")
     assert [str(m.atom) for m in lifted.mentions] == ["itemIn(atlas,archive)", "archiveClosed"]
 
 
-def test_a_name_two_devices_share_is_the_one_whose_thing_was_named_before_it():
+def test_a_name_two_devices_share_is_the_one_whose_thing_was_named_before_it(language_of):
     """"The door" of a library with two: the staff room's after the staff room is named;
     with nothing said before it, which one is not guessed (the lifting leaves it)."""
-    from pathlib import Path
-
-    library = language_for(load_domain("benchmarks/worlds/library_dev.json", Path(__file__).parent.parent.parent))
+    library = language_of("benchmarks/worlds/library_dev.json")
     lifted = library.lift("box of returns to staff room close door after")
     assert [str(m.atom) for m in lifted.mentions] == ["itemIn(box,staff)", "staffClosed"]
     assert library.lift("open the door") is None

@@ -356,14 +356,20 @@ class Lifter:
             number = max(carriers) + 1 - sum(1 for at in gone if at < max(carriers))
         return mentions
 
+    def _taken_to(self, place: Mention) -> dict[str, str]:
+        """The kinds of things that may be taken to a mention's place, each to the atom of where
+        it lies; none if it is no place, or a thing is taken there already."""
+        if place.atom is None or place.atom.name != self.atom_of.get(place.type):
+            return {}
+        return {thing: name for (thing, where), name in self.placed.items() if where == place.type}
+
     def _needed(self, tokens: Sequence[str], mentions: list[Mention], number: int):
         """A place said to need a thing ("the office needs that parcel", "room 12 wants the
         towels"): the thing taken there, as :meth:`_delivery` gives it."""
-        place = mentions[number]
-        kinds = {thing: name for (thing, where), name in self.placed.items() if where == place.type}
-        if not kinds or place.atom is None or place.atom.name != self.atom_of.get(place.type) or \
-                number + 1 == len(mentions) or mentions[number + 1].type not in kinds:
+        kinds = self._taken_to(mentions[number])
+        if not kinds or number + 1 == len(mentions) or mentions[number + 1].type not in kinds:
             return None
+        place = mentions[number]
         between = tuple(tokens[place.end:mentions[number + 1].start])
         for phrase in _NEEDING:
             if between[:len(phrase)] == phrase and set(between[len(phrase):]) <= _DELIVERY["determiners"] | {"that", "this"}:
@@ -374,9 +380,9 @@ class Lifter:
         """The things taken to the place of mention ``number`` and the places listed with it
         (mention numbers), with the atom of where a thing lies; None if it is no such place."""
         place = mentions[number]
-        kinds = {thing: name for (thing, where), name in self.placed.items() if where == place.type}
-        if not kinds or place.atom is None or place.atom.name != self.atom_of.get(place.type):
-            return None  # (not a place, or taken there already)
+        kinds = self._taken_to(place)
+        if not kinds:
+            return None
         start = mentions[number - 1].end if number else 0
         at = place.start
         while at > start and tokens[at - 1] in _DELIVERY["determiners"] or at > start + 1 and tokens[at - 1] == "'s":
@@ -454,7 +460,7 @@ class Lifter:
             if tuple(tokens[at:at + len(words)]) == words:
                 if len(switches) == 1:
                     return at + len(words), switches[0]
-                own = {switch.english: self._own_name_words(switch) - set(words) for switch in switches}
+                own = {switch.english: self._name_words[switch.english] - set(words) for switch in switches}
                 shared = set.intersection(*own.values())
                 for before in range(at - 1, -1, -1):
                     said = [switch for switch in switches if tokens[before] in own[switch.english] - shared]
@@ -463,9 +469,11 @@ class Lifter:
                 return at + len(words), None
         return None
 
-    def _own_name_words(self, switch: Switch) -> set[str]:
-        return {w for name in (switch.english, *switch.words) for w in as_read(name.lower()).split()
-                if w not in STOP_WORDS}
+    @cached_property
+    def _name_words(self) -> dict[str, set[str]]:
+        """Each switch's words of its names (by its English name)."""
+        return {switch.english: {w for name in (switch.english, *switch.words) for w in as_read(name.lower()).split()
+                                 if w not in STOP_WORDS} for switch in self.switches}
 
     def _state(self, tokens: Sequence[str], start: int, end: int, switch: Switch, width: int = 4,
                alone: bool = True) -> Atom | None:

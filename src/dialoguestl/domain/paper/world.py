@@ -322,12 +322,10 @@ def _made_at(atom, state: GridState, layout: Layout) -> tuple[int, int] | None:
         return tuple(atom.args[-2:])
     if atom.name == "itemOnRobot":
         return state.item_cell(atom.args[0])
-    return layout.objects.get(_OBJECT_OF.get(atom.name))
-
-
-_OBJECT_OF = {"lampOn": "lamp", "lampOff": "lamp", "fireOn": "fire", "fireOff": "fire", "doorOpen": "door",
-              "doorClosed": "door", "chargerPlugged": "charger", "chargerUnplugged": "charger",
-              "robotSittingOnChair": "chair", "robotStandingUp": "chair"}
+    if atom.name in ("robotSittingOnChair", "robotStandingUp"):
+        return layout.objects.get("chair")
+    thing = next((name for name in OBJECT_FIELDS if atom.name.startswith(name)), None)  # ("lampOn": the lamp)
+    return layout.objects.get(thing)
 
 
 def _signal_functions(layout: Layout) -> dict:

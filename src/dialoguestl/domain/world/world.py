@@ -126,7 +126,6 @@ class FileWorld(Domain):
         self._distances: dict[tuple[frozenset[Position], frozenset[Position]], dict[Position, int]] = {}
         self.short_words: Mapping[str, str] = {}  # the file's abbreviations ("fl": "floor")
         self.warnings: tuple[str, ...] = ()  # what the file may not mean, each naming its field
-        self._between: dict = {}  # (atom, atom) -> steps_between
         self._apart: dict = {}  # (cells, cells) -> the fewest actions from the first to the second
 
     @classmethod
@@ -281,9 +280,13 @@ class FileWorld(Domain):
         return frozenset(cell for cell, door in self.doors.items() if set(door.actions.values()) & set(door.passable))
 
     @cached_property
+    def _start(self) -> WorldState:
+        return self.initial_state()
+
+    @cached_property
     def sealed(self) -> frozenset[Position]:
         """The cells of the doors closed at the start that no action opens: walls for good."""
-        return self._closed(self.initial_state()) - self._openable
+        return self._closed(self._start) - self._openable
 
     # Signals ---------------------------------------------------------------------------
 
@@ -384,22 +387,10 @@ class FileWorld(Domain):
                          for word in name.lower().split())
 
     def level_of(self, atom) -> int | None:
-        """Where the robot stands when the atom comes to hold: in the room or at the landmark;
-        where an item lies at the start, to pick it up; in the place an item is dropped; where
-        a device is worked."""
-        kind = self._kinds.get(atom.name)
-        if kind is None or self.layout.levels == 1:
-            return None
-        if kind.kind == "on_level":
-            return int(atom.args[0])
-        if kind.kind == "device":
-            cells = self.controls[kind.device]
-        elif kind.kind == "holding":
-            cells = next(item.cells for item in self.layout.items if item.name == atom.args[0])
-        else:
-            place_type = KINDS[kind.kind][-1]
-            cells = next(thing.cells for thing in self._types[place_type] if thing.symbol == atom.args[-1])
-        levels = {cell[0] + 1 for cell in cells}
+        """The level of the cells where the robot makes the atom hold (:meth:`_made_at`, items
+        where they lie at the start), if they are on one."""
+        cells = self._made_at(atom, self._start) if self.layout.levels > 1 else None
+        levels = {cell[0] + 1 for cell in cells or ()}
         return levels.pop() if len(levels) == 1 else None
 
     @cached_property
@@ -482,11 +473,22 @@ class FileWorld(Domain):
         here, there = self._made_at(first, state), self._made_at(then, state)
         if here is None or there is None:
             return 0
-        key = (here, there)
-        if key not in self._apart:
+        return self._cells_apart(here, there) + (self._robot_cells(then) is None)
+
+    def steps_between(self, first, then) -> int:
+        """Between two atoms of where the robot is (a room, a landmark, a level): the fewest
+        actions from a cell of the first to one of the second (closed doors as open); 0 for
+        the others, which may hold anywhere."""
+        here, there = self._robot_cells(first), self._robot_cells(then)
+        return 0 if here is None or there is None else self._cells_apart(here, there)
+
+    def _cells_apart(self, here: frozenset[Position], there: frozenset[Position]) -> float:
+        """The fewest actions from a cell of ``here`` to one of ``there``, every door that can
+        be opened open; kept for the next call."""
+        if (here, there) not in self._apart:
             found = self._search(there, self.sealed)
-            self._apart[key] = min((found.get(cell, math.inf) for cell in here), default=0)
-        return self._apart[key] + (self._kinds[then.name].kind not in ("in_room", "at_landmark", "on_level"))
+            self._apart[here, there] = min((found.get(cell, math.inf) for cell in here), default=0)
+        return self._apart[here, there]
 
     def _made_at(self, atom, state: WorldState) -> frozenset[Position] | None:
         """The cells the robot stands on when it makes the atom hold: the place it arrives
@@ -500,31 +502,18 @@ class FileWorld(Domain):
         if kind.kind == "device":
             return self.controls[kind.device]
         if kind.kind in PLACED:
-            place_type = KINDS[kind.kind][1]
-            return next(thing.cells for thing in self._types[place_type] if thing.symbol == atom.args[1])
+            return self._place_cells(KINDS[kind.kind][1], atom.args[1])
         return self._robot_cells(atom)
-
-    def steps_between(self, first, then) -> int:
-        """Between two atoms of where the robot is (a room, a landmark, a level): the fewest
-        actions from a cell of the first to one of the second (closed doors as open); 0 for
-        the others, which may hold anywhere."""
-        key = (first, then)
-        if key not in self._between:
-            cells = [self._robot_cells(atom) for atom in key]
-            if None in cells or cells[0] & cells[1]:
-                self._between[key] = 0
-            else:
-                found = self._search(cells[1], self.sealed)
-                self._between[key] = min((found.get(cell, math.inf) for cell in cells[0]), default=0)
-        return self._between[key]
 
     def _robot_cells(self, atom) -> frozenset[Position] | None:
         """The cells the robot is on while a position atom holds; None for other atoms."""
         kind = self._kinds.get(atom.name)
         if kind is None or kind.kind not in ("in_room", "at_landmark", "on_level"):
             return None
-        things = self._types[KINDS[kind.kind][0]]
-        return next(thing.cells for thing in things if thing.symbol == atom.args[0])
+        return self._place_cells(KINDS[kind.kind][0], atom.args[0])
+
+    def _place_cells(self, type_name: str, symbol) -> frozenset[Position]:
+        return next(thing.cells for thing in self._types[type_name] if thing.symbol == symbol)
 
     def steps_to_hold(self, atom, state: WorldState) -> int:
         """The signal below 0 is the actions still needed (see the module's docstring)."""
@@ -571,13 +560,11 @@ class FileWorld(Domain):
         layout = self.layout
         scale = (max(layout.levels - 1, 1), max(layout.width - 1, 1), max(layout.height - 1, 1))
         values = [c / s for c, s in zip(state.robot, scale)]
-        moves = [*MOVES, *(CLIMBS if layout.levels > 1 else ())]
+        moved = [self.step(state, move) for move in (*MOVES, *(CLIMBS if layout.levels > 1 else ()))]
         for atom in atoms:
             steps = self.steps_to_hold(atom, state)
             values += [float(steps == 0), 1.0 / (1.0 + steps)]
-            for move in moves:
-                after = self.step(state, move)
-                values.append(float(after != state and self.steps_to_hold(atom, after) < steps))
+            values += [float(after != state and self.steps_to_hold(atom, after) < steps) for after in moved]
         for _, cell in state.items:
             here = cell if cell is not None else state.robot
             values += [*(c / s for c, s in zip(here, scale)), float(cell is None)]
@@ -802,7 +789,7 @@ class _Reader:
         if lifts_in is not None:
             if levels == 1:
                 self.fail("lifts", "a world of one level has nothing to climb to")
-            lifts = tuple(self.lift(entry, f"lifts[{number}]", open_cells, levels) for number, entry in enumerate(lifts_in))
+            lifts = tuple(self.lift(entry, number, open_cells, levels) for number, entry in enumerate(lifts_in))
             self.lifts_apart(lifts)
         start_in = self.need(description, "start", "", dict)
         self.known(start_in, "start", ("at",))
@@ -925,9 +912,10 @@ class _Reader:
         return replace(point, states=tuple(states), actions=dict(actions), start=start,
                        passable=tuple(dict.fromkeys(passable)))
 
-    def lift(self, entry: object, path: str, open_cells, levels: int) -> Thing:
-        """A lift or stairs: a cell of the plan and the levels it joins, in a run (default:
-        all); the robot climbs only between two of them."""
+    def lift(self, entry: object, number: int, open_cells, levels: int) -> Thing:
+        """A lift or stairs (``lifts[number]``): a cell of the plan and the levels it joins, in a
+        run (default: all); the robot climbs only between two of them."""
+        path = f"lifts[{number}]"
         if not isinstance(entry, Mapping):
             self.fail(path, "must be an object")
         self.known(entry, path, ("at", "levels", "english", "words"))
@@ -947,7 +935,7 @@ class _Reader:
                 self.fail(f"{path}.at", f"{json.dumps(at)} is a wall or off the map on level {level}")
         english = self.english(entry, path, "lift")
         words = (*self.words(entry, path), *english.lower().split())
-        return Thing(f"lift{path.split('[')[1].rstrip(']')}", english.lower(), tuple(dict.fromkeys(words)), cells=cells)
+        return Thing(f"lift{number}", english.lower(), tuple(dict.fromkeys(words)), cells=cells)
 
     def lifts_apart(self, lifts: Sequence[Thing]) -> None:
         """No two lifts on one cell (their levels would merge into one lift)."""
