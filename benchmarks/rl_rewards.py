@@ -2,8 +2,9 @@
 different shapes and several seeds; then the default training without one of its
 exploration choices at a time, on the formulas where they matter.
 
-Run with ``python benchmarks/rl_rewards.py [SEED ...]`` (seeds 0 1 2 by default; about
-30 minutes on 2 cores). Each run stops once the greedy policy is as short as the
+Run with ``python benchmarks/rl_rewards.py [CONFIG ...] [SEED ...]`` (every configuration
+and seeds 0 1 2 by default; about 30 minutes on 2 cores; with configurations named, only
+those are run again and the other rows kept). Each run stops once the greedy policy is as short as the
 planner's optimum. Writes ``benchmarks/results/rl_rewards.json``: every run, and per
 configuration the share of runs whose greedy policy succeeds, the share that reach the
 optimum, and the median episodes until the first greedy success; and the two tables of
@@ -33,7 +34,7 @@ ABLATIONS = {
     "shaped, discount 0.98": {"gamma": 0.98},
 }
 ABLATION_FORMULAS = ["running example", "task_7", "task_16"]
-CONFIGS = {reward: {"reward": reward} for reward in ("dense", "flag", "shaped", "sparse")} | ABLATIONS
+CONFIGS = {reward: {"reward": reward} for reward in ("dense", "flag", "shaped", "sparse", "steps")} | ABLATIONS
 
 
 def run(job: tuple[str, str, int]) -> dict:
@@ -86,10 +87,18 @@ def table(rows: list[dict], configs: list[str], formulas: list[str]) -> str:
 
 
 def main() -> None:
-    seeds = [int(s) for s in sys.argv[1:]] or [0, 1, 2]
-    jobs = [(config, name, seed) for config in CONFIGS for name in formulas_for(config) for seed in seeds]
+    unknown = [a for a in sys.argv[1:] if not a.isdigit() and a not in CONFIGS]
+    if unknown:
+        raise SystemExit(f"rl_rewards.py: unknown configuration {unknown[0]!r} "
+                         f"(expected a seed or one of {', '.join(CONFIGS)})")
+    seeds = [int(a) for a in sys.argv[1:] if a.isdigit()] or [0, 1, 2]
+    chosen = [a for a in sys.argv[1:] if a in CONFIGS] or list(CONFIGS)
+    jobs = [(config, name, seed) for config in chosen for name in formulas_for(config) for seed in seeds]
+    kept = []
+    if chosen != list(CONFIGS) and RESULTS.exists():
+        kept = [r for r in json.loads(RESULTS.read_text())["runs"] if r["training"] not in chosen]
     with ProcessPoolExecutor(max_workers=2) as pool:
-        rows = list(pool.map(run, jobs))
+        rows = kept + list(pool.map(run, jobs))
     summary = {config: totals([r for r in rows if r["training"] == config]) for config in CONFIGS}
     for config, line in summary.items():
         print(f"{config:<30} success {line['success']:.0%}  optimal {line['optimal']:.0%}  "

@@ -525,7 +525,8 @@ def build_parser() -> argparse.ArgumentParser:
     policy.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override")
     policy.add_argument("--steps", type=_count(1, 10_000_000), default=30_000, help="training steps (default 30000)")
     policy.add_argument("--seed", type=_count(0, 2**32 - 1), default=0)
-    policy.add_argument("--reward", default="shaped", choices=["shaped", "flag", "sparse", "dense"])
+    policy.add_argument("--reward", choices=["steps", "shaped", "flag", "sparse", "dense"],
+                        help="default: steps for an untimed task, shaped for a timed one")
     policy.add_argument("--no-early-stop", action="store_true",
                         help="train all --steps (by default training stops once the greedy policy is as short as "
                              "the planner's optimum, or, if the planner gives up, has satisfied the formula in "

@@ -122,6 +122,27 @@ def test_every_reward_runs_an_episode(world, name):
         assert total > 0.9
 
 
+def test_the_step_reward_costs_only_what_a_shortest_way_would_not(world):
+    """Each action costs 1 until the task may end, shaped by the planner's bound: on a
+    shortest way (the bound tight) every reward is 0; a wasted action costs 1; a failure
+    costs the rest of the horizon and one more, so it is never cheaper than being slow."""
+    task = parse("F[0,5](fireOff)")
+    env = make_env(world, task, reward="steps")
+    env.reset(seed=0)
+    rewards = [env.step(world.actions.index(token))[1] for token in ["left", "left", "fireOff"]]
+    assert rewards == [0.0, 0.0, 0.0]
+    env.reset(seed=0)
+    assert env.step(world.actions.index("wait"))[1] == -1.0
+    env.reset(seed=0)
+    failed, terminated = 0.0, False
+    while not terminated:
+        _, reward, terminated, _, info = env.step(world.actions.index("wait"))
+        failed += reward
+    # the shaping telescopes to minus the start's potential (the bound, 3): a failure's
+    # return is that of taking one action more than the whole horizon, whenever it fails
+    assert not info["is_success"] and failed == -(env.unwrapped.horizon + 1) + 3
+
+
 def test_potential_points_at_the_next_obligation(world):
     start = world.initial_state()
     signal = lambda atom: world.signal(atom, start)  # noqa: E731

@@ -95,3 +95,20 @@ def test_dqn_learns_to_carry_an_item_to_a_room():
     env = make_env(world, task)
     result = evaluate(greedy_policy(training.model, env), env)
     assert result.success_rate == 1.0 and tuple(result.actions) == optimum
+
+
+def test_an_untimed_sequence_as_long_as_the_drone_world_is_wide_trains_to_the_optimum():
+    """Three landmarks on three floors, 29 actions: the untimed task's default reward counts
+    the actions (``steps``), shaped by the planner's bound, so DQN learns the planner's 29;
+    with the discounted +1 of the shaped flag reward it found no satisfying policy at all."""
+    from dialoguestl.rl import default_reward
+    from dialoguestl.rl.planner import plan
+
+    world = load_domain("drone")
+    task = parse("F[0,inf](robotAtLandmark(1) & F[0,inf](robotAtLandmark(2) & F[0,inf](robotAtLandmark(3))))")
+    assert default_reward(task) == "steps" and default_reward(parse("F[0,40](robotAtLandmark(1))")) == "shaped"
+    optimum = plan(world, task).actions
+    training = train_dqn(world, task, steps=12_000, seed=0, stop_length=len(optimum))
+    env = make_env(world, task)
+    result = evaluate(greedy_policy(training.model, env), env)
+    assert result.success_rate == 1.0 and result.done_at == len(optimum) == 29

@@ -6,7 +6,7 @@ from importlib import import_module
 
 _WHERE = {
     "STLEnv": "env", "horizon": "env", "Plan": "planner", "plan": "planner", "REWARDS": "rewards",
-    "DEFAULT_REWARD": "train", "Evaluation": "train", "evaluate": "train", "make_env": "train",
+    "default_reward": "train", "Evaluation": "train", "evaluate": "train", "make_env": "train",
     "train_dqn": "train", "train_tabular": "train",
 }
 

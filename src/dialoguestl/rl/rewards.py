@@ -121,3 +121,48 @@ class ShapedFlagReward(gym.Wrapper):
 
 
 REWARDS["shaped"] = ShapedFlagReward
+
+
+class ShapedStepReward(gym.Wrapper):
+    """A cost of 1 for each action taken while the task may not yet end, potential-based
+    shaping with the planner's lower bound on the actions still needed (:class:`Bound`) as
+    the potential, and a failure that costs what the rest of the horizon would have.
+    The return is then minus the actions the task took: the optimum is the planner's, and
+    where the bound is tight the shaped reward of a step on a shortest way is 0, so what
+    DQN must learn is only where the bound is not."""
+
+    def __init__(self, env, gamma: float = 1.0) -> None:
+        from dialoguestl.rl.planner import Bound
+
+        super().__init__(env)
+        self.gamma = gamma
+        self.bound = Bound(env.unwrapped.domain, env.unwrapped.atoms)
+        self.cap = float(env.unwrapped.horizon + 1)
+
+    def _potential(self) -> float:
+        env = self.env.unwrapped
+        return -min(self.bound(env.trace[-1], env.residual), self.cap)
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self.last = self._potential()
+        return obs, info
+
+    def step(self, action):
+        from dialoguestl.stl.progression import verdict_at_end
+
+        may_end = verdict_at_end(self.env.unwrapped.residual)
+        obs, _, terminated, truncated, info = self.env.step(action)
+        reward = 0.0 if may_end else -1.0
+        if terminated or truncated:
+            now = 0.0
+            if not info["is_success"]:
+                reward -= self.env.unwrapped.horizon - (len(self.env.unwrapped.trace) - 1) + 1
+        else:
+            now = self._potential()
+        reward += self.gamma * now - self.last
+        self.last = now
+        return obs, reward, terminated, truncated, info
+
+
+REWARDS["steps"] = ShapedStepReward

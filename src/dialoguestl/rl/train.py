@@ -13,13 +13,12 @@ from stable_baselines3 import DQN
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 
 from dialoguestl.domain import Domain
-from dialoguestl.rl.env import STLEnv
+from dialoguestl.rl.env import STLEnv, horizon
 from dialoguestl.rl.rewards import REWARDS
-from dialoguestl.stl import Formula
+from dialoguestl.stl import INF, Formula
 from dialoguestl.stl.progression import verdict_at_end
 from dialoguestl.threads import use_torch_threads
 
-DEFAULT_REWARD = "shaped"
 STABLE = 4  # without a known optimum, training stops after this many satisfying evaluations in a row
 EXPLORATION_STEPS = 10_000  # epsilon falls from 1 to its floor over this many steps, whatever the budget
 MAX_STEPS_BETWEEN_EVALS = 2_000  # long episodes (invariants) are evaluated at least this often
@@ -48,13 +47,29 @@ def gamma_for(horizon: int) -> float:
     return 0.9 if horizon < 200 else 0.995
 
 
-def make_env(domain: Domain, formula: Formula, overrides=None, reward: str = DEFAULT_REWARD, random_start: float = 0.0,
+def discount(reward: str, horizon: int) -> float:
+    """The learner's discount: none where each action costs (``steps``: the return counts
+    them), else ``gamma_for`` the horizon (the discount is what makes shorter better)."""
+    return 1.0 if reward == "steps" else gamma_for(horizon)
+
+
+def default_reward(formula: Formula) -> str:
+    """``steps`` for a task with no deadline, ``shaped`` for a timed one, as measured
+    (README, "Why two rewards"): an untimed task's optimum is the fewest actions, and its
+    episodes are as long as the world is wide, where a discounted +1 at the end is too
+    faint to tell a shortest way from a longer one; within a deadline the shaped flag
+    reward finds the optimum sooner and from more random starts."""
+    return "steps" if horizon(formula) == INF else "shaped"
+
+
+def make_env(domain: Domain, formula: Formula, overrides=None, reward: str | None = None, random_start: float = 0.0,
              render_mode=None, gamma: float | None = None):
-    """The environment with its reward; the shaping potential is discounted with the
-    learner's ``gamma`` (by default ``gamma_for`` the horizon)."""
+    """The environment with its reward (by default ``default_reward(formula)``); the
+    shaping potential is discounted with the learner's ``gamma`` (by default ``discount``)."""
     env = STLEnv(domain, formula, overrides, random_start=random_start, render_mode=render_mode)
-    if reward == "shaped":
-        return REWARDS[reward](env, gamma=gamma or gamma_for(env.horizon))
+    reward = reward or default_reward(formula)
+    if reward in ("shaped", "steps"):
+        return REWARDS[reward](env, gamma=gamma or discount(reward, env.horizon))
     return REWARDS[reward](env)
 
 
@@ -174,7 +189,7 @@ class Training:
 
 
 def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_000, seed: int = 0,
-              reward: str = DEFAULT_REWARD, random_start: float = 0.0, progress_bar: bool = False,
+              reward: str | None = None, random_start: float = 0.0, progress_bar: bool = False,
               stable: int | None = None, eval_every: int = 25, eval_episodes: int = 1,
               stop_length: int | None = None, callback: BaseCallback | None = None,
               exploring_starts: float = 0.5, explore_all_actions: bool = False,
@@ -189,11 +204,13 @@ def train_dqn(domain: Domain, formula: Formula, overrides=None, steps: int = 30_
     starts: the learner then sees the states near every obligation early, not only those
     its current route passes; it is evaluated from the real start (or from random starts
     when ``random_start`` is 1, what it is then trained for). ``explore_all_actions``
-    explores as plain DQN does; ``gamma`` overrides ``gamma_for`` the horizon."""
+    explores as plain DQN does; ``reward`` is by default ``default_reward(formula)``,
+    ``gamma`` by default its ``discount``."""
     use_torch_threads()
+    reward = reward or default_reward(formula)
     env = make_env(domain, formula, overrides, reward, max(random_start, exploring_starts), gamma=gamma)
     eval_env = make_env(domain, formula, overrides, reward, random_start, gamma=gamma)
-    gamma = gamma or gamma_for(env.unwrapped.horizon)
+    gamma = gamma or discount(reward, env.unwrapped.horizon)
     model = (DQN if explore_all_actions else ExploringDQN)(
         "MlpPolicy", env, seed=seed, learning_rate=1e-3, buffer_size=50_000, learning_starts=500, batch_size=64,
         gamma=gamma, train_freq=1, target_update_interval=250, exploration_fraction=min(0.4, EXPLORATION_STEPS / steps),
