@@ -10,6 +10,14 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 APT := DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get
 
 .PHONY: setup test bench bench-rl demo serve screenshots clean
+# The language benchmarks `make bench` runs (benchmarks/NAME.json; reports in benchmarks/results/).
+SETS := dev dev_shapes dev_shapes_2 dev_shapes_3 dev_shapes_4 dev_shapes_5 dev_shapes_6 dev_shapes_7 dev_shapes_8 \
+	dev_shapes_9 dev_shapes_10 dev_shapes_11 dev_paper_outside dev_paper_outside_2 dev_paper_outside_3 \
+	dev_paper_outside_4 dev_paper_outside_5 dev_paper_outside_6 dev_paper_outside_7 dev_paper_outside_8 \
+	dev_paper_outside_9 dev_paper_outside_10 dev_paper_outside_11 cleanup_dev drone_dev cleanup_crowd_dev heldout \
+	heldout_paper cleanup_heldout drone_heldout cleanup_dev_2 drone_dev_2 warehouse_dev office_dev bakery_dev lab_dev \
+	postoffice_dev hotel_dev cleanup_heldout_2 drone_heldout_2 clinic_heldout kitchen_heldout garage_heldout \
+	clinic_deliveries_heldout kitchen_deliveries_heldout museum_heldout small_office_dev library_dev lifts_heldout
 
 setup: $(INSTALLED)
 
@@ -36,18 +44,12 @@ bench: setup
 	$(PY) benchmarks/policy.py
 	$(PY) benchmarks/server_memory.py
 	$(PY) benchmarks/readings.py
-	$(VENV)/bin/dialoguestl bench benchmarks/dev.json --json benchmarks/results/dev.json --markdown benchmarks/results/dev.md
 	$(VENV)/bin/dialoguestl bench benchmarks/paper/tasks.json --json benchmarks/results/paper_tasks.json \
 		--markdown benchmarks/results/paper_tasks.md
-	for set in dev_shapes dev_shapes_2 dev_shapes_3 dev_shapes_4 dev_shapes_5 dev_shapes_6 dev_shapes_7 dev_shapes_8 dev_shapes_9 dev_shapes_10 dev_shapes_11 dev_paper_outside \
-		dev_paper_outside_2 dev_paper_outside_3 dev_paper_outside_4 dev_paper_outside_5 dev_paper_outside_6 dev_paper_outside_7 dev_paper_outside_8 dev_paper_outside_9 dev_paper_outside_10 dev_paper_outside_11 \
-		cleanup_dev drone_dev cleanup_crowd_dev heldout heldout_paper cleanup_heldout drone_heldout \
-		cleanup_dev_2 drone_dev_2 warehouse_dev office_dev bakery_dev lab_dev postoffice_dev hotel_dev cleanup_heldout_2 drone_heldout_2 \
-		clinic_heldout kitchen_heldout garage_heldout clinic_deliveries_heldout kitchen_deliveries_heldout museum_heldout \
-		small_office_dev library_dev lifts_heldout; do \
-		$(VENV)/bin/dialoguestl bench benchmarks/$$set.json --json benchmarks/results/$$set.json \
-			--markdown benchmarks/results/$$set.md > /dev/null && grep '^| overall' benchmarks/results/$$set.md \
-			|| exit 1; done  # the held-out sets' misses are not for reading
+	# every set in one call: its workers (one per core) load the models once, not once per set
+	$(VENV)/bin/dialoguestl bench $(SETS:%=benchmarks/%.json) --json benchmarks/results \
+		--markdown benchmarks/results > /dev/null  # the held-out sets' misses are not for reading
+	for set in $(SETS); do grep '^| overall' benchmarks/results/$$set.md; done
 	$(PY) benchmarks/long_tasks.py  # (after the sets: it reads their stored session times)
 
 bench-rl: setup

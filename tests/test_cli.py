@@ -228,7 +228,7 @@ def test_bench_writes_json_and_markdown(capsys, tmp_path, paper_tasks_file):
         task["sentences"] = []
     bench.write_text(json.dumps(small))
     assert main(["bench", str(bench)]) == 2
-    assert capsys.readouterr().err == "dialoguestl: the benchmark has no sentences to run\n"
+    assert capsys.readouterr().err == f"dialoguestl: {bench}: the benchmark has no sentences to run\n"
 
 
 def test_plan_prints_the_shortest_sequence_or_a_proof(capsys):

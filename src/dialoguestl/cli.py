@@ -331,19 +331,66 @@ def _print_exchanges(exchanges) -> None:
 
 
 def _bench_command(args: argparse.Namespace) -> int:
-    from dialoguestl.dialogue.benchmark import markdown_table, run_benchmark, text_table
+    from dialoguestl.dialogue.benchmark import markdown_table, run_benchmark, run_benchmarks, text_table
+    from dialoguestl.threads import parallel_jobs
 
-    json_out = _output(args.json, "bench --json", (".json",)) if args.json else None
-    markdown_out = _output(args.markdown, "bench --markdown", (".md",)) if args.markdown else None
-    report = run_benchmark(load_benchmark(args.benchmark))
-    print(text_table(report))
-    if json_out:
-        with _writing(json_out, "bench --json"):
-            json_out.write_text(json.dumps(report, indent=2) + "\n")
-    if markdown_out:
-        with _writing(markdown_out, "bench --markdown"):
-            markdown_out.write_text(markdown_table(report))
+    files = args.benchmark
+    json_outs = _report_files(args.json, "bench --json", ".json", files)
+    markdown_outs = _report_files(args.markdown, "bench --markdown", ".md", files)
+    for file in files:  # every file read before any sentence is run
+        load_benchmark(file)
+    jobs = args.jobs or parallel_jobs()
+    if jobs == 1:
+        reports = [run_benchmark(load_benchmark(file)) for file in files]
+    else:
+        with _progress("sentences") as progress:
+            reports = run_benchmarks(files, jobs, progress)
+    for i, (file, report) in enumerate(zip(files, reports)):
+        if len(files) > 1:
+            print(("\n" if i else "") + f"== {file}")
+        print(text_table(report))
+        if json_outs:
+            with _writing(json_outs[i], "bench --json"):
+                json_outs[i].write_text(json.dumps(report, indent=2) + "\n")
+        if markdown_outs:
+            with _writing(markdown_outs[i], "bench --markdown"):
+                markdown_outs[i].write_text(markdown_table(report))
     return 0
+
+
+def _report_files(option_value: str | None, option: str, suffix: str, files: list[str]) -> list[Path]:
+    """Where each benchmark's report goes: with one file, the file named; with several, a
+    folder, each report named after its benchmark file."""
+    if option_value is None:
+        return []
+    if len(files) == 1:
+        return [_output(option_value, option, (suffix,))]
+    folder = Path(option_value)
+    if not folder.is_dir():
+        raise UsageError(f"{option} {_short(option_value)!r}: with several benchmark files, give a folder that exists "
+                         f"(each report is named after its file)")
+    stems = [Path(file).stem for file in files]
+    twice = next((stem for stem in stems if stems.count(stem) > 1), None)
+    if twice is not None:
+        raise UsageError(f"{option}: two benchmark files are named {twice!r}; their reports would overwrite each other")
+    return [_output(str(folder / f"{stem}{suffix}"), option, (suffix,)) for stem in stems]
+
+
+@contextmanager
+def _progress(unit: str):
+    """A progress bar on stderr while work runs, when stderr is a terminal: ``update(done, total)``."""
+    if not sys.stderr.isatty():
+        yield None
+        return
+    from tqdm import tqdm
+
+    with tqdm(unit=f" {unit}", leave=False) as bar:
+        def update(done: int, total: int) -> None:
+            bar.total = total
+            bar.n = done
+            bar.refresh()
+
+        yield update
 
 
 def _policy_command(args: argparse.Namespace) -> int:
@@ -513,10 +560,12 @@ def build_parser() -> argparse.ArgumentParser:
     learn.add_argument("--json", action="store_true", help="print the result as JSON")
     learn.set_defaults(run=_learn_command)
 
-    bench = commands.add_parser("bench", help="every sentence of a benchmark file with the oracle user")
-    bench.add_argument("benchmark", help="benchmark JSON file")
-    bench.add_argument("--json", type=_text, help="write the full report here")
-    bench.add_argument("--markdown", type=_text, help="write the summary table here")
+    bench = commands.add_parser("bench", help="every sentence of benchmark files with the oracle user")
+    bench.add_argument("benchmark", nargs="+", type=_text, help="benchmark JSON file(s)")
+    bench.add_argument("--jobs", type=_count(1, 256), help="worker processes, each loading the models once (default: "
+                       "the cores the thread policy allows; 1 runs in this process)")
+    bench.add_argument("--json", type=_text, help="write the full report here (with several files: into this folder)")
+    bench.add_argument("--markdown", type=_text, help="write the summary table here (with several files: into this folder)")
     bench.set_defaults(run=_bench_command)
 
     policy = commands.add_parser("policy", help="learn a policy for a formula with deep Q-learning")
@@ -586,6 +635,9 @@ def main(argv: list[str] | None = None) -> int:
         code = args.run(args)
         sys.stdout.flush()  # (here, so a reader that stopped early is met below)
         return code
+    except KeyboardInterrupt:
+        print("\ndialoguestl: interrupted", file=sys.stderr)
+        return 130
     except BrokenPipeError:  # the reader stopped early ("dialoguestl world drone | head"): nothing is wrong
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # (so the exit's flush does not fail again)
         return 0
