@@ -31,6 +31,7 @@ USER_ERRORS = {
     "dialoguestl.dialogue.session": "SessionError",
     "dialoguestl.dialogue.users": "AnswerError",
     "dialoguestl.threads": "ThreadsError",
+    "dialoguestl.rl.sweep": "SweepError",
     "dialoguestl.web.store": "StoreError",
 }
 
@@ -459,6 +460,23 @@ def _policy_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def _sweep_command(args: argparse.Namespace) -> int:
+    from dialoguestl.rl.sweep import markdown, read_spec, sweep
+    from dialoguestl.threads import parallel_jobs
+
+    results = _output(args.output, "sweep -o", (".json",))
+    _output(str(results.with_suffix(".md")), "sweep -o (its table)", (".md",))
+    runs = read_spec(args.spec)
+    with _progress("runs") as progress:
+        rows = sweep(runs, results, args.jobs or parallel_jobs(), progress)
+    print(markdown(rows), end="")
+    failed = sum(bool(r.get("error")) for r in rows)
+    print(f"{len(rows)} runs, {sum(bool(r.get('satisfied')) for r in rows)} satisfied, "
+          f"{sum(bool(r.get('optimal')) for r in rows)} as short as the planner's optimum"
+          + (f", {failed} failed" if failed else "") + f"; wrote {results} and {results.with_suffix('.md')}")
+    return 0
+
+
 def _plan_command(args: argparse.Namespace) -> int:
     from dialoguestl.rl.planner import plan
 
@@ -585,6 +603,13 @@ def build_parser() -> argparse.ArgumentParser:
     policy.add_argument("-o", "--output", type=_text, required=True, help="model file (.zip); pictures are written beside it")
     policy.add_argument("--json", action="store_true", help="print the figures as JSON")
     policy.set_defaults(run=_policy_command)
+
+    sweep = commands.add_parser("sweep", help="train many policies: a spec's targets x worlds x seeds, on all cores")
+    sweep.add_argument("spec", type=_text, help="sweep spec (JSON; see dialoguestl.rl.sweep)")
+    sweep.add_argument("-o", "--output", type=_text, required=True,
+                       help="results (.json, and its table beside it as .md); runs already in it are not run again")
+    sweep.add_argument("--jobs", type=_count(1, 256), help="worker processes (default: the cores the thread policy allows)")
+    sweep.set_defaults(run=_sweep_command)
 
     plan = commands.add_parser("plan", help="the shortest action sequence that satisfies a formula")
     plan.add_argument("formula")

@@ -5,12 +5,9 @@ paper's did."""
 
 from __future__ import annotations
 
-import multiprocessing
 import statistics
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from dialoguestl.dialogue.session import Session
@@ -18,6 +15,7 @@ from dialoguestl.dialogue.users import OracleUser
 from dialoguestl.domain import Benchmark, BenchmarkError, load_benchmark
 from dialoguestl.nl import language_for
 from dialoguestl.stl import canonical
+from dialoguestl.workers import Failed, spread
 
 CHUNK = 8  # sentences a worker is sent at a time (fewer round trips; a crash costs the chunk a rerun)
 def run_benchmark(benchmark: Benchmark) -> dict:
@@ -34,100 +32,49 @@ def run_benchmark(benchmark: Benchmark) -> dict:
 def run_benchmarks(paths: Sequence[str | Path], jobs: int, progress: Callable[[int, int], None] | None = None,
                    job: Callable | None = None) -> list[dict]:
     """The reports of several benchmark files, their sentences spread over ``jobs`` worker
-    processes that each load the models once and the files as they need them; each report
-    is the one :func:`run_benchmark` gives (the seconds aside), sentence by sentence and in
-    order. ``progress(done, total)`` is called as sentences finish. A sentence that raises
-    is recorded as its error (as one after another); when a worker process dies, the
-    sentences the workers were on are run again one at a time, the one that stops its
-    worker on its own is recorded as that, and the rest go on in new workers. ``job`` is what a worker runs for a
-    sentence (by default :func:`sentence_job`; a test's may crash it)."""
+    processes (:func:`dialoguestl.workers.spread`) that each load the models once and each
+    file's world as they first meet it; each report is the one :func:`run_benchmark` gives
+    (the seconds aside), sentence by sentence and in order. ``progress(done, total)`` is
+    called as sentences finish. A sentence that raises, or stops its worker process, is
+    recorded as that error and the rest go on. ``job`` is what a worker runs for a sentence
+    (by default :func:`sentence_job`; a test's may crash it)."""
     benchmarks = [load_benchmark(path) for path in paths]
     for benchmark in benchmarks:
         _check(benchmark)
     work = [(str(path), t, s) for path, benchmark in zip(paths, benchmarks)
             for t, task in enumerate(benchmark.tasks) for s in range(len(task.sentences))]
-    index = {unit: i for i, unit in enumerate(work)}
     tasks = {str(path): benchmark.tasks for path, benchmark in zip(paths, benchmarks)}
+    finished = 0
 
-    def failed(unit: tuple, error: str) -> dict:
-        task = tasks[unit[0]][unit[1]]
-        return _blank(task, task.sentences[unit[2]]) | {"error": error, "seconds": 0.0}
+    def tell(_i: int, _outcome) -> None:
+        nonlocal finished
+        finished += 1
+        if progress is not None:
+            progress(finished, len(work))
 
-    rows: dict[tuple, dict] = {}
-    loads: dict[str, float] = {}
-    suspects: set[tuple] = set()  # on a worker when a pool broke: each is then run alone
-    context = multiprocessing.get_context("spawn")  # (a worker imports PyTorch itself; nothing forked under its threads)
-    while len(rows) < len(work):
-        alone = bool(suspects)
-        batch = [unit for unit in work if unit not in rows and (unit in suspects or not alone)]
-        begun = context.RawArray("b", len(work))  # 1 while a worker is on the sentence, 2 once done: whom a crash hit
-        broken = []
-        pool = ProcessPoolExecutor(1 if alone else min(jobs, len(batch)), mp_context=context,
-                                   initializer=_start_worker, initargs=(begun,))
-        try:
-            chunks = [batch[i:i + CHUNK] for i in range(0, len(batch), CHUNK)]
-            futures = {pool.submit(_tracked, job or sentence_job, [(index[u], u) for u in chunk]): chunk
-                       for chunk in chunks}
-            for future in as_completed(futures):
-                try:
-                    done = future.result()
-                except BrokenProcessPool:
-                    broken += futures[future]
-                    continue
-                for unit, outcome in zip(futures[future], done):
-                    if isinstance(outcome, str):  # (what the sentence's own dialogue does not catch)
-                        rows[unit] = failed(unit, outcome)
-                    else:
-                        rows[unit], seconds = outcome
-                        loads[unit[0]] = max(loads.get(unit[0], 0.0), seconds)
-                if progress is not None:
-                    progress(len(rows), len(work))
-        finally:  # (on Ctrl-C too: no sentence not yet begun is begun)
-            pool.shutdown(wait=True, cancel_futures=True)
-        # those on a worker when the pool broke (all, if it broke before any began: a worker
-        # that cannot start is not started again and again)
-        blamed = {unit for unit in broken if begun[index[unit]] == 1} or set(broken)
-        if alone:  # it stopped its worker with nothing else running
-            for unit in blamed:
-                rows[unit] = failed(unit, "the worker process running this sentence stopped abruptly")
+    rows, loads = [], {}
+    for (path, t, s), outcome in zip(work, spread(job or sentence_job, work, jobs, CHUNK, tell)):
+        if isinstance(outcome, Failed):
+            task = tasks[path][t]
+            rows.append(_blank(task, task.sentences[s]) | {"error": outcome.error, "seconds": 0.0})
         else:
-            suspects |= blamed
-        suspects -= set(rows)
-    reports = []
-    for path, benchmark in zip(map(str, paths), benchmarks):
-        mine = [rows[unit] for unit in work if unit[0] == path]
-        reports.append(report_of(benchmark, mine, loads.get(path, 0.0)))
-    return reports
+            rows.append(outcome[0])
+            loads[path] = max(loads.get(path, 0.0), outcome[1])
+    return [report_of(benchmark, [row for row, unit in zip(rows, work) if unit[0] == str(path)],
+                      loads.get(str(path), 0.0)) for path, benchmark in zip(paths, benchmarks)]
 
 
-_WORKER: dict = {}  # in a worker process: the shared table of sentences begun, the files loaded
+_LOADED: dict = {}  # in a worker process: each benchmark file's benchmark, language and loading time
 
 
-def _start_worker(begun) -> None:
-    _WORKER["begun"] = begun
-
-
-def _tracked(job: Callable, units: list[tuple[int, tuple]]) -> list:
-    """A worker runs ``job`` on some sentences, each marked as begun in the shared table
-    while it runs; what one raises is its outcome (a line), and the others go on."""
-    outcomes = []
-    for index, unit in units:
-        _WORKER["begun"][index] = 1
-        try:
-            outcomes.append(job(*unit))
-        except Exception as error:
-            outcomes.append(f"{type(error).__name__}: {error}")
-        _WORKER["begun"][index] = 2
-    return outcomes
-
-
-def sentence_job(path: str, task: int, sentence: int) -> tuple[dict, float]:
+def sentence_job(unit: tuple[str, int, int]) -> tuple[dict, float]:
     """One sentence in a worker: its row, and how long loading its file's models took there."""
-    if path not in _WORKER:  # (the first sentence of that file on this worker)
+    path, task, sentence = unit
+    if path not in _LOADED:  # (the first sentence of that file on this worker)
         benchmark = load_benchmark(path)
         start = time.perf_counter()
-        _WORKER[path] = benchmark, language_for(benchmark.domain), time.perf_counter() - start
-    benchmark, language, seconds = _WORKER[path]
+        _LOADED[path] = benchmark, language_for(benchmark.domain), time.perf_counter() - start
+    benchmark, language, seconds = _LOADED[path]
     found = benchmark.tasks[task]
     return run_sentence(benchmark, language, found, found.sentences[sentence]), seconds
 
