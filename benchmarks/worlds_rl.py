@@ -23,18 +23,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent / "worlds"))
 from scaled import scaled_drone  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "worlds_rl.json"
-TARGETS = [
-    ("cleanup", "F[0,inf](robotIn(yellow))"),
-    ("cleanup", "F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))"),
-    ("cleanup", "F[0,inf](robotIn(yellow)) & G[0,inf](!robotIn(blue))"),
-    ("cleanup", "F[0,inf]((robotIn(red) | robotIn(yellow)) & F[0,inf](robotIn(green)))"),
-    ("cleanup", "!robotIn(green) U[0,inf] robotIn(red)"),
-    ("drone", "F[0,inf](robotAtLandmark(3))"),
-    ("drone", "F[0,inf](robotOnFloor(2) & F[0,inf](robotAtLandmark(2)))"),
-    ("drone", "F[0,inf](robotAtLandmark(1)) & G[0,inf](!robotOnFloor(2))"),
-    ("drone", "F[0,inf]((robotAtLandmark(1) | robotAtLandmark(2)) & F[0,inf](robotOnFloor(3)))"),
-    ("drone", "!robotOnFloor(2) U[0,inf] robotAtLandmark(1)"),
-]
+SPEC = Path(__file__).resolve().parent / "sweeps" / "worlds_rl.json"  # the targets, as dialoguestl sweep takes them
+TARGETS = [(target["world"], target["formula"]) for target in json.loads(SPEC.read_text())["targets"]]
 THREE_LANDMARKS = "F[0,inf](robotAtLandmark(1) & F[0,inf](robotAtLandmark(2) & F[0,inf](robotAtLandmark(3))))"
 # the drone world stretched (cells a side, floors), with the default reward (untimed: steps)
 # and, on 40x40x5, the shaped flag reward with the default budget, the reward that was

@@ -284,9 +284,9 @@ def test_policy_stops_once_the_greedy_policy_is_optimal(capsys, tmp_path):
 
 
 def test_policy_goes_on_when_the_planner_gives_up(capsys, tmp_path, monkeypatch):
-    from dialoguestl.rl import planner
+    from dialoguestl.rl import planner, train
 
-    monkeypatch.setattr(planner, "plan", lambda *args, **kwargs: planner.Plan(None, 10, 5, False, "time limit"))
+    monkeypatch.setattr(train, "plan", lambda *args, **kwargs: planner.Plan(None, 10, 5, False, "time limit"))
     assert main(["policy", "F[0,5](fireOff)", "--steps", "30000", "-o", str(tmp_path / "m.zip"), "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["planner"] == "stopped at its time limit" and report["optimum_length"] is None

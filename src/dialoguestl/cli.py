@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from dialoguestl import __version__, stl, threads
+from dialoguestl import __version__, rl, stl, threads
 from dialoguestl.domain import DomainError, check_task, load_benchmark, load_demo, load_domain
 from dialoguestl.domain.files import read_json
 from dialoguestl.domain.files import short as _short
@@ -338,14 +338,13 @@ def _bench_command(args: argparse.Namespace) -> int:
     files = args.benchmark
     json_outs = _report_files(args.json, "bench --json", ".json", files)
     markdown_outs = _report_files(args.markdown, "bench --markdown", ".md", files)
-    for file in files:  # every file read before any sentence is run
-        load_benchmark(file)
+    benchmarks = [load_benchmark(file) for file in files]  # every file read before any sentence is run
     jobs = args.jobs or parallel_jobs()
     if jobs == 1:
-        reports = [run_benchmark(load_benchmark(file)) for file in files]
+        reports = [run_benchmark(benchmark) for benchmark in benchmarks]
     else:
         with _progress("sentences") as progress:
-            reports = run_benchmarks(files, jobs, progress)
+            reports = run_benchmarks(benchmarks, jobs, progress)
     for i, (file, report) in enumerate(zip(files, reports)):
         if len(files) > 1:
             print(("\n" if i else "") + f"== {file}")
@@ -396,8 +395,7 @@ def _progress(unit: str):
 
 def _policy_command(args: argparse.Namespace) -> int:
     from dialoguestl.rl.figures import learning_curve
-    from dialoguestl.rl.planner import plan
-    from dialoguestl.rl.train import STABLE, evaluate, greedy_policy, make_env, train_dqn
+    from dialoguestl.rl.train import NoBehaviour, learn_policy
 
     formula = _concrete(args.formula, "policy")
     output = _output(args.output, "policy -o", (".zip",))
@@ -407,23 +405,20 @@ def _policy_command(args: argparse.Namespace) -> int:
     domain = load_domain(args.world or "paper", Path.cwd())
     overrides = _overrides(args.state)
     domain.signals([domain.initial_state(overrides)], formula)  # every atom must be the domain's
-    # The planner first: its optimum is where training may stop. If it gives up, training
-    # stops once the greedy policy has satisfied the formula in STABLE evaluations in a row.
-    report_search = None if args.json or not sys.stderr.isatty() else _searching
-    optimum = plan(domain, formula, overrides, seconds=args.plan_seconds, progress_report=report_search)
-    if report_search:
-        print("\r\033[K", end="", file=sys.stderr)
-    if optimum.actions is None and optimum.complete:
-        raise UsageError(f"policy: no behaviour satisfies {formula} within its horizon ({optimum.horizon} steps): "
-                         f"the planner searched them all")
-    env = make_env(domain, formula, overrides, args.reward)
-    target = None if optimum.actions is None else len(optimum.actions)  # when the task is done, not the episode
-    early = not args.no_early_stop
-    training = train_dqn(domain, formula, overrides, steps=args.steps, seed=args.seed, reward=args.reward,
-                         progress_bar=not args.json and sys.stderr.isatty(),
-                         stop_length=target if early else None,
-                         stable=STABLE if early and target is None else None)
-    greedy = evaluate(greedy_policy(training.model, env), env)
+    at_terminal = not args.json and sys.stderr.isatty()
+
+    def planned(_optimum) -> None:
+        if at_terminal:
+            print("\r\033[K", end="", file=sys.stderr)  # (the search's progress line)
+
+    try:
+        learned = learn_policy(domain, formula, overrides, steps=args.steps, seed=args.seed, reward=args.reward,
+                               plan_seconds=args.plan_seconds, early=not args.no_early_stop,
+                               plan_progress=_searching if at_terminal else None, planned=planned,
+                               progress_bar=at_terminal)
+    except NoBehaviour as error:
+        raise UsageError(f"policy: {error}") from None
+    optimum, training, greedy = learned.optimum, learned.training, learned.greedy
     with _writing(output, "policy -o"):
         training.model.save(output)
         learning_curve(training.curve.points, curve_png, f"DQN on {formula}")
@@ -592,7 +587,7 @@ def build_parser() -> argparse.ArgumentParser:
     policy.add_argument("--state", action="append", metavar="SETTING=VALUE", help="initial-state override")
     policy.add_argument("--steps", type=_count(1, 10_000_000), default=30_000, help="training steps (default 30000)")
     policy.add_argument("--seed", type=_count(0, 2**32 - 1), default=0)
-    policy.add_argument("--reward", choices=["steps", "shaped", "flag", "sparse", "dense"],
+    policy.add_argument("--reward", choices=rl.REWARD_NAMES,
                         help="default: steps for an untimed task, shaped for a timed one")
     policy.add_argument("--no-early-stop", action="store_true",
                         help="train all --steps (by default training stops once the greedy policy is as short as "

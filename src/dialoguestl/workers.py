@@ -72,11 +72,12 @@ def spread(job: Callable, units: Sequence, jobs: int, chunk: int = 1,
     return [outcomes[i] for i in range(len(units))]
 
 
-_BEGUN: list = []  # in a worker process: the shared table of units begun
+_begun = None  # in a worker process: the shared table of units begun
 
 
 def _start_worker(begun) -> None:
-    _BEGUN[:] = [begun]
+    global _begun
+    _begun = begun
 
 
 def _tracked(job: Callable, units: list[tuple[int, object]]) -> list:
@@ -84,12 +85,12 @@ def _tracked(job: Callable, units: list[tuple[int, object]]) -> list:
     it runs; what one raises is its outcome, and the others go on."""
     outcomes = []
     for i, unit in units:
-        _BEGUN[0][i] = 1
+        _begun[i] = 1
         try:
             outcomes.append(job(unit))
         except Exception as error:
             outcomes.append(Failed(f"{type(error).__name__}: {error}"))
-        _BEGUN[0][i] = 2
+        _begun[i] = 2
     return outcomes
 
 

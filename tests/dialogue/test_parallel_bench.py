@@ -34,8 +34,9 @@ def _without_seconds(report: dict) -> list[dict]:
 
 
 def test_two_workers_give_the_reports_one_process_gives(two_files):
-    alone = [run_benchmark(load_benchmark(path)) for path in two_files]
-    shared = run_benchmarks(two_files, jobs=2)
+    benchmarks = [load_benchmark(path) for path in two_files]
+    alone = [run_benchmark(benchmark) for benchmark in benchmarks]
+    shared = run_benchmarks(benchmarks, jobs=2)
     assert [_without_seconds(r) for r in shared] == [_without_seconds(r) for r in alone]
     assert [r["overall"]["success_rate"] for r in shared] == [r["overall"]["success_rate"] for r in alone]
     assert all(r["load_seconds"] > 0 for r in shared)
@@ -51,7 +52,7 @@ def crash_on_the_second(unit: tuple[str, int, int]):
 
 
 def test_a_sentence_whose_worker_dies_is_recorded_and_the_rest_go_on(two_files):
-    reports = run_benchmarks(two_files, jobs=2, job=crash_on_the_second)
+    reports = run_benchmarks([load_benchmark(path) for path in two_files], jobs=2, job=crash_on_the_second)
     rows = reports[0]["sentences"]
     assert "stopped abruptly" in rows[1]["error"] and rows[1]["predicted"] is None
     assert [r["error"] for i, r in enumerate(rows) if i != 1] == [None] * (len(rows) - 1)

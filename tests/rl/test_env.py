@@ -109,6 +109,12 @@ def test_render_modes(world):
     assert "R robot" in env.render()
 
 
+def test_the_rewards_names_are_the_rewards():
+    from dialoguestl.rl import REWARD_NAMES
+
+    assert sorted(REWARD_NAMES) == sorted(REWARDS)
+
+
 @pytest.mark.parametrize("name", sorted(REWARDS))
 def test_every_reward_runs_an_episode(world, name):
     env = make_env(world, parse("F[0,5](fireOff)"), reward=name)

@@ -78,7 +78,7 @@ def test_a_run_that_raises_or_kills_its_worker_is_its_rows_error_and_the_rest_go
 ])
 def test_a_spec_that_cannot_be_swept_says_which_field(tmp_path, capsys, change, message):
     path = _spec(tmp_path, {**SPEC, **change})
-    with pytest.raises(SweepError, match=None) as raised:
+    with pytest.raises(SweepError) as raised:
         read_spec(path)
     assert message in str(raised.value) and str(raised.value).startswith("spec.json: ")
     assert main(["sweep", str(path), "-o", str(tmp_path / "r.json")]) == 2

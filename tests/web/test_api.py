@@ -347,17 +347,17 @@ def test_a_finished_training_frees_its_learner_without_waiting_for_the_cycle_col
     import gc
     import weakref
 
-    from dialoguestl.web import training
+    from dialoguestl.rl import train as learning
 
     learners = []
-    train = training.train_dqn
+    train = learning.train_dqn
 
     def recording(*args, **kwargs):
         trained = train(*args, **kwargs)
         learners.append(weakref.ref(trained.model))
         return trained
 
-    monkeypatch.setattr(training, "train_dqn", recording)
+    monkeypatch.setattr(learning, "train_dqn", recording)
     number = start(client, "Turn off the fire", [{"actions": FIRE}]).json()["id"]
     answer(client, number, "5")
     gc.disable()

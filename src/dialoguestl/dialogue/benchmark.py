@@ -8,7 +8,6 @@ from __future__ import annotations
 import statistics
 import time
 from collections.abc import Callable, Sequence
-from pathlib import Path
 
 from dialoguestl.dialogue.session import Session
 from dialoguestl.dialogue.users import OracleUser
@@ -18,6 +17,8 @@ from dialoguestl.stl import canonical
 from dialoguestl.workers import Failed, spread
 
 CHUNK = 8  # sentences a worker is sent at a time (fewer round trips; a crash costs the chunk a rerun)
+
+
 def run_benchmark(benchmark: Benchmark) -> dict:
     """Every sentence in this process, one after another. Tasks without sentences (a file
     of demonstrations only) are left out of the table."""
@@ -29,21 +30,23 @@ def run_benchmark(benchmark: Benchmark) -> dict:
     return report_of(benchmark, rows, load_seconds)
 
 
-def run_benchmarks(paths: Sequence[str | Path], jobs: int, progress: Callable[[int, int], None] | None = None,
+def run_benchmarks(benchmarks: Sequence[Benchmark], jobs: int, progress: Callable[[int, int], None] | None = None,
                    job: Callable | None = None) -> list[dict]:
-    """The reports of several benchmark files, their sentences spread over ``jobs`` worker
+    """The reports of several benchmarks read from files, their sentences spread over ``jobs`` worker
     processes (:func:`dialoguestl.workers.spread`) that each load the models once and each
     file's world as they first meet it; each report is the one :func:`run_benchmark` gives
     (the seconds aside), sentence by sentence and in order. ``progress(done, total)`` is
     called as sentences finish. A sentence that raises, or stops its worker process, is
     recorded as that error and the rest go on. ``job`` is what a worker runs for a sentence
     (by default :func:`sentence_job`; a test's may crash it)."""
-    benchmarks = [load_benchmark(path) for path in paths]
     for benchmark in benchmarks:
         _check(benchmark)
-    work = [(str(path), t, s) for path, benchmark in zip(paths, benchmarks)
+        if benchmark.path is None:
+            raise BenchmarkError("a benchmark run on worker processes must be read from a file (they read it too)")
+    paths = [str(benchmark.path) for benchmark in benchmarks]  # (what a worker reads)
+    work = [(path, t, s) for path, benchmark in zip(paths, benchmarks)
             for t, task in enumerate(benchmark.tasks) for s in range(len(task.sentences))]
-    tasks = {str(path): benchmark.tasks for path, benchmark in zip(paths, benchmarks)}
+    tasks = {path: benchmark.tasks for path, benchmark in zip(paths, benchmarks)}
     finished = 0
 
     def tell(_i: int, _outcome) -> None:
@@ -60,8 +63,8 @@ def run_benchmarks(paths: Sequence[str | Path], jobs: int, progress: Callable[[i
         else:
             rows.append(outcome[0])
             loads[path] = max(loads.get(path, 0.0), outcome[1])
-    return [report_of(benchmark, [row for row, unit in zip(rows, work) if unit[0] == str(path)],
-                      loads.get(str(path), 0.0)) for path, benchmark in zip(paths, benchmarks)]
+    return [report_of(benchmark, [row for row, unit in zip(rows, work) if unit[0] == path], loads.get(path, 0.0))
+            for path, benchmark in zip(paths, benchmarks)]
 
 
 _LOADED: dict = {}  # in a worker process: each benchmark file's benchmark, language and loading time

@@ -12,6 +12,9 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 
+from dialoguestl.rl.planner import Bound
+from dialoguestl.stl.progression import verdict_at_end
+
 CLIP = 10.0
 
 
@@ -132,8 +135,6 @@ class ShapedStepReward(gym.Wrapper):
     DQN must learn is only where the bound is not."""
 
     def __init__(self, env, gamma: float = 1.0) -> None:
-        from dialoguestl.rl.planner import Bound
-
         super().__init__(env)
         self.gamma = gamma
         self.bound = Bound(env.unwrapped.domain, env.unwrapped.atoms)
@@ -149,8 +150,6 @@ class ShapedStepReward(gym.Wrapper):
         return obs, info
 
     def step(self, action):
-        from dialoguestl.stl.progression import verdict_at_end
-
         may_end = verdict_at_end(self.env.unwrapped.residual)
         obs, _, terminated, truncated, info = self.env.step(action)
         reward = 0.0 if may_end else -1.0

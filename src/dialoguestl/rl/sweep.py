@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import json
 import os
+import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -32,11 +33,11 @@ from pathlib import Path
 from dialoguestl.domain import load_domain
 from dialoguestl.domain.files import read_json
 from dialoguestl.domain.registry import BUILT_IN
+from dialoguestl.rl import REWARD_NAMES
 from dialoguestl.stl import ParseError, parse
 from dialoguestl.workers import Failed, spread
 
 FORMAT = "dialoguestl-sweep/1"
-REWARDS = ("steps", "shaped", "flag", "sparse", "dense")
 OPTIONS = {"steps": 30_000, "reward": None, "plan_seconds": 60}
 
 
@@ -59,6 +60,14 @@ class Run:
     def key(self) -> dict:
         return {**asdict(self), "state": dict(self.state)}
 
+    def identity(self) -> str:
+        return _identity(self.key())
+
+
+def _identity(key: dict) -> str:
+    """A run's key as text: how a row in the results is matched to its run."""
+    return json.dumps(key, sort_keys=True)
+
 
 def read_spec(path: str | Path) -> list[Run]:
     """The runs of a spec file, every target checked against its world first."""
@@ -74,8 +83,8 @@ def read_spec(path: str | Path) -> list[Run]:
     for name in ("steps", "plan_seconds"):
         if not isinstance(options[name], int) or isinstance(options[name], bool) or options[name] < 1:
             raise SweepError(f"{where}: {name} must be a whole number of at least 1, not {options[name]!r}")
-    if options["reward"] is not None and options["reward"] not in REWARDS:
-        raise SweepError(f"{where}: reward must be null or one of {', '.join(REWARDS)}, not {options['reward']!r}")
+    if options["reward"] is not None and options["reward"] not in REWARD_NAMES:
+        raise SweepError(f"{where}: reward must be null or one of {', '.join(REWARD_NAMES)}, not {options['reward']!r}")
     seeds = spec.get("seeds", [0])
     if not isinstance(seeds, list) or not seeds or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0
                                                           for s in seeds):
@@ -123,27 +132,18 @@ def read_spec(path: str | Path) -> list[Run]:
 
 def train_run(run: Run) -> dict:
     """One run, as ``dialoguestl policy`` trains it: its row of the results."""
-    import time
-
-    from dialoguestl.rl.planner import plan
-    from dialoguestl.rl.train import STABLE, evaluate, greedy_policy, make_env, train_dqn
+    from dialoguestl.rl.train import learn_policy
 
     start = time.perf_counter()
-    domain = load_domain(run.world)
-    formula, overrides = parse(run.formula), dict(run.state)
-    optimum = plan(domain, formula, overrides, seconds=run.plan_seconds)
-    if optimum.actions is None and optimum.complete:
-        raise SweepError(f"no behaviour satisfies {formula} within its horizon ({optimum.horizon} steps)")
-    target = None if optimum.actions is None else len(optimum.actions)
-    training = train_dqn(domain, formula, overrides, steps=run.steps, seed=run.seed, reward=run.reward,
-                         stop_length=target, stable=STABLE if target is None else None)
-    env = make_env(domain, formula, overrides, run.reward)
-    greedy = evaluate(greedy_policy(training.model, env), env)
+    learned = learn_policy(load_domain(run.world), parse(run.formula), dict(run.state), steps=run.steps, seed=run.seed,
+                           reward=run.reward, plan_seconds=run.plan_seconds)
+    greedy, actions = learned.greedy, learned.optimum.actions
+    optimum = None if actions is None else len(actions)
     satisfied = greedy.success_rate == 1.0
-    return {"satisfied": satisfied, "done_after": greedy.done_at, "optimum": target,
-            "optimal": satisfied and target is not None and greedy.done_at == target,
-            "episodes": training.curve.done_episodes, "steps_trained": training.steps,
-            "training_seconds": round(training.seconds, 1), "seconds": round(time.perf_counter() - start, 1),
+    return {"satisfied": satisfied, "done_after": greedy.done_at, "optimum": optimum,
+            "optimal": satisfied and optimum is not None and greedy.done_at == optimum,
+            "episodes": learned.training.curve.done_episodes, "steps_trained": learned.training.steps,
+            "training_seconds": round(learned.training.seconds, 1), "seconds": round(time.perf_counter() - start, 1),
             "error": None}
 
 
@@ -156,17 +156,16 @@ def sweep(runs: list[Run], results: Path, jobs: int, progress: Callable[[int, in
     if results.exists():
         try:
             earlier = json.loads(results.read_text())["rows"]
-            kept = {json.dumps(r["run"], sort_keys=True): r for r in earlier if r.get("error") is None}
+            kept = {_identity(r["run"]): r for r in earlier if r.get("error") is None}
         except (ValueError, KeyError, TypeError):
             raise SweepError(f"{results}: not the results of a sweep (move it away to start afresh)") from None
-    rows = {json.dumps(run.key(), sort_keys=True): None for run in runs}
-    rows.update({k: v for k, v in kept.items() if k in rows})
-    todo = [run for run in runs if rows[json.dumps(run.key(), sort_keys=True)] is None]
+    rows = {run.identity(): kept.get(run.identity()) for run in runs}
+    todo = [run for run in runs if rows[run.identity()] is None]
 
     def arrived(i: int, outcome) -> None:
         run = todo[i]
         row = {"error": outcome.error} if isinstance(outcome, Failed) else outcome
-        rows[json.dumps(run.key(), sort_keys=True)] = {"run": run.key(), **row}
+        rows[run.identity()] = {"run": run.key(), **row}
         _write(results, [r for r in rows.values() if r is not None])
         if progress is not None:
             progress(sum(r is not None for r in rows.values()), len(rows))

@@ -6,6 +6,7 @@ from __future__ import annotations
 import copy
 import time
 from collections import defaultdict
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -14,6 +15,7 @@ from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 
 from dialoguestl.domain import Domain
 from dialoguestl.rl.env import STLEnv, horizon
+from dialoguestl.rl.planner import Plan, plan
 from dialoguestl.rl.rewards import REWARDS
 from dialoguestl.stl import INF, Formula
 from dialoguestl.stl.progression import verdict_at_end
@@ -250,3 +252,37 @@ def train_tabular(domain: Domain, formula: Formula, overrides=None, episodes: in
         return int(np.argmax(q[key()]))
 
     return policy, env
+
+
+class NoBehaviour(ValueError):
+    """The planner searched every behaviour within the formula's horizon: none satisfies it."""
+
+
+@dataclass
+class Learned:
+    optimum: Plan  # the planner's shortest behaviour (or why it has none)
+    training: Training
+    greedy: Evaluation  # the greedy policy's rollout from the task's start
+
+
+def learn_policy(domain: Domain, formula: Formula, overrides=None, steps: int = 30_000, seed: int = 0,
+                 reward: str | None = None, plan_seconds: float | None = None, early: bool = True,
+                 plan_progress: Callable[[int, int], None] | None = None, planned: Callable[[Plan], None] | None = None,
+                 progress_bar: bool = False, callback: BaseCallback | None = None) -> Learned:
+    """A policy as ``dialoguestl policy``, a sweep's run and the web page's training learn it:
+    the planner's optimum first (for at most ``plan_seconds``, reporting to ``plan_progress``;
+    ``planned`` is told it), DQN until its greedy policy is as short (``early``; if the
+    planner gave up, until it has satisfied the formula in STABLE evaluations in a row),
+    then the greedy rollout. Raises :class:`NoBehaviour` when the planner proves there is none."""
+    optimum = plan(domain, formula, overrides, seconds=plan_seconds, progress_report=plan_progress)
+    if optimum.actions is None and optimum.complete:
+        raise NoBehaviour(f"no behaviour satisfies {formula} within its horizon ({optimum.horizon} steps): "
+                          f"the planner searched them all")
+    if planned is not None:
+        planned(optimum)
+    target = None if optimum.actions is None else len(optimum.actions)  # when the task is done, not the episode
+    training = train_dqn(domain, formula, overrides, steps=steps, seed=seed, reward=reward, progress_bar=progress_bar,
+                         stop_length=target if early else None, stable=STABLE if early and target is None else None,
+                         callback=callback)
+    env = make_env(domain, formula, overrides, reward)
+    return Learned(optimum, training, evaluate(greedy_policy(training.model, env), env))

@@ -12,8 +12,7 @@ import time
 from stable_baselines3.common.callbacks import BaseCallback
 
 from dialoguestl.domain import Domain
-from dialoguestl.rl.planner import plan
-from dialoguestl.rl.train import STABLE, evaluate, greedy_policy, make_env, train_dqn
+from dialoguestl.rl.train import NoBehaviour, learn_policy
 from dialoguestl.stl import Formula
 from dialoguestl.threads import parallel_jobs
 from dialoguestl.web.store import Store
@@ -109,19 +108,15 @@ class Trainer:
                                                             f"searched, at least {bound} steps")
 
             self.store.update_policy(session_id, phase="finding the shortest behaviour")
-            optimum = plan(self.domain, formula, settings, seconds=PLAN_SECONDS, progress_report=searching)
-            if optimum.actions is None and optimum.complete:
+            try:
+                learned = learn_policy(self.domain, formula, settings, steps=steps, seed=seed, plan_seconds=PLAN_SECONDS,
+                                       plan_progress=searching,
+                                       planned=lambda _: self.store.update_policy(session_id, phase="training"),
+                                       callback=_Progress(self.store, session_id, cancelled))
+            except NoBehaviour:
                 return {"status": "failed", "error": "no behaviour satisfies the formula within its horizon (the "
                                                      "planner searched them all)"}
-            env = make_env(self.domain, formula, settings)
-            # Training stops once the greedy policy has done the task as soon as the planner's optimum;
-            # without a plan (the planner gave up), after a few satisfying evaluations in a row.
-            target = None if optimum.actions is None else len(optimum.actions)
-            self.store.update_policy(session_id, phase="training")
-            training = train_dqn(self.domain, formula, settings, steps=steps, seed=seed, stop_length=target,
-                                 stable=STABLE if target is None else None,
-                                 callback=_Progress(self.store, session_id, cancelled))
-            greedy = evaluate(greedy_policy(training.model, env), env)
+            optimum, training, greedy = learned.optimum, learned.training, learned.greedy
             result = {
                 "success": bool(greedy.success_rate == 1.0), "robustness": greedy.mean_robustness,
                 "length": len(greedy.actions), "done_after": greedy.done_at, "actions": greedy.actions,
