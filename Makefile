@@ -4,6 +4,8 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 INSTALLED := $(VENV)/.installed
+# The tests also run the Ray extra (benchmarks and sweeps on a cluster) on a local instance.
+RAY_INSTALLED := $(VENV)/.installed-ray
 # The browser tests drive Debian's Chromium (never a browser download).
 CHROMIUM := /usr/bin/chromium
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -27,11 +29,15 @@ $(INSTALLED): pyproject.toml constraints.txt
 	$(PY) -m pip install --disable-pip-version-check --progress-bar on -c constraints.txt -e '.[test]'
 	touch $@
 
+$(RAY_INSTALLED): $(INSTALLED)
+	$(PY) -m pip install --disable-pip-version-check --progress-bar on -c constraints.txt -e '.[test,ray]'
+	touch $@
+
 $(CHROMIUM):
 	$(APT) install -y -qq --no-install-recommends chromium || \
 		($(APT) update -qq && $(APT) install -y -qq --no-install-recommends chromium)
 
-test: setup $(CHROMIUM)
+test: setup $(RAY_INSTALLED) $(CHROMIUM)
 	$(PY) -m pytest
 
 bench: setup

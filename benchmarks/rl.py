@@ -1,68 +1,72 @@
-"""Deep Q-learning on the 17 target formulas of the paper, against the exact planner.
+"""Deep Q-learning on the 17 target formulas of the paper, the running example and one of
+each new task shape, against the exact planner: the sweep spec ``sweeps/rl.json``.
 
-Run with ``python benchmarks/rl.py`` (``make bench-rl``; about 10 minutes on 2 cores, so
-``make bench`` leaves it out); ``python benchmarks/rl.py task_4 running`` re-runs some
-formulas and keeps the other rows. For each target (with its task's initial-state
-overrides) and each of three seeds: train Stable-Baselines3 DQN, evaluate the greedy
-policy, and record success, episodes until the first greedy evaluation at 100%, wall
-time, and the policy's length against the planner's optimum. DQN's runs differ much
-from seed to seed, so the table reports every seed's verdict and the median episodes.
-Then the paper's running example from 100 random start cells. Writes
-``benchmarks/results/rl.json``, the table ``benchmarks/results/rl.md`` (the README's)
-and pictures in ``docs/`` (seed 0's).
+Run with ``python benchmarks/rl.py`` (``make bench-rl``; about 15 minutes on 2 cores, so
+``make bench`` leaves it out). It is ``dialoguestl sweep benchmarks/sweeps/rl.json`` on two
+workers (``--ray ADDRESS``: on a Ray cluster), every target trained with seeds 0, 1 and 2
+as ``dialoguestl policy`` trains it (the planner's optimum, DQN until its greedy policy is
+as short, the greedy rollout), one row per run in ``benchmarks/results/rl_runs.json`` as it
+arrives: ``--resume`` goes on with a sweep that was stopped, ``python benchmarks/rl.py
+task_4 "running example"`` runs those targets again and keeps the other rows. DQN's runs
+differ much from seed to seed, so the table reports every seed's verdict and the median
+episodes. Then the paper's running example from 100 random start cells. Writes
+``benchmarks/results/rl.json``, the table ``benchmarks/results/rl.md`` (the README's) and
+pictures in ``docs/`` (seed 0's).
 """
 
 from __future__ import annotations
 
+import argparse
 import json
-import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
-from rl_common import RUNNING, targets, train_run
+from rl_common import RUNNING, SPEC, targets
 
 ROOT = Path(__file__).resolve().parent
+RUNS = ROOT / "results" / "rl_runs.json"  # the sweep's rows, one per run
 RESULTS = ROOT / "results" / "rl.json"
 TABLE = ROOT / "results" / "rl.md"
 DOCS = ROOT.parent / "docs"
-STEPS = 150_000  # the budget; training stops once the greedy policy is as short as the optimum
+STEPS = json.loads(SPEC.read_text())["steps"]  # the budget; training stops once the greedy policy is as short as the optimum
 RANDOM_START_STEPS = 80_000
-SEEDS = (0, 1, 2)
+JOBS = 2  # two runs side by side on the two cores, one torch thread each
 
 
-def run(job: tuple[str, int]) -> dict:
-    """One formula, one seed (in a worker process: two run side by side)."""
-    from dialoguestl.rl.figures import learning_curve
-
-    name, seed = job
-    row, training, greedy = train_run(name, seed, STEPS)
-    if name == "running example" and seed == SEEDS[0]:
-        learning_curve(training.curve.points, DOCS / "running_example_curve.png", f"DQN on {RUNNING} (lamp off)")
-        targets()[0].picture(greedy.trace).save(DOCS / "running_example_policy.png")
-    print(f"{name:<16} seed {seed}  success {row['success']:.0%}  length {row['length']} (optimum {row['optimum']})  "
-          f"first 100% after {row['first_perfect_episode']} episodes  {row['seconds']:.0f} s", flush=True)
-    return row
-
-
-def combine(runs: list[dict]) -> list[dict]:
-    """One row per formula: every seed's run, and the medians."""
-    rows = []
-    for name in dict.fromkeys(r["task"] for r in runs):
-        mine = [r for r in runs if r["task"] == name]
+def combine(rows: list[dict]) -> list[dict]:
+    """One row per target: every seed's run, and the medians."""
+    combined = []
+    for name in dict.fromkeys(r["run"]["name"] for r in rows):
+        mine = [r for r in rows if r["run"]["name"] == name]
+        failed = [r for r in mine if r.get("error")]
+        if failed:
+            raise SystemExit(f"{name}, seed {failed[0]['run']['seed']}: {failed[0]['error']}")
         firsts = [r["first_perfect_episode"] for r in mine if r["first_perfect_episode"] is not None]
-        rows.append({
-            "task": name, "formula": mine[0]["formula"], "optimum": mine[0]["optimum"],
-            "successes": sum(r["success"] == 1.0 for r in mine), "optimal": sum(
-                r["success"] == 1.0 and r["length"] == r["optimum"] for r in mine),
-            "lengths": [r["length"] for r in mine],
-            "median_first_perfect_episode": float(np.median(firsts)) if len(firsts) == len(mine) else None,
-            "max_first_perfect_episode": max(firsts) if len(firsts) == len(mine) else None,
-            "median_seconds": float(np.median([r["seconds"] for r in mine])),
-            "runs": [{k: v for k, v in r.items() if k not in ("task", "formula", "optimum")} for r in mine],
+        every = len(firsts) == len(mine)
+        combined.append({
+            "task": name, "formula": mine[0]["run"]["formula"], "optimum": mine[0]["optimum"],
+            "successes": sum(r["satisfied"] for r in mine), "optimal": sum(r["optimal"] for r in mine),
+            "lengths": [r["done_after"] for r in mine],
+            "median_first_perfect_episode": float(np.median(firsts)) if every else None,
+            "max_first_perfect_episode": max(firsts) if every else None,
+            "median_seconds": float(np.median([r["training_seconds"] for r in mine])),
+            "runs": [{"seed": r["run"]["seed"], **{k: v for k, v in r.items() if k not in ("run", "optimum", "error")}}
+                     for r in mine],
         })
-    return rows
+    return combined
+
+
+def pictures() -> None:
+    """The running example's learning curve and greedy policy, seed 0, in ``docs/``."""
+    from dialoguestl.rl.figures import learning_curve
+    from dialoguestl.rl.train import learn_policy
+
+    domain, found = targets()
+    formula, overrides = found["running example"]
+    learned = learn_policy(domain, formula, overrides, steps=STEPS, seed=0)
+    learning_curve(learned.training.curve.points, DOCS / "running_example_curve.png", f"DQN on {RUNNING} (lamp off)")
+    domain.picture(learned.greedy.trace).save(DOCS / "running_example_policy.png")
 
 
 def random_starts() -> dict:
@@ -72,11 +76,11 @@ def random_starts() -> dict:
     domain, found = targets()
     formula, overrides = found["running example"]
     start = time.perf_counter()
-    training = train_dqn(domain, formula, overrides, steps=RANDOM_START_STEPS, seed=SEEDS[0], random_start=True,
+    training = train_dqn(domain, formula, overrides, steps=RANDOM_START_STEPS, seed=0, random_start=True,
                          eval_every=100, eval_episodes=10)
     env = make_env(domain, formula, overrides, random_start=True)
     act = greedy_policy(training.model, env)
-    rng = np.random.default_rng(SEEDS[0])
+    rng = np.random.default_rng(0)
     possible = successes = 0
     for _ in range(100):
         obs, _ = env.reset(seed=int(rng.integers(2**31)))
@@ -101,39 +105,59 @@ def table(result: dict) -> str:
     for row in result["formulas"]:
         formula = row["formula"].replace("|", "\\|")
         lengths = ", ".join(str(n) for n in row["lengths"])
-        optimum = row["optimum"]
         median, worst = row["median_first_perfect_episode"], row["max_first_perfect_episode"]
         first = "not in every seed" if median is None else f"{median:,.0f} ({worst:,})"
-        lines.append(f"| {row['task']}: `{formula}` | {row['successes']}/{seeds} | {lengths} ({optimum}) | {first} "
+        lines.append(f"| {row['task']}: `{formula}` | {row['successes']}/{seeds} | {lengths} ({row['optimum']}) | {first} "
                      f"| {row['median_seconds']:.0f} s |")
     starts = result.get("random_starts")
     if starts:
-        lines += ["", f"The running example from {starts['starts']} random start cells (seed {SEEDS[0]}): the greedy "
+        lines += ["", f"The running example from {starts['starts']} random start cells (seed 0): the greedy "
                       f"policy satisfies it from {starts['success_rate']:.0%} of the {starts['possible']} starts where "
                       f"the planner finds a plan ({starts['seconds']:.0f} s, training included)."]
     return "\n".join(lines) + "\n"
 
 
+def forget(names: set[str]) -> None:
+    """Drop the rows of the targets named (all, if none is) from the sweep's results, so that
+    they are run again."""
+    if not RUNS.exists():
+        return
+    rows = json.loads(RUNS.read_text())["rows"]
+    kept = [r for r in rows if names and r["run"]["name"] not in names]
+    RUNS.write_text(json.dumps({**json.loads(RUNS.read_text()), "rows": kept}, indent=2) + "\n")
+
+
 def main() -> None:
+    from dialoguestl.rl.sweep import read_spec, sweep
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("names", nargs="*", help="targets to run again (by their name in the spec), keeping the rest")
+    parser.add_argument("--resume", action="store_true", help="go on with the runs not yet in rl_runs.json")
+    parser.add_argument("--ray", metavar="ADDRESS", help="run on the Ray cluster at ADDRESS (auto, HOST:PORT, local)")
+    args = parser.parse_args()
+    runs = read_spec(SPEC)
+    unknown = set(args.names) - {run.name for run in runs}
+    if unknown:
+        parser.error(f"no target named {sorted(unknown)[0]!r} in {SPEC.name}")
+    if not args.resume:
+        forget(set(args.names))
+    RUNS.parent.mkdir(parents=True, exist_ok=True)
     DOCS.mkdir(exist_ok=True)
-    only = set(sys.argv[1:])
-    if "running" in only:
-        only = (only - {"running"}) | {"running example"}
-    names = [name for name in targets()[1] if not only or name in only]
-    with ProcessPoolExecutor(max_workers=2) as pool:
-        jobs = [(name, seed) for name in names for seed in SEEDS]
-        starts = pool.submit(random_starts) if not only else None
-        rows = combine(list(pool.map(run, jobs)))
-        result = {"benchmark": "rl", "command": "python benchmarks/rl.py", "steps": STEPS, "seeds": list(SEEDS),
-                  "formulas": rows}
-        if starts is not None:
-            result["random_starts"] = starts.result()
-    if only and RESULTS.exists():  # re-run some formulas: keep the other rows
-        earlier = json.loads(RESULTS.read_text())
-        fresh = {row["task"]: row for row in rows}
-        earlier["formulas"] = [fresh.pop(r["task"], r) for r in earlier["formulas"]] + list(fresh.values())
-        result = earlier
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+
+    def progress(done: int, total: int) -> None:
+        print(f"{done}/{total} runs", flush=True)
+
+    start = time.perf_counter()
+    rows = sweep(runs, RUNS, None if args.ray else JOBS, progress, cluster=args.ray)
+    result = {"benchmark": "rl", "command": "python benchmarks/rl.py", "spec": f"benchmarks/sweeps/{SPEC.name}",
+              "steps": STEPS, "seeds": sorted({run.seed for run in runs}), "formulas": combine(rows),
+              "sweep": {"seconds": round(time.perf_counter() - start, 1), "resumed": args.resume or bool(args.names),
+                        "training_seconds": round(sum(r["training_seconds"] for r in rows), 1)}}
+    if args.names and RESULTS.exists():  # some targets run again: the rest of the results stand
+        result["random_starts"] = json.loads(RESULTS.read_text()).get("random_starts")
+    else:
+        pictures()
+        result["random_starts"] = random_starts()
     RESULTS.write_text(json.dumps(result, indent=2) + "\n")
     TABLE.write_text(table(result))
     print(f"wrote {RESULTS} and {TABLE}")

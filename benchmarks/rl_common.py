@@ -1,39 +1,27 @@
 """What the two reinforcement-learning benchmarks share: the target formulas (the 17
 tasks', the paper's running example and one of each new task shape, with their
-initial-state overrides) and one training run measured against the exact planner."""
+initial-state overrides: ``sweeps/rl.json``, the sweep spec ``rl.py`` runs) and one
+training run measured against the exact planner."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-TASKS = Path(__file__).resolve().parent / "paper" / "tasks.json"
+SPEC = Path(__file__).resolve().parent / "sweeps" / "rl.json"  # the targets, as dialoguestl sweep takes them
 RUNNING = "F[0,15](lampOn & F[0,10](itemOnRobot(purpleCube)))"
-# One target of each task shape beyond the paper's 17 (README, "Say any task"), with its start.
-SHAPES = {
-    "sequence of three": ("F[0,40](lampOn & F[0,40](doorOpen & F[0,40](chargerPlugged)))", {"lamp": "off"}),
-    "do A but never B": ("F[0,20](itemOnRobot(purpleCube)) & G[0,20](!robotAtWater)", {}),
-    "never A and never B": ("G[0,30](!robotAtWater & !robotAtWall)", {}),
-    "do A and keep it so": ("F[0,20](G[0,4](robotSittingOnChair))", {}),
-    "keep A until B": ("doorClosed U[0,15] itemOnRobot(key)", {}),
-    "don't A until B": ("!robotAtWater U[0,10] fireOff", {}),
-    "one of three": ("F[0,15](lampOn | fireOff | doorOpen)", {"lamp": "off"}),
-    "both in any order": ("F[0,20](itemOnRobot(key)) & F[0,20](doorOpen)", {}),
-    "never A while B": ("G[0,30](fireOn -> !itemOnRobot(key))", {}),
-    "go to a place, then": ("F[0,25](robotAt(0,1) & F[0,25](itemOnRobot(purpleCube)))", {}),
-    "bring X to P": ("F[0,20](itemAt(key,0,1))", {}),
-}
 
 
 def targets():
-    """The paper world and ``{name: (formula, overrides)}``, the running example first."""
-    from dialoguestl.domain import load_benchmark
+    """The paper world and ``{name: (formula, overrides)}`` of the sweep spec's targets, the
+    running example first."""
+    import json
+
+    from dialoguestl.domain import load_domain
     from dialoguestl.stl import parse
 
-    benchmark = load_benchmark(TASKS)
-    found = {"running example": (parse(RUNNING), {"lamp": "off"})}
-    found.update({task.id: (task.target, task.overrides) for task in benchmark.tasks})
-    found.update({name: (parse(text), overrides) for name, (text, overrides) in SHAPES.items()})
-    return benchmark.domain, found
+    spec = json.loads(SPEC.read_text())
+    return load_domain("paper"), {target["name"]: (parse(target["formula"]), target.get("state", {}))
+                                  for target in spec["targets"]}
 
 
 def train_run(name: str, seed: int, steps: int, **options):

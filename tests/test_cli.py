@@ -291,3 +291,46 @@ def test_policy_goes_on_when_the_planner_gives_up(capsys, tmp_path, monkeypatch)
     report = json.loads(capsys.readouterr().out)
     assert report["planner"] == "stopped at its time limit" and report["optimum_length"] is None
     assert report["satisfied"] and report["stopped_early"]  # after 4 satisfying evaluations in a row
+
+
+class _Terminal:
+    """stderr as a terminal: what a progress bar writes there."""
+
+    def __init__(self):
+        import io
+
+        self.written = io.StringIO()
+
+    def isatty(self):
+        return True
+
+    def write(self, text):
+        return self.written.write(text)
+
+    def flush(self):
+        pass
+
+
+def test_progress_shows_at_a_terminal_and_never_under_json_or_in_a_pipe(capsys, monkeypatch):
+    """The planner's search (and bench's and sweep's work) shows a bar on stderr at a terminal
+    once it runs longer than a moment (here: at once), none under --json, none in a pipe."""
+    from dialoguestl import cli
+    from dialoguestl.rl import planner
+
+    monkeypatch.setattr(cli, "PROGRESS_DELAY", 0)
+    monkeypatch.setattr(cli, "PROGRESS_INTERVAL", 0)
+    monkeypatch.setattr(planner, "PROGRESS_EVERY", 1)
+    assert main(["plan", "F[0,5](fireOff)"]) == 0  # (capsys's stderr is no terminal)
+    assert capsys.readouterr().err == ""
+    terminal = _Terminal()
+    monkeypatch.setattr(sys, "stderr", terminal)
+    assert main(["plan", "F[0,5](fireOff)"]) == 0
+    assert "states" in terminal.written.getvalue() and "plans of at least" in terminal.written.getvalue()
+    assert capsys.readouterr().out.startswith("3 actions: left left fireOff")
+    terminal.written.truncate(0)
+    assert main(["plan", "F[0,5](fireOff)", "--json"]) == 0
+    assert terminal.written.getvalue() == "" and json.loads(capsys.readouterr().out)["actions"] == ["left", "left",
+                                                                                                   "fireOff"]
+    with cli._progress("sentences") as update:
+        update(1, 4)
+    assert "1/4" in terminal.written.getvalue()

@@ -22,6 +22,7 @@ from dialoguestl.domain.files import short as _short
 # (so that ``dialoguestl --help`` or ``formula`` start at once), and an error of a layer
 # that was never imported cannot have happened.
 USER_ERRORS = {
+    "dialoguestl.workers": "ClusterError",
     "dialoguestl.stl.semantics": "SignalError",
     "dialoguestl.domain.base": ("DomainError", "DemoError"),
     "dialoguestl.domain.benchmark": "BenchmarkError",
@@ -34,6 +35,10 @@ USER_ERRORS = {
     "dialoguestl.rl.sweep": "SweepError",
     "dialoguestl.web.store": "StoreError",
 }
+
+RAY_HELP = ("send the work to a Ray cluster as tasks: auto (the one started on this machine with `ray start`), "
+            "its address (HOST:PORT or ray://HOST:PORT), or local (a new one here); needs the extra: "
+            "pip install -e '.[ray]'")
 
 
 class UsageError(Exception):
@@ -339,12 +344,12 @@ def _bench_command(args: argparse.Namespace) -> int:
     json_outs = _report_files(args.json, "bench --json", ".json", files)
     markdown_outs = _report_files(args.markdown, "bench --markdown", ".md", files)
     benchmarks = [load_benchmark(file) for file in files]  # every file read before any sentence is run
-    jobs = args.jobs or parallel_jobs()
-    if jobs == 1:
+    jobs = args.jobs or (None if args.ray else parallel_jobs())
+    if jobs == 1 and not args.ray:
         reports = [run_benchmark(benchmark) for benchmark in benchmarks]
     else:
         with _progress("sentences") as progress:
-            reports = run_benchmarks(benchmarks, jobs, progress)
+            reports = run_benchmarks(benchmarks, jobs, progress, cluster=args.ray)
     for i, (file, report) in enumerate(zip(files, reports)):
         if len(files) > 1:
             print(("\n" if i else "") + f"== {file}")
@@ -376,21 +381,46 @@ def _report_files(option_value: str | None, option: str, suffix: str, files: lis
     return [_output(str(folder / f"{stem}{suffix}"), option, (suffix,)) for stem in stems]
 
 
+PROGRESS_DELAY = 3  # seconds: work done sooner shows no bar
+PROGRESS_INTERVAL = 0.1  # seconds at least between two redraws of a bar
+
+
+def _bar(unit: str):
+    from tqdm import tqdm
+
+    return tqdm(unit=f" {unit}", leave=False, delay=PROGRESS_DELAY, mininterval=PROGRESS_INTERVAL)
+
+
 @contextmanager
 def _progress(unit: str):
-    """A progress bar on stderr while work runs, when stderr is a terminal: ``update(done, total)``."""
+    """A progress bar on stderr while work runs longer than ``PROGRESS_DELAY``, when stderr is
+    a terminal: ``update(done, total)``, or None."""
     if not sys.stderr.isatty():
         yield None
         return
-    from tqdm import tqdm
-
-    with tqdm(unit=f" {unit}", leave=False) as bar:
+    with _bar(unit) as bar:
         def update(done: int, total: int) -> None:
             bar.total = total
-            bar.n = done
-            bar.refresh()
+            bar.update(done - bar.n)
 
         yield update
+
+
+@contextmanager
+def _searching(quiet: bool = False):
+    """The planner's search on stderr as it goes (states explored, the shortest plan it can
+    still find), as :func:`_progress` shows work: ``report(explored, bound)``, or None; the
+    line is cleared when the search ends (``report.done()``) or the block does."""
+    if quiet or not sys.stderr.isatty():
+        yield None
+        return
+    with _bar("states") as bar:
+        def report(explored: int, bound: int) -> None:
+            bar.set_postfix_str(f"plans of at least {bound} actions", refresh=False)
+            bar.update(explored - bar.n)
+
+        report.done = bar.close
+        yield report
 
 
 def _policy_command(args: argparse.Namespace) -> int:
@@ -406,16 +436,12 @@ def _policy_command(args: argparse.Namespace) -> int:
     overrides = _overrides(args.state)
     domain.signals([domain.initial_state(overrides)], formula)  # every atom must be the domain's
     at_terminal = not args.json and sys.stderr.isatty()
-
-    def planned(_optimum) -> None:
-        if at_terminal:
-            print("\r\033[K", end="", file=sys.stderr)  # (the search's progress line)
-
     try:
-        learned = learn_policy(domain, formula, overrides, steps=args.steps, seed=args.seed, reward=args.reward,
-                               plan_seconds=args.plan_seconds, early=not args.no_early_stop,
-                               plan_progress=_searching if at_terminal else None, planned=planned,
-                               progress_bar=at_terminal)
+        with _searching(args.json) as searching:
+            searched = None if searching is None else (lambda _optimum: searching.done())  # (then DQN's own bar)
+            learned = learn_policy(domain, formula, overrides, steps=args.steps, seed=args.seed, reward=args.reward,
+                                   plan_seconds=args.plan_seconds, early=not args.no_early_stop,
+                                   plan_progress=searching, planned=searched, progress_bar=at_terminal)
     except NoBehaviour as error:
         raise UsageError(f"policy: {error}") from None
     optimum, training, greedy = learned.optimum, learned.training, learned.greedy
@@ -463,7 +489,7 @@ def _sweep_command(args: argparse.Namespace) -> int:
     _output(str(results.with_suffix(".md")), "sweep -o (its table)", (".md",))
     runs = read_spec(args.spec)
     with _progress("runs") as progress:
-        rows = sweep(runs, results, args.jobs or parallel_jobs(), progress)
+        rows = sweep(runs, results, args.jobs or (None if args.ray else parallel_jobs()), progress, cluster=args.ray)
     print(markdown(rows), end="")
     failed = sum(bool(r.get("error")) for r in rows)
     print(f"{len(rows)} runs, {sum(bool(r.get('satisfied')) for r in rows)} satisfied, "
@@ -479,10 +505,8 @@ def _plan_command(args: argparse.Namespace) -> int:
     domain = load_domain(args.world or "paper", Path.cwd())
     overrides = _overrides(args.state)
     domain.signals([domain.initial_state(overrides)], formula)
-    report = None if args.json or not sys.stderr.isatty() else _searching
-    result = plan(domain, formula, overrides, seconds=args.seconds, progress_report=report)
-    if report:
-        print("\r\033[K", end="", file=sys.stderr)
+    with _searching(args.json) as searching:
+        result = plan(domain, formula, overrides, seconds=args.seconds, progress_report=searching)
     why = None
     if result.actions is None:
         proof = "no plan exists" if result.complete else f"no plan found (the search stopped at its {result.stopped})"
@@ -499,10 +523,6 @@ def _plan_command(args: argparse.Namespace) -> int:
     print(f"{len(result.actions)} actions: {' '.join(result.actions) or '(none: the start already satisfies it)'}")
     print(f"({result.explored:,} states explored, horizon {result.horizon})")
     return 0
-
-
-def _searching(explored: int, bound: int) -> None:
-    print(f"\rsearching: {explored:,} states, plans of at least {bound} actions", end="", file=sys.stderr, flush=True)
 
 
 def _serve_command(args: argparse.Namespace) -> int:
@@ -576,7 +596,9 @@ def build_parser() -> argparse.ArgumentParser:
     bench = commands.add_parser("bench", help="every sentence of benchmark files with the oracle user")
     bench.add_argument("benchmark", nargs="+", type=_text, help="benchmark JSON file(s)")
     bench.add_argument("--jobs", type=_count(1, 256), help="worker processes, each loading the models once (default: "
-                       "the cores the thread policy allows; 1 runs in this process)")
+                       "the cores the thread policy allows; 1 runs in this process; with --ray, tasks at once, "
+                       "default as many as the cluster has cores)")
+    bench.add_argument("--ray", type=_text, metavar="ADDRESS", help=RAY_HELP)
     bench.add_argument("--json", type=_text, help="write the full report here (with several files: into this folder)")
     bench.add_argument("--markdown", type=_text, help="write the summary table here (with several files: into this folder)")
     bench.set_defaults(run=_bench_command)
@@ -603,7 +625,9 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("spec", type=_text, help="sweep spec (JSON; see dialoguestl.rl.sweep)")
     sweep.add_argument("-o", "--output", type=_text, required=True,
                        help="results (.json, and its table beside it as .md); runs already in it are not run again")
-    sweep.add_argument("--jobs", type=_count(1, 256), help="worker processes (default: the cores the thread policy allows)")
+    sweep.add_argument("--jobs", type=_count(1, 256), help="worker processes (default: the cores the thread policy "
+                       "allows; with --ray, runs at once, default as many as the cluster has cores)")
+    sweep.add_argument("--ray", type=_text, metavar="ADDRESS", help=RAY_HELP)
     sweep.set_defaults(run=_sweep_command)
 
     plan = commands.add_parser("plan", help="the shortest action sequence that satisfies a formula")

@@ -43,12 +43,11 @@ def test_two_workers_give_the_reports_one_process_gives(two_files):
     assert any(row["exchanges"] for row in alone[0]["sentences"])  # (questions and answers among them)
 
 
-def crash_on_the_second(unit: tuple[str, int, int]):
+def crash_on_the_second(benchmarks, unit: tuple[int, int, int]):
     """A worker's job that kills its process on the second sentence of the first file."""
-    path, task, sentence = unit
-    if path.endswith("paper_small.json") and (task, sentence) == (0, 1):
+    if unit == (0, 0, 1):
         os._exit(3)
-    return sentence_job(unit)
+    return sentence_job(benchmarks, unit)
 
 
 def test_a_sentence_whose_worker_dies_is_recorded_and_the_rest_go_on(two_files):

@@ -11,7 +11,7 @@ from collections.abc import Callable, Sequence
 
 from dialoguestl.dialogue.session import Session
 from dialoguestl.dialogue.users import OracleUser
-from dialoguestl.domain import Benchmark, BenchmarkError, load_benchmark
+from dialoguestl.domain import Benchmark, BenchmarkError
 from dialoguestl.nl import language_for
 from dialoguestl.stl import canonical
 from dialoguestl.workers import Failed, spread
@@ -30,23 +30,19 @@ def run_benchmark(benchmark: Benchmark) -> dict:
     return report_of(benchmark, rows, load_seconds)
 
 
-def run_benchmarks(benchmarks: Sequence[Benchmark], jobs: int, progress: Callable[[int, int], None] | None = None,
-                   job: Callable | None = None) -> list[dict]:
-    """The reports of several benchmarks read from files, their sentences spread over ``jobs`` worker
-    processes (:func:`dialoguestl.workers.spread`) that each load the models once and each
-    file's world as they first meet it; each report is the one :func:`run_benchmark` gives
-    (the seconds aside), sentence by sentence and in order. ``progress(done, total)`` is
-    called as sentences finish. A sentence that raises, or stops its worker process, is
-    recorded as that error and the rest go on. ``job`` is what a worker runs for a sentence
-    (by default :func:`sentence_job`; a test's may crash it)."""
+def run_benchmarks(benchmarks: Sequence[Benchmark], jobs: int | None, progress: Callable[[int, int], None] | None = None,
+                   job: Callable | None = None, cluster: str | None = None) -> list[dict]:
+    """The reports of several benchmarks, their sentences spread over ``jobs`` worker
+    processes (:func:`dialoguestl.workers.spread`; on a Ray ``cluster`` if one is named) that
+    each load the models once and each benchmark's world as they first meet it; each report
+    is the one :func:`run_benchmark` gives (the seconds aside), sentence by sentence and in
+    order. ``progress(done, total)`` is called as sentences finish. A sentence that raises,
+    or stops its worker process, is recorded as that error and the rest go on. ``job`` is
+    what a worker runs for a sentence (by default :func:`sentence_job`; a test's may crash it)."""
     for benchmark in benchmarks:
         _check(benchmark)
-        if benchmark.path is None:
-            raise BenchmarkError("a benchmark run on worker processes must be read from a file (they read it too)")
-    paths = [str(benchmark.path) for benchmark in benchmarks]  # (what a worker reads)
-    work = [(path, t, s) for path, benchmark in zip(paths, benchmarks)
+    work = [(b, t, s) for b, benchmark in enumerate(benchmarks)
             for t, task in enumerate(benchmark.tasks) for s in range(len(task.sentences))]
-    tasks = {path: benchmark.tasks for path, benchmark in zip(paths, benchmarks)}
     finished = 0
 
     def tell(_i: int, _outcome) -> None:
@@ -55,29 +51,30 @@ def run_benchmarks(benchmarks: Sequence[Benchmark], jobs: int, progress: Callabl
         if progress is not None:
             progress(finished, len(work))
 
+    outcomes = spread(job or sentence_job, work, jobs, CHUNK, tell, shared=list(benchmarks), cluster=cluster)
     rows, loads = [], {}
-    for (path, t, s), outcome in zip(work, spread(job or sentence_job, work, jobs, CHUNK, tell)):
+    for (b, t, s), outcome in zip(work, outcomes):
         if isinstance(outcome, Failed):
-            task = tasks[path][t]
+            task = benchmarks[b].tasks[t]
             rows.append(_blank(task, task.sentences[s]) | {"error": outcome.error, "seconds": 0.0})
         else:
             rows.append(outcome[0])
-            loads[path] = max(loads.get(path, 0.0), outcome[1])
-    return [report_of(benchmark, [row for row, unit in zip(rows, work) if unit[0] == path], loads.get(path, 0.0))
-            for path, benchmark in zip(paths, benchmarks)]
+            loads[b] = max(loads.get(b, 0.0), outcome[1])
+    return [report_of(benchmark, [row for row, unit in zip(rows, work) if unit[0] == b], loads.get(b, 0.0))
+            for b, benchmark in enumerate(benchmarks)]
 
 
-_LOADED: dict = {}  # in a worker process: each benchmark file's benchmark, language and loading time
+_LOADED: dict = {}  # in a worker process: each benchmark's language and its loading time, by its place in the run
 
 
-def sentence_job(unit: tuple[str, int, int]) -> tuple[dict, float]:
-    """One sentence in a worker: its row, and how long loading its file's models took there."""
-    path, task, sentence = unit
-    if path not in _LOADED:  # (the first sentence of that file on this worker)
-        benchmark = load_benchmark(path)
+def sentence_job(benchmarks: list[Benchmark], unit: tuple[int, int, int]) -> tuple[dict, float]:
+    """One sentence in a worker: its row, and how long loading its benchmark's models took there."""
+    b, task, sentence = unit
+    benchmark = benchmarks[b]
+    if _LOADED.get(b, (None,))[0] is not benchmark:  # (the first sentence of that benchmark on this worker)
         start = time.perf_counter()
-        _LOADED[path] = benchmark, language_for(benchmark.domain), time.perf_counter() - start
-    benchmark, language, seconds = _LOADED[path]
+        _LOADED[b] = benchmark, language_for(benchmark.domain), time.perf_counter() - start
+    _, language, seconds = _LOADED[b]
     found = benchmark.tasks[task]
     return run_sentence(benchmark, language, found, found.sentences[sentence]), seconds
 

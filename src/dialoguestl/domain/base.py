@@ -11,6 +11,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, Hashable
 
 import numpy as np
@@ -131,6 +132,13 @@ class Domain(ABC):
     def step(self, state: State, action: str) -> State:
         """The next state; raise :class:`DemoError` (without step number) if impossible."""
 
+    def __getstate__(self) -> dict:
+        """What a worker process is sent: the world as read, not what was derived from it
+        (cached properties, closures among them, which the worker derives again)."""
+        derived = {name for kind in type(self).__mro__ for name, value in vars(kind).items()
+                   if isinstance(value, cached_property)}
+        return {name: value for name, value in self.__dict__.items() if name not in derived}
+
     # Generic machinery -------------------------------------------------------------
 
     def replay(self, demo: Sequence[str], overrides: Mapping[str, str] | None = None) -> list[State]:
@@ -147,10 +155,14 @@ class Domain(ABC):
                 raise DemoError(f"step {number}: {error}", number, action) from None
         return states
 
+    @cached_property
+    def _checked_specs(self) -> dict[Atom, AtomSpec]:
+        return {}
+
     def spec(self, atom: Atom) -> AtomSpec:
         """The atom's declaration, its arguments checked against the parameter values (once
         for each atom: the planner asks for the same few signals again and again)."""
-        checked = self.__dict__.setdefault("_checked_specs", {})
+        checked = self._checked_specs
         if atom in checked:
             return checked[atom]
         checked[atom] = self._checked_spec(atom)

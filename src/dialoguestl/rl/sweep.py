@@ -14,7 +14,8 @@ A spec file::
      "steps": 30000, "reward": null, "plan_seconds": 60}
 
 A target without a world is trained in each of ``worlds`` (a built-in name or a world
-file, relative to the spec's folder); ``steps``, ``reward`` (null: the default for the
+file, relative to the spec's folder); a target may have a ``"name"`` for the tables;
+``steps``, ``reward`` (null: the default for the
 task) and ``plan_seconds`` are ``policy``'s options. Every run's row (satisfied, done
 after how many actions, the planner's optimum, episodes, seconds, or its error) is written
 to the results file as it arrives, so a sweep stopped (Ctrl-C, a crash) and started again
@@ -30,7 +31,7 @@ from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from dialoguestl.domain import load_domain
+from dialoguestl.domain import Domain, load_domain
 from dialoguestl.domain.files import read_json
 from dialoguestl.domain.registry import BUILT_IN
 from dialoguestl.rl import REWARD_NAMES
@@ -52,6 +53,7 @@ class Run:
     world: str
     formula: str
     state: tuple[tuple[str, str], ...]
+    name: str | None
     seed: int
     steps: int
     reward: str | None
@@ -101,8 +103,11 @@ def read_spec(path: str | Path) -> list[Run]:
         at = f"{where}: targets[{n}]"
         if not isinstance(target, dict) or not isinstance(target.get("formula"), str):
             raise SweepError(f"{at}: expected an object with a \"formula\"")
-        if set(target) - {"formula", "world", "state"}:
-            raise SweepError(f"{at}: unknown field {sorted(set(target) - {'formula', 'world', 'state'})[0]!r}")
+        if set(target) - {"formula", "world", "state", "name"}:
+            raise SweepError(f"{at}: unknown field {sorted(set(target) - {'formula', 'world', 'state', 'name'})[0]!r}")
+        name = target.get("name")
+        if name is not None and not (isinstance(name, str) and name.strip()):
+            raise SweepError(f"{at}.name: expected a non-empty string")
         state = target.get("state", {})
         if not isinstance(state, dict) or not all(isinstance(v, str) for v in state.values()):
             raise SweepError(f"{at}.state: expected an object of initial-state settings to values")
@@ -123,34 +128,37 @@ def read_spec(path: str | Path) -> list[Run]:
             except Exception as error:
                 raise SweepError(f"{at}: {target['formula']} in {world}: {error}") from None
             located = world if world in BUILT_IN else str((path.parent / world).resolve())
-            runs += [Run(located, str(formula), tuple(sorted(state.items())), seed, options["steps"], options["reward"],
+            runs += [Run(located, str(formula), tuple(sorted(state.items())), name, seed, options["steps"], options["reward"],
                          options["plan_seconds"]) for seed in seeds]
         if "world" not in target and not worlds:
             raise SweepError(f"{at}: no world (give the target a \"world\" or the spec \"worlds\")")
     return runs
 
 
-def train_run(run: Run) -> dict:
-    """One run, as ``dialoguestl policy`` trains it: its row of the results."""
+def train_run(worlds: dict[str, Domain], run: Run) -> dict:
+    """One run, as ``dialoguestl policy`` trains it, in its world (of ``worlds``, by its
+    name): its row of the results."""
     from dialoguestl.rl.train import learn_policy
 
     start = time.perf_counter()
-    learned = learn_policy(load_domain(run.world), parse(run.formula), dict(run.state), steps=run.steps, seed=run.seed,
+    learned = learn_policy(worlds[run.world], parse(run.formula), dict(run.state), steps=run.steps, seed=run.seed,
                            reward=run.reward, plan_seconds=run.plan_seconds)
     greedy, actions = learned.greedy, learned.optimum.actions
     optimum = None if actions is None else len(actions)
     satisfied = greedy.success_rate == 1.0
     return {"satisfied": satisfied, "done_after": greedy.done_at, "optimum": optimum,
             "optimal": satisfied and optimum is not None and greedy.done_at == optimum,
-            "episodes": learned.training.curve.done_episodes, "steps_trained": learned.training.steps,
+            "episodes": learned.training.curve.done_episodes,
+            "first_perfect_episode": learned.training.curve.first_perfect, "steps_trained": learned.training.steps,
             "training_seconds": round(learned.training.seconds, 1), "seconds": round(time.perf_counter() - start, 1),
             "error": None}
 
 
-def sweep(runs: list[Run], results: Path, jobs: int, progress: Callable[[int, int], None] | None = None,
-          job: Callable = train_run) -> list[dict]:
+def sweep(runs: list[Run], results: Path, jobs: int | None, progress: Callable[[int, int], None] | None = None,
+          job: Callable = train_run, cluster: str | None = None) -> list[dict]:
     """Every run not yet in ``results`` (a run whose row has an error is run again), on
-    ``jobs`` workers; each row is written to ``results`` (JSON) and beside it as a Markdown
+    ``jobs`` workers (on a Ray ``cluster`` if one is named; each is sent the worlds it
+    trains in, so the cluster needs none of this machine's files); each row is written to ``results`` (JSON) and beside it as a Markdown
     table (``.md``) as it arrives. Returns the rows of all the runs, in the spec's order."""
     kept = {}
     if results.exists():
@@ -171,7 +179,8 @@ def sweep(runs: list[Run], results: Path, jobs: int, progress: Callable[[int, in
             progress(sum(r is not None for r in rows.values()), len(rows))
 
     if todo:
-        spread(job, todo, jobs, finished=arrived)
+        worlds = {run.world: load_domain(run.world) for run in todo}
+        spread(job, todo, jobs, finished=arrived, shared=worlds, cluster=cluster)
     done = [r for r in rows.values() if r is not None]
     _write(results, done)
     return done
@@ -193,12 +202,14 @@ def markdown(rows: list[dict]) -> str:
     for row in rows:
         run = row["run"]
         world = run["world"] if run["world"] in BUILT_IN else Path(run["world"]).stem
-        formula = run["formula"].replace("|", "\\|")
+        formula = "`" + run["formula"].replace("|", "\\|") + "`"
+        if run.get("name"):
+            formula = f"{run['name']}: {formula}"
         if row.get("error"):
-            lines.append(f"| {world} | `{formula}` | {run['seed']} | error: {row['error']} | | | |")
+            lines.append(f"| {world} | {formula} | {run['seed']} | error: {row['error']} | | | |")
             continue
         optimum = "unknown" if row["optimum"] is None else row["optimum"]
-        lines.append(f"| {world} | `{formula}` | {run['seed']} | {'yes' if row['satisfied'] else 'no'} | "
+        lines.append(f"| {world} | {formula} | {run['seed']} | {'yes' if row['satisfied'] else 'no'} | "
                      f"{row['done_after']} ({optimum}) | {row['episodes']:,} | {row['seconds']} |")
     return "\n".join(lines) + "\n"
 
