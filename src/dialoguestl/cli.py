@@ -236,13 +236,22 @@ def _render_command(args: argparse.Namespace) -> int:
 
 
 def _parse_command(args: argparse.Namespace) -> int:
-    from dialoguestl.nl import understand
+    from dataclasses import asdict
+
+    from dialoguestl.nl import language_for
+    from dialoguestl.nl.trace import tracing
 
     domain = load_domain(args.world or "paper", Path.cwd())
-    result = understand(args.sentence, domain)
+    language = language_for(domain)  # (loaded before the trace begins: it traces only the sentence)
+    with tracing() as steps:
+        result = language.understand(args.sentence)
     if args.json:
-        print(json.dumps(result.to_json(), indent=2))
+        print(json.dumps(result.to_json() | ({"trace": [asdict(step) for step in steps]} if args.trace else {}),
+                         indent=2))
         return 0
+    if args.trace:
+        for step in steps:
+            print(f"pass        {step}")
     print(f"sentence    {result.sentence}")
     for correction in result.corrections:
         print(f"spelling    {correction.typed!r} -> {correction.meant!r}")
@@ -580,6 +589,8 @@ def build_parser() -> argparse.ArgumentParser:
     parse.add_argument("sentence", help='e.g. "Turn on the lamp before picking up the purple cube"')
     parse.add_argument("--world", type=_text, help="built-in domain name or world file (default: paper)")
     parse.add_argument("--json", action="store_true", help="print the result as JSON")
+    parse.add_argument("--trace", action="store_true",
+                       help="also show each pass of the language layer that changed the reading, and what it changed")
     parse.set_defaults(run=_parse_command)
 
     learn = commands.add_parser("learn", help="the dialogue: a sentence and demonstrations in, an STL formula out")

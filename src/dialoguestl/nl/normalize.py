@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from importlib import resources
 
 from dialoguestl.nl.lexicon import alternatives, lexicon
+from dialoguestl.nl.trace import watcher
 
 MAX_LENGTH = 500
 
@@ -57,6 +58,8 @@ def _pattern(text: str) -> re.Pattern:
 # Ways of saying a thing that later stages read in one form, in the order they apply
 # (each entry of data/rewrites.json says why, with examples).
 _PHRASINGS = [(_pattern(entry["pattern"]), entry["replacement"]) for entry in _REWRITES["phrasings"]]
+# each as a trace names it: its place in the file and the first thing it rewrites
+PHRASING_NAMES = [f"phrasing {n} ({entry['examples'][0][0]!r})" for n, entry in enumerate(_REWRITES["phrasings"])]
 
 
 @dataclass(frozen=True)
@@ -83,24 +86,32 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     if len(sentence) > MAX_LENGTH:
         raise InputError(f"the task is {len(sentence)} characters long; at most {MAX_LENGTH}")
     text = sentence.translate(_QUOTES).lower()
+    watch = watcher("normalize", lambda: {"text": text})
     for pattern, replacement in _CONTRACTIONS:
         text = pattern.sub(replacement, text)
+    watch("contractions")
     corrections: tuple = ()
     if correct is not None:
         text, corrections = correct(text)
+    watch("spelling")
     for pattern, seconds in _FRACTIONS_OF_A_MINUTE:
         text = pattern.sub(f"{seconds} seconds", text)
     text = _NUMBER_RUN.sub(_number_words, text)
     text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
     text = _DURATION.sub(_duration, text)
+    watch("numbers and durations")
     text = _coordinates(text)
+    watch("coordinates")
     text = _numbered_steps(text)
-    for pattern, replacement in _PHRASINGS:
+    watch("numbered_steps")
+    for (pattern, replacement), name in zip(_PHRASINGS, PHRASING_NAMES):
         text = pattern.sub(replacement, text).strip().lstrip(",;: ")  # (nothing before a comma left: ", should ...")
+        watch(name)
     text = re.sub(r"\s+([,;.!?])", r"\1", text)
     text = re.sub(r"([!?.;,])\1+", r"\1", text)
     text = re.sub(r"\s+", " ", text).strip(" .!?,;")
     text = _without_echoes(text)
+    watch("spacing and echoes")
     if not re.search(r"[a-z]", text):
         raise InputError("the task has no words in it")
     return Normalized(sentence, text, corrections)

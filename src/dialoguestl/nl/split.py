@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, replace
 from spacy.tokens import Doc
 
 from dialoguestl.nl.lexicon import LOCATIVE, NEGATING, Lexicon, Piece, alternatives, lexicon, time_phrases
+from dialoguestl.nl.trace import watcher
 
 _WORDS = lexicon()
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--", "\u2014", "\u2013"}
@@ -349,6 +350,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     times: list[TimeBound] = []
     adverbs: list[tuple[str, str, int | None]] = []
     pending: dict = {"pieces": [], "connective": None}
+    watch = watcher("split", lambda: {"clause": clauses, "time": times, "adverb": adverbs})
     last_index = len(doc) - 1
     # "You have 10 seconds to ...": a bound after nothing but filler opens the sentence
     fillers = {i for segment in segments for p in segment["pieces"] if p.kind in SAID_ASIDE
@@ -443,26 +445,47 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
                 last.persists = True
             elif piece.kind == "time":
                 times.append(_time_bound(doc, piece, len(clauses) - 1, True))
+    watch("assemble")  # (the clauses as the segments give them)
     _drop_consequent_then(clauses)
+    watch("_drop_consequent_then")
     _locating_phrases(doc, clauses, action_verbs, thing_words, world_words)
+    watch("_locating_phrases")
     _state_conditions(doc, clauses, action_verbs, thing_words)
+    watch("_state_conditions")
     _elliptical_conditions(doc, clauses, thing_words)
+    watch("_elliptical_conditions")
     _topic_states(doc, clauses, action_verbs, thing_words)
+    watch("_topic_states")
     _shared_subjects(doc, clauses, thing_words)
+    watch("_shared_subjects")
     _going_to(doc, clauses)
+    watch("_going_to")
     _share_verbs(doc, clauses, action_verbs, thing_words)
+    watch("_share_verbs")
     _set_aside_indifference(doc, clauses, world_words)  # (its "not" denies no choice: "not fussed which")
+    watch("_set_aside_indifference")
     _share_negation_in_choices(clauses)
+    watch("_share_negation_in_choices")
     _resolve_pronouns(doc, clauses, action_verbs, thing_words, world_words)
+    watch("_resolve_pronouns")
     _causative_complements(doc, clauses)
+    watch("_causative_complements")
     _set_aside_statements(doc, clauses, times, thing_words)
+    watch("_set_aside_statements")
     _set_aside_remarks(doc, clauses, world_words)
+    watch("_set_aside_remarks")
     times, adverbs = _about_the_clause_before(doc, clauses, times, adverbs, world_words)
+    watch("_about_the_clause_before")
     times = _set_aside_checks(doc, clauses, times)
+    watch("_set_aside_checks")
     times = _for_each_consequence(doc, clauses, times, world_words)
+    watch("_for_each_consequence")
     _mark_approaches(doc, clauses)
+    watch("_mark_approaches")
     _end_else_phrases(doc, clauses)
+    watch("_end_else_phrases")
     adverbs = _always_of_the_order(clauses, adverbs)
+    watch("_always_of_the_order")
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
     any_order = _leaves_the_order_open(doc, clauses, world_words) or "any_order" in kinds
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order, "choice" in kinds,

@@ -25,6 +25,7 @@ from dialoguestl.nl.scorer import Reading, ReadingScorer
 from dialoguestl.nl.repair import Repair, Repairer
 from dialoguestl.nl.spelling import Correction, Speller
 from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, main_verb, split
+from dialoguestl.nl.trace import watcher
 from dialoguestl.stl import Atom
 
 CONFIDENCE_THRESHOLD = 0.3
@@ -303,29 +304,45 @@ class DomainLanguage:
 
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(sentence, self.speller.correct)
-        text = self.grounder.list_every(self.grounder.name_numbers(self._spelled_out(normalized.text)))
-        normalized = replace(normalized, text=self.grounder.qualify(text))
+        text = normalized.text
+        watch = watcher("normalize", lambda: {"text": text})
+        text = self.grounder.list_every(self.grounder.name_numbers(self._spelled_out(text)))
+        text = self.grounder.qualify(text)
+        watch("the world's names")
+        normalized = replace(normalized, text=text)
         doc = self.model.nlp(normalized.text)
         repairs: list[Repair] = []
         while len(repairs) < MAX_REPAIRS and (repaired := self.model.repairer.repair(doc)) is not None:
             text, repair = repaired
             repairs.append(repair)
             doc = self.model.nlp(text)
+        watch("repairs")
         raw = split(doc, self.model.lexicon, self.action_verbs, self.thing_words, self.world_words)
+        rankings: list[list[Ranked]] = []
+        watch = watcher("ground", lambda: {"clause": raw.clauses, "atom": [r[0].label for r in rankings]})
         for clause in raw.clauses:
             if clause.locator:
                 clause.text = self._which_one(clause.text, clause.locator)
+        watch("which_one")
         # "stay away from the desk": the classifier reads what is not to be: being at the desk
         grounded = [self.grounder.ground(("be at " if clause.locative else "") + clause.text) for clause in raw.clauses]
         embeddings = self.model.embedder.embed([g.masked for g in grounded])
         rankings = self.predictor.rank([g.masked for g in grounded], embeddings)
+        watch("rank")  # (the classifier's atom for each clause)
         self._settle_pronouns(raw, grounded, rankings)
+        watch("settle_pronouns")
         self._places_said_alone(doc, raw, grounded, rankings)
+        watch("places_said_alone")
         self._locate(raw, grounded, rankings)
+        watch("locate")
         self._there_a_thing(raw, grounded, rankings)
+        watch("there_a_thing")
         self._mark_approaches(raw, grounded, rankings)
+        watch("mark_approaches")
         self._mark_headers(doc, raw, grounded, rankings)
+        watch("mark_headers")
         raw = _restated_tasks(doc, raw, rankings, self.world_words)
+        watch("restated_tasks")
         kept, filler, mapping = [], [], {}
         # a condition ("if it is going") is part of the task's structure: if the classifier
         # reads nothing in it, it is asked about, not dropped (unlike "once there")
@@ -353,16 +370,24 @@ class DomainLanguage:
             kept.append(self._kept_as_it_is(doc, made, clause, ground, kept[-1] if kept else None, last_ground))
             last_place, last_ground = here or last_place, ground
         connectives = self._connectives(raw, mapping)
+        relate = watcher("relate", lambda: {"clause": [_shown(c) for c in kept], "connective": connectives})
         if raw.together:  # "A and B at the same time": A while B
             connectives = tuple(replace(k, kind="while", operator=self.model.kind_operator["while"]) if k.kind == "and"
                                 else k for k in connectives)
+        relate("together")
         kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"], self._opposite)
+        relate("not_until")
         connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
+        relate("only_after")
         kept, connectives = _unless(kept, connectives, self.model.kind_operator["if"])
+        relate("unless")
         kept = _parallel_conditions(kept, connectives, self._opposite)
+        relate("parallel_conditions")
         connectives = _either_way(kept, connectives, self._opposite, self.model.kind_operator["and"])
+        relate("either_way")
         kept, connectives, merged = _merge_repeats(kept, connectives, self._opposite,
                                                    until_operator=self.model.kind_operator["until"])
+        relate("merge_repeats")
 
         def final(raw_index: int | None) -> int | None:  # a raw clause's index among those kept at last
             return None if raw_index not in mapping else merged[mapping[raw_index]]
@@ -394,7 +419,11 @@ class DomainLanguage:
             any_order=raw.any_order, corrections=normalized.corrections, repairs=tuple(repairs),
         )
         restated = _restated_conditionals(understanding)
-        return understanding.without(restated) if restated else understanding
+        if restated:
+            understanding = understanding.without(restated)
+            kept, connectives = list(understanding.clauses), understanding.connectives
+        relate("restated_conditionals")
+        return understanding
 
     def _which_one(self, text: str, locator: str) -> str:
         """"Pick up the box by the sink": of the values a mention may be, the one whose
@@ -753,6 +782,12 @@ class _Blank(dict):
 
     def __missing__(self, key: str) -> str:
         return ""
+
+
+def _shown(clause: Clause) -> dict:
+    """What a trace shows of a clause the relations work on."""
+    return {"text": clause.text, "atom": clause.top.text, "negated": clause.negated, "persists": clause.persists,
+            "held_on": clause.held_on}
 
 
 def _put_first(ranking: list[Ranked], fitting: list[Ranked]) -> list[Ranked]:
