@@ -115,8 +115,29 @@ def test_no_question_is_asked_twice(cleanup, language):
     walk = list(plan(world, target, {"door": "closed"}).actions)
     Session(world, "First you open door, after you go to charger and make charging.", [walk], user,
             overrides={"door": "closed"}).run()
-    assert len(user.asked) == len(set(user.asked))
+    assert len(user.asked) == len({(q.kind, q.text) for q in user.asked})
     assert not any(q.kind == "order" and q.first == q.second for q in user.asked)  # never "A before A?"
+
+
+@pytest.mark.parametrize("where, sentence", [
+    ("dev_paper_outside_6", "I'd be ever so grateful if you would make your way to the square at (7, 4) and pick up "
+                            "the green cube, please."),
+    ("bakery_dev", "get a tray whenevr but dont switch the oven on till u have it"),
+])
+def test_the_same_words_are_never_asked_twice_not_even_about_other_things(where, sentence):
+    """Two readings may ground the same phrases otherwise ('the square at (7, 4)': where the
+    robot goes, or where the cube is): the second question is then put in the world's words
+    for what it is about, and a question the person saw is never put again."""
+    from dialoguestl.domain import load_benchmark
+    from tests.conftest import ROOT
+
+    benchmark = load_benchmark(ROOT / "benchmarks" / f"{where}.json")
+    [task] = [t for t in benchmark.tasks if sentence in t.sentences]
+    result = Session(benchmark.domain, sentence, task.positives, OracleUser(task.target, benchmark.domain, task.overrides),
+                     task.negatives, task.overrides).run()
+    seen = [(e.question.kind, e.question.text) for e in result.exchanges]
+    assert len(seen) == len(set(seen))
+    assert canonical(result.formula) == canonical(task.target)
 
 
 def test_when_the_rules_and_the_scorer_disagree_and_neither_is_clearly_ahead_the_person_is_asked(

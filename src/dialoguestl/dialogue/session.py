@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import itertools
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
 from dialoguestl.dialogue.questions import Exchange, Question
@@ -186,6 +186,16 @@ def check_demos(domain: Domain, positives: Sequence[Sequence[str]], negatives: S
                 raise DemoError(f"{kind} demo {number}: {error}") from None
 
 
+def _as_said(english: str) -> str:
+    """A formula's English as a phrase inside a question: "the robot holds the key"."""
+    return english[:1].lower() + english[1:].rstrip(".")
+
+
+def _words_of(question: Question) -> tuple:
+    """What the person sees of a question."""
+    return question.kind, question.text, question.choice_names
+
+
 class Session:
     def __init__(
         self,
@@ -212,6 +222,7 @@ class Session:
         self.answered: dict[str, int | float] = {}  # time question -> the answer, for the next reading
         self.unordered: list[tuple] = []  # literal pairs the person said neither comes before the other
         self.answers: dict[Question, object] = {}  # every question asked, with its answer
+        self.worded: dict[tuple, Question] = {}  # each question asked, by what the person saw of it
         check_demos(domain, positives, negatives, self.overrides)
         self.examples = Examples.from_demos(domain, self.overrides, positives, negatives)
         self.positives = [tuple(d) for d in positives]
@@ -224,7 +235,15 @@ class Session:
         answer = self.user.ask(question)
         self.exchanges.append(Exchange(question, answer))
         self.answers[question] = answer
+        self.worded.setdefault(_words_of(question), question)
         return answer
+
+    def _unlike_before(self, question: Question, reworded: Callable[[], Question]) -> Question:
+        """The question, or, where the person was asked the same words about other things
+        (another reading grounds the same phrases otherwise), ``reworded()``: never the same
+        words twice for two questions."""
+        earlier = self.worded.get(_words_of(question))
+        return question if earlier is None or earlier == question else reworded()
 
     # --- the dialogue ---------------------------------------------------------------
 
@@ -660,16 +679,26 @@ class Session:
             views = {precedes(c.formula, a, b) for c in candidates[:BEAM]}
             if len(views) < 2:
                 continue
-            phrase_a, phrase_b = (self._phrase(task, relation.first), self._phrase(task, relation.second))
-            if self.ask(Question("order", f"Should '{phrase_a}' happen before '{phrase_b}'?",
-                                 about=(phrase_a, phrase_b), first=a, second=b)):
+            phrases = {a: self._phrase(task, relation.first), b: self._phrase(task, relation.second)}
+            if self.ask(self._order_question(a, b, phrases)):
                 pairs.append((a, b))
-            elif self.ask(Question("order", f"Should '{phrase_b}' happen before '{phrase_a}'?",
-                                   about=(phrase_b, phrase_a), first=b, second=a)):
+            elif self.ask(self._order_question(b, a, phrases)):
                 pairs.append((b, a))
             else:
                 self.unordered.append((a, b))
         return pairs
+
+    def _order_question(self, first, second, phrases: dict) -> Question:
+        """Should ``first`` happen before ``second``? In the sentence's words, or, where those
+        words were asked about other things, in the world's words for the two."""
+        def worded(a: str, b: str) -> Question:
+            return Question("order", f"Should '{a}' happen before '{b}'?", about=(a, b), first=first, second=second)
+
+        def in_the_worlds_words() -> Question:
+            a, b = (_as_said(to_english(x, self.domain.phrases(x))) for x in (first, second))
+            return worded(a, b)
+
+        return self._unlike_before(worded(phrases[first], phrases[second]), in_the_worlds_words)
 
     def _phrase(self, task: _Task, literal: int) -> str:
         clause = task.clauses[literal]

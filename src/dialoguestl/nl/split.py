@@ -16,6 +16,7 @@ from spacy.tokens import Doc
 
 from dialoguestl.nl.lexicon import LOCATIVE, NEGATING, Lexicon, Piece, alternatives, lexicon, time_phrases
 from dialoguestl.nl.trace import watcher
+from dialoguestl.nl.vocabulary import Vocabulary
 
 _WORDS = lexicon()
 _PUNCT = {",", ";", ":", ".", "!", "?", "-", "--", "\u2014", "\u2013"}
@@ -77,12 +78,11 @@ class SplitSentence:
     together: bool = False  # "... at the same time": what "and" joins holds at one moment
 
 
-def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words: frozenset[str] = frozenset(),
-          world_words: frozenset[str] = frozenset()) -> SplitSentence:
-    """The sentence's task clauses, connectives, adverbs and times. ``action_verbs``,
-    ``thing_words`` and ``world_words`` are the domain's: the verbs of its phrases, the words
-    naming its things, and those with every other noun its phrases use (a rug, not a thing)."""
-    pieces = [_lasting(doc, p) if _a_things_state(doc, p, thing_words) else p for p in _time_pieces(doc) + lexicon.pieces(doc)]
+def split(doc: Doc, lexicon: Lexicon, vocabulary: Vocabulary) -> SplitSentence:
+    """The sentence's task clauses, connectives, adverbs and times, read with the domain's
+    ``vocabulary`` (the verbs of its phrases, the words naming its things, and those with
+    every other noun its phrases use)."""
+    pieces = [_lasting(doc, p) if _a_things_state(doc, p, vocabulary) else p for p in _time_pieces(doc) + lexicon.pieces(doc)]
     pieces = [p for p in pieces if p is not None and not _a_determiner(doc, p) and not _a_preposition(doc, p)]
     pieces = _resolve(pieces)
     by_start = {piece.start: piece for piece in pieces}
@@ -111,13 +111,13 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
             current = _new_segment()
             label = piece.label
             if label == "after" and piece.end < len(doc) and (doc[piece.end].tag_ == "VB" or (
-                    doc[piece.end - 1].lower_ == "after" and (doc[piece.end].text in action_verbs
+                    doc[piece.end - 1].lower_ == "after" and (doc[piece.end].text in vocabulary.verbs
                                                               or doc[piece.end].lower_ in _WORDS["causatives"])
                     and doc[piece.end].tag_ not in ("VBG", "VBN", "VBD"))):
                 label = "then"  # "and after go to the desk", "and after switch on": the adverb, afterwards
             end = piece.end
             if label == "after" and end + 1 < len(doc) and doc[end].lower_ == "it" and doc[end + 1].tag_ in ("VB", "VBP") \
-                    and doc[end + 1].lemma_ in action_verbs:
+                    and doc[end + 1].lemma_ in vocabulary.verbs:
                 label, end = "then", end + 1  # "after it go to the desk": no verb agrees with "it"; after that
             current["connective"] = (label, doc[piece.start : end].text)
             i = end
@@ -130,21 +130,21 @@ def split(doc: Doc, lexicon: Lexicon, action_verbs: frozenset[str], thing_words:
             continue
         if piece is not None:
             if (piece.kind in ("negator", "persist") or piece.label == "G!") and (
-                    _said_condition(doc, i, current, lexicon.subordinators) or _said_order(doc, i, current, action_verbs)):
+                    _said_condition(doc, i, current, lexicon.subordinators) or _said_order(doc, i, current, vocabulary)):
                 segments.append(current)  # "whenever you have the key stay off the rug", "take the box do not drop it"
                 current = _new_segment()
             if piece.kind != "ignored":
                 current["pieces"].append(piece)
             i = piece.end
             continue
-        if _starts_task(doc, i, current, action_verbs, lexicon.subordinators) or \
-                _next_terse_order(doc, i, current, action_verbs, thing_words):
+        if _starts_task(doc, i, current, vocabulary, lexicon.subordinators) or \
+                _next_terse_order(doc, i, current, vocabulary):
             segments.append(current)
             current = _new_segment()
         current["content"].append(i)
         i += 1
     segments.append(current)
-    return _assemble(doc, segments, lexicon, action_verbs, thing_words, world_words)
+    return _assemble(doc, segments, lexicon, vocabulary)
 
 
 def _new_segment() -> dict:
@@ -199,7 +199,7 @@ def _arrow_head(doc: Doc, i: int) -> bool:
     return doc[i].text == ">" and i > 0 and doc[i - 1].text in ("-", "=")
 
 
-def _a_things_state(doc: Doc, piece: Piece, thing_words: frozenset[str]) -> bool:
+def _a_things_state(doc: Doc, piece: Piece, vocabulary: Vocabulary) -> bool:
     """"The stove stays off": a locative negator with no place after it, or whose subject is
     one of the world's things (not the one who acts, not "the walls, stay away from them"),
     says how the thing is, not where to keep away from."""
@@ -215,7 +215,7 @@ def _a_things_state(doc: Doc, piece: Piece, thing_words: frozenset[str]) -> bool
         if subject is not None or verb.dep_ not in ("xcomp", "ccomp") or verb.head is verb:
             break
         verb = verb.head  # "the stove has to stay off": the subject of the verb it completes
-    return (subject is not None and subject.lower_ in thing_words and subject.lower_ not in _WORDS["actors"]
+    return (subject is not None and subject.lower_ in vocabulary.things and subject.lower_ not in _WORDS["actors"]
             and not any(t.is_punct for t in doc[min(subject.i, verb.i) : max(subject.i, verb.i)]))
 
 
@@ -247,16 +247,16 @@ def _unknown_connective(token, lexicon: Lexicon) -> bool:
     return token.pos_ in ("SCONJ", "CCONJ") and token.dep_ in ("mark", "cc") and not token.is_punct
 
 
-def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], subordinators) -> bool:
+def _starts_task(doc: Doc, i: int, segment: dict, vocabulary: Vocabulary, subordinators) -> bool:
     """A new verb phrase begins at ``i`` with no connective before it."""
     content = segment["content"]
     token = doc[i]
     condition = segment["connective"] is not None and segment["connective"][0] in subordinators
     if _condition_ends(doc, i, segment, subordinators):
         return True
-    if condition and i >= 2 and doc[i - 1].lemma_ == "be" and doc[i - 2].lower_ == "you" and token.text in action_verbs:
+    if condition and i >= 2 and doc[i - 1].lemma_ == "be" and doc[i - 2].lower_ == "you" and token.text in vocabulary.verbs:
         return True  # "if you are go to the desk": the condition said by its verb alone, then the order
-    if condition and content == [i - 1] and token.text in action_verbs and (
+    if condition and content == [i - 1] and token.text in vocabulary.verbs and (
             doc[i - 1].pos_ == "ADJ" or doc[i - 1].tag_ in ("VBN", "VBD") or doc[i - 1].lower_ in _WORDS["state_particles"]
             or _a_state_in_ing(doc[i - 1], segment)):
         return True  # "if open close it": the state alone, then the order
@@ -266,7 +266,7 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
     if len(content) < 2 or any(j not in said_aside for j in range(content[-1] + 1, i)):
         return False
     before = doc[content[-1]]
-    if token.text not in action_verbs or before.text in _WORDS["no_task_after"]:
+    if token.text not in vocabulary.verbs or before.text in _WORDS["no_task_after"]:
         return False
     if condition and (i + 1 == len(doc) or doc[i + 1].is_punct):
         return False  # "if you find the window open, shut it": the condition's last word, a state
@@ -287,18 +287,18 @@ def _starts_task(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], 
     return token.pos_ in ("ADV", "NOUN", "PROPN", "ADJ") and before.pos_ in ("ADJ", "NUM", "PUNCT") and i + 1 < len(doc)
 
 
-def _next_terse_order(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str], thing_words: frozenset[str]) -> bool:
+def _next_terse_order(doc: Doc, i: int, segment: dict, vocabulary: Vocabulary) -> bool:
     """"take key close box then sit": orders typed one after another with nothing between,
     where the tagger takes the verb for an adjective. An action verb right after an order's
     thing, with a thing of its own after it, begins the next order (not "leave the box open
     the whole time", "put it close to the box": no thing right after)."""
     content = segment["content"]
-    if not content or content[-1] != i - 1 or doc[i].text not in action_verbs or doc[i - 1].lower_ not in thing_words:
+    if not content or content[-1] != i - 1 or doc[i].text not in vocabulary.verbs or doc[i - 1].lower_ not in vocabulary.things:
         return False
-    if segment["connective"] is not None or doc[content[0]].text not in action_verbs:
+    if segment["connective"] is not None or doc[content[0]].text not in vocabulary.verbs:
         return False
-    after = next((t for t in doc[i + 1 :] if t.pos_ not in ("DET", "ADJ") or t.lower_ in thing_words), None)
-    return after is not None and after.lower_ in thing_words
+    after = next((t for t in doc[i + 1 :] if t.pos_ not in ("DET", "ADJ") or t.lower_ in vocabulary.things), None)
+    return after is not None and after.lower_ in vocabulary.things
 
 
 def _a_state_in_ing(token, segment: dict) -> bool:
@@ -320,7 +320,7 @@ def _condition_ends(doc: Doc, i: int, segment: dict, subordinators) -> bool:
         doc[j].dep_ == "advcl" and doc[j].head == main for j in content)
 
 
-def _said_order(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str]) -> bool:
+def _said_order(doc: Doc, i: int, segment: dict, vocabulary: Vocabulary) -> bool:
     """An order said in full, its verb and what it acts on, right before ``i`` ("pick up the
     box do not drop it", "grab the key never go in the rug"): a negator or a persisting verb
     there begins another."""
@@ -329,7 +329,7 @@ def _said_order(doc: Doc, i: int, segment: dict, action_verbs: frozenset[str]) -
         return False
     last = doc[content[-1]]
     verb = doc[content[0]]
-    return verb.text in action_verbs and verb.tag_ == "VB" and (
+    return verb.text in vocabulary.verbs and verb.tag_ == "VB" and (
         last.dep_ in ("dobj", "pobj") and last.pos_ in ("NOUN", "PROPN") or last.pos_ == "PRON" or last.dep_ == "prt")
 
 
@@ -344,8 +344,7 @@ def _said_condition(doc: Doc, i: int, segment: dict, subordinators) -> bool:
     return _condition_ends(doc, i, segment, subordinators) or bool(verbs and content) and verbs[0] < content[-1] < i
 
 
-def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: frozenset[str],
-              thing_words: frozenset[str], world_words: frozenset[str]) -> SplitSentence:
+def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, vocabulary: Vocabulary) -> SplitSentence:
     clauses: list[RawClause] = []
     times: list[TimeBound] = []
     adverbs: list[tuple[str, str, int | None]] = []
@@ -448,37 +447,37 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     watch("assemble")  # (the clauses as the segments give them)
     _drop_consequent_then(clauses)
     watch("_drop_consequent_then")
-    _locating_phrases(doc, clauses, action_verbs, thing_words, world_words)
+    _locating_phrases(doc, clauses, vocabulary)
     watch("_locating_phrases")
-    _state_conditions(doc, clauses, action_verbs, thing_words)
+    _state_conditions(doc, clauses, vocabulary)
     watch("_state_conditions")
-    _elliptical_conditions(doc, clauses, thing_words)
+    _elliptical_conditions(doc, clauses, vocabulary)
     watch("_elliptical_conditions")
-    _topic_states(doc, clauses, action_verbs, thing_words)
+    _topic_states(doc, clauses, vocabulary)
     watch("_topic_states")
-    _shared_subjects(doc, clauses, thing_words)
+    _shared_subjects(doc, clauses, vocabulary)
     watch("_shared_subjects")
     _going_to(doc, clauses)
     watch("_going_to")
-    _share_verbs(doc, clauses, action_verbs, thing_words)
+    _share_verbs(doc, clauses, vocabulary)
     watch("_share_verbs")
-    _set_aside_indifference(doc, clauses, world_words)  # (its "not" denies no choice: "not fussed which")
+    _set_aside_indifference(doc, clauses, vocabulary)  # (its "not" denies no choice: "not fussed which")
     watch("_set_aside_indifference")
     _share_negation_in_choices(clauses)
     watch("_share_negation_in_choices")
-    _resolve_pronouns(doc, clauses, action_verbs, thing_words, world_words)
+    _resolve_pronouns(doc, clauses, vocabulary)
     watch("_resolve_pronouns")
     _causative_complements(doc, clauses)
     watch("_causative_complements")
-    _set_aside_statements(doc, clauses, times, thing_words)
+    _set_aside_statements(doc, clauses, times, vocabulary)
     watch("_set_aside_statements")
-    _set_aside_remarks(doc, clauses, world_words)
+    _set_aside_remarks(doc, clauses, vocabulary)
     watch("_set_aside_remarks")
-    times, adverbs = _about_the_clause_before(doc, clauses, times, adverbs, world_words)
+    times, adverbs = _about_the_clause_before(doc, clauses, times, adverbs, vocabulary)
     watch("_about_the_clause_before")
     times = _set_aside_checks(doc, clauses, times)
     watch("_set_aside_checks")
-    times = _for_each_consequence(doc, clauses, times, world_words)
+    times = _for_each_consequence(doc, clauses, times, vocabulary)
     watch("_for_each_consequence")
     _mark_approaches(doc, clauses)
     watch("_mark_approaches")
@@ -487,7 +486,7 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, action_verbs: fr
     adverbs = _always_of_the_order(clauses, adverbs)
     watch("_always_of_the_order")
     kinds = {p.kind for segment in segments for p in segment["pieces"] if not _names_some(doc, p)}
-    any_order = _leaves_the_order_open(doc, clauses, world_words) or "any_order" in kinds
+    any_order = _leaves_the_order_open(doc, clauses, vocabulary) or "any_order" in kinds
     return SplitSentence(doc.text, tuple(clauses), tuple(times), tuple(adverbs), any_order, "choice" in kinds,
                          "together" in kinds)
 
@@ -508,14 +507,14 @@ def _always_of_the_order(clauses: list[RawClause], adverbs: list) -> list:
     return adverbs
 
 
-def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> bool:
+def _leaves_the_order_open(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> bool:
     """"..., whichever you get to first", "you decide which comes first": a part of the
     sentence that names nothing of the world and has a word of indifference and one of
     order (lexicon 'any_order_cues') leaves the order open; it is no task."""
     cues, said = _WORDS["any_order_cues"], False
 
     def leaves_it_open(words) -> bool:
-        if _names_the_world(words, world_words) or any(c.isdigit() for t in words for c in t.text):
+        if _names_the_world(words, vocabulary) or any(c.isdigit() for t in words for c in t.text):
             return False
         return _says_any(words, cues["indifference"]) and _says_any(words, cues["order"])
 
@@ -557,8 +556,7 @@ _CONDITIONAL = ("if", "unless")
 _CONDITION_MARKS = (":", "?", ">")  # "box open: close it", "box shut? open it", "box open -> close it"
 
 
-def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str],
-                      thing_words: frozenset[str]) -> None:
+def _state_conditions(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"Box open: close it. Box shut? Open it.", "box open -> close it": how a thing is, set
     off by a colon, a question mark or an arrow before an order, is the order's condition
     (not "box open -> desk lit": a list of states, one after another; nor "light off -> sit
@@ -580,11 +578,11 @@ def _state_conditions(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         between = doc[before.tokens[-1] + 1 : end]
         if not any(t.text in _CONDITION_MARKS for t in between):
             continue
-        if _says_a_state(doc, before, action_verbs, thing_words) and _is_order(doc, after, action_verbs):
+        if _says_a_state(doc, before, vocabulary) and _is_order(doc, after, vocabulary):
             before.marker, before.marker_text = "if", between.text
 
 
-def _elliptical_conditions(doc: Doc, clauses: list[RawClause], thing_words: frozenset[str]) -> None:
+def _elliptical_conditions(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"When you are not at the desk, go there; when you already are, ...": a condition with
     nothing but its verb says the last condition's state again, with its own sign. One with
     nothing but a state ("check the box; if open, shut it", "if box open take the key, if
@@ -600,26 +598,26 @@ def _elliptical_conditions(doc: Doc, clauses: list[RawClause], thing_words: froz
         elif all(t.pos_ in ("ADJ", "ADV", "PART") or t.tag_ in ("VBN", "VBD") or t.lower_ in _WORDS["state_particles"]
                  or t.tag_ == "VBG" and len(words) == 1 for t in words):  # "if burning"
             earlier = [c for c in (last, *reversed(clauses[:number])) if c is not None]
-            thing = next((doc[i].lower_ for c in earlier for i in reversed(c.tokens) if doc[i].lower_ in thing_words), None)
+            thing = next((doc[i].lower_ for c in earlier for i in reversed(c.tokens) if doc[i].lower_ in vocabulary.things), None)
             if thing is not None:
                 clause.text = f"{thing} {clause.text}"
         last = clause
 
 
-def _topic_states(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str]) -> None:
+def _topic_states(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"Box: never open. Desk: never lit.", "the box, like, has to stay shut": a thing named,
     then how it is (or is not to be) with no thing of its own, after a colon or as a
     predicate with no subject: the state is the thing's."""
     for before, after in zip(clauses, clauses[1:]):
         if before.marker or before.aside or after.marker or not before.bare or not before.tokens or not after.tokens:
             continue
-        if not any(doc[i].lower_ in thing_words for i in before.tokens):
+        if not any(doc[i].lower_ in vocabulary.things for i in before.tokens):
             continue
         predicate = doc[after.tokens[0]].tag_ in ("VBZ", "VBP", "VBD", "MD") and not any(
             doc[i].dep_ in ("nsubj", "nsubjpass", "expl") for i in after.tokens)
         if ":" not in doc[before.tokens[-1] + 1 : after.tokens[0]].text and not predicate:
             continue
-        if any(doc[i].lower_ in thing_words or doc[i].tag_ == "VB" and doc[i].lemma_ in action_verbs for i in after.tokens):
+        if any(doc[i].lower_ in vocabulary.things or doc[i].tag_ == "VB" and doc[i].lemma_ in vocabulary.verbs for i in after.tokens):
             continue
         after.text = f"{before.text} {after.text}"
         before.aside = "mention"
@@ -629,8 +627,7 @@ _LOCATING = {kind: sorted((tuple(p.split()) for p in _WORDS["locating"][kind]), 
              for kind in ("prepositions", "relatives", "apart")}
 
 
-def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str],
-                      world_words: frozenset[str]) -> None:
+def _locating_phrases(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"Pick up the box over by the sink", "turn off the stove at the back, next to
     the sink", "grab the mug that sits near the desk": words after the thing acted on that
     say where it is (lexicon 'locating') tell which one is meant; they are no part of what
@@ -647,8 +644,8 @@ def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         before = clauses[number - 1] if number else None
         if said and before is not None and before.aside is None and clause.joiner is None and not clause.persists \
                 and _place_words(doc, tokens, said) == len(tokens) \
-                and _names_the_world([doc[i] for i in tokens[said:]], world_words) and clause.marker is None \
-                and any(doc[i].lower_ in thing_words for i in before.tokens):
+                and _names_the_world([doc[i] for i in tokens[said:]], vocabulary) and clause.marker is None \
+                and any(doc[i].lower_ in vocabulary.things for i in before.tokens):
             clause.aside = "locator"  # "the stove at the back, next to the sink": where, said again
             before.locator = before.locator or _text(doc, tokens[said:])
             continue
@@ -656,16 +653,16 @@ def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         verb = main_verb(doc, tokens)
         verb = tokens[0] if verb is None else verb  # (the tagger may miss a verb: "then pick up ...")
         lemma, particle = doc[verb].lemma_, any(c.dep_ == "prt" for c in doc[verb].children)
-        acts = doc[verb].text in action_verbs or lemma in action_verbs  # (on a thing where it is: not "want it on the desk")
+        acts = doc[verb].text in vocabulary.verbs or lemma in vocabulary.verbs  # (on a thing where it is: not "want it on the desk")
         if not looked and (not acts or lemma in _WORDS["motion_verbs"] or lemma in _WORDS["locating"]["placing"] and not particle):
             continue
         opening = len(looked.group(0).split()) if looked else 0
         head = next((k for k, i in enumerate(tokens) if k >= opening and i > (verb if not looked else -1)
-                     and (doc[i].pos_ in ("NOUN", "PROPN") or doc[i].lower_ in thing_words)
+                     and (doc[i].pos_ in ("NOUN", "PROPN") or doc[i].lower_ in vocabulary.things)
                      and not _CELL_TEXT.fullmatch(doc[i].text)), None)
         if head is None:
             continue
-        while head + 1 < len(tokens) and (doc[tokens[head + 1]].pos_ in ("NOUN", "PROPN") or words[head + 1] in thing_words):
+        while head + 1 < len(tokens) and (doc[tokens[head + 1]].pos_ in ("NOUN", "PROPN") or words[head + 1] in vocabulary.things):
             head += 1  # the whole name: "the gas stove"
         if any(c.dep_ == "poss" for c in doc[tokens[head]].children):
             continue  # "get your hands on the box": no thing of the world's
@@ -677,7 +674,7 @@ def _locating_phrases(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         place = [doc[i] for i in tokens[start + said : end]]
         # (a place named by its words; a cell stays: "the box at (7,4)" is read as said)
         if not place or any(t.like_num or t.text == "(" for t in place) or not (
-                _names_the_world(place, world_words) or len(place) == 1 and place[0].pos_ == "PRON"):
+                _names_the_world(place, vocabulary) or len(place) == 1 and place[0].pos_ == "PRON"):
             continue
         unchanged = clause.text == _text(doc, tokens)
         modifier = _text(doc, tokens[head + 1 : end])
@@ -698,7 +695,7 @@ def _place_words(doc: Doc, tokens: list[int], start: int) -> int:
     return end
 
 
-def _shared_subjects(doc: Doc, clauses: list[RawClause], thing_words: frozenset[str]) -> None:
+def _shared_subjects(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"The box must be shut and stay shut until ...", "the stove should be put out and remain
     off": a verb joined to another by "and", with no subject, object or thing of its own,
     that says how something is (a state word after it), is said of the thing the other
@@ -711,18 +708,18 @@ def _shared_subjects(doc: Doc, clauses: list[RawClause], thing_words: frozenset[
                 or before.marker:  # ("..., before the box is shut, and not opened again": the parse may join either)
             continue
         words = [doc[i] for i in clause.tokens]
-        if any(t.lower_ in thing_words or t.dep_ in ("nsubj", "nsubjpass", "dobj", "expl") for t in words):
+        if any(t.lower_ in vocabulary.things or t.dep_ in ("nsubj", "nsubjpass", "dobj", "expl") for t in words):
             continue
         if not any(t.i > verb.i and (t.pos_ == "ADJ" or t.lower_ in _WORDS["state_particles"]) for t in words):
             continue
         subject = next((c for c in verb.head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
-        if subject is None or subject.lower_ not in thing_words or subject.lower_ in _WORDS["actors"]:
+        if subject is None or subject.lower_ not in vocabulary.things or subject.lower_ in _WORDS["actors"]:
             continue
         named = next((chunk for chunk in doc.noun_chunks if chunk.root == subject), None)
         clause.text = f"{(named or subject).text.lower()} {clause.text}"
 
 
-def _says_a_state(doc: Doc, clause: RawClause, action_verbs: frozenset[str], thing_words: frozenset[str]) -> bool:
+def _says_a_state(doc: Doc, clause: RawClause, vocabulary: Vocabulary) -> bool:
     """"box open", "the box is open", "green box in hand", "not plugged": a thing (or, negated,
     nothing) and how it is, with no order in it."""
     tokens = [doc[i] for i in clause.tokens if doc[i].pos_ != "DET"]
@@ -730,22 +727,22 @@ def _says_a_state(doc: Doc, clause: RawClause, action_verbs: frozenset[str], thi
         return True  # "not plugged?"
     named = 0
     while named < len(tokens) and (tokens[named].pos_ in ("ADJ", "NOUN", "PROPN", "NUM")
-                                   or tokens[named].lower_ in thing_words):
+                                   or tokens[named].lower_ in vocabulary.things):
         named += 1
-    if not any(t.lower_ in thing_words for t in tokens[:named]):
+    if not any(t.lower_ in vocabulary.things for t in tokens[:named]):
         return False
     rest = tokens[named:]
-    if not rest and tokens[named - 1].lower_ in thing_words:
+    if not rest and tokens[named - 1].lower_ in vocabulary.things:
         return False  # "the box: open it": a thing named, not how it is
-    return not any(t.tag_ == "VB" and (t.lemma_ in action_verbs or t.lower_ in action_verbs) for t in rest)
+    return not any(t.tag_ == "VB" and (t.lemma_ in vocabulary.verbs or t.lower_ in vocabulary.verbs) for t in rest)
 
 
-def _is_order(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
+def _is_order(doc: Doc, clause: RawClause, vocabulary: Vocabulary) -> bool:
     """A prohibition, or its first word (past "then", "just") is one of the world's verbs."""
     if clause.negated:
         return True
     first = next((doc[i] for i in clause.tokens if doc[i].pos_ not in ("ADV", "INTJ", "PUNCT")), None)
-    return first is not None and (first.lower_ in action_verbs or first.lemma_ in action_verbs)
+    return first is not None and (first.lower_ in vocabulary.verbs or first.lemma_ in vocabulary.verbs)
 
 
 def _time_bound(doc: Doc, piece: Piece, clause: int, edge: bool) -> TimeBound:
@@ -817,14 +814,14 @@ _PLACE_PRONOUN = re.compile(rf"(?:on |at |in )?(?:{alternatives(_WORDS['place_pr
 _CELL_TEXT = re.compile(r"\( \d+,\d+ \)|\( \d+ , \d+ \)")
 
 
-def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str], thing_words: frozenset[str]) -> None:
+def _share_verbs(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"turn on the lamp and the fire": the second clause borrows "turn on"; in a list
     ("go to the lamp, the charger, or the door") every item does. A list item that is only
     a cell takes the whole phrase before with its cell in place ("put the key down at
     (2,5), (3,5) or (4,5)": "put the key down at (3,5)")."""
     heads: dict[int, str] = {}  # clause -> the verb phrase it opens with, its own or borrowed
     for number, (before, clause) in enumerate(zip(clauses, clauses[1:]), start=1):
-        head = heads.get(number - 1) or _head(doc, before, action_verbs)
+        head = heads.get(number - 1) or _head(doc, before, vocabulary)
         # "A, B, or C" (not "if A, B": the comma after a condition ends it)
         listed = clause.joiner is None and clause.connective_unknown is None and before.marker is None
         if clause.own_verb or clause.aside == "locator":  # (where the thing before is: no order)
@@ -842,7 +839,7 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
             clause.text = "be there"
             continue
         if clause.persists and not _has_verb(doc, clause.tokens):
-            thing = next((doc[i].lower_ for i in reversed(before.tokens) if doc[i].lower_ in thing_words), None)
+            thing = next((doc[i].lower_ for i in reversed(before.tokens) if doc[i].lower_ in vocabulary.things), None)
             if thing and all(doc[i].lower_ in _WORDS["state_particles"] for i in clause.tokens):
                 clause.text = f"the {thing} {clause.text}"  # "stove off in 10 s, stays off 20 s": the stove's state
             elif clause.stays_at:  # "do not leave the desk"
@@ -851,7 +848,7 @@ def _share_verbs(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str
                 clause.text = "be " + clause.text
             continue  # the verb that says to stay is its own
         if (clause.joiner not in ("and", "or", "then") and not listed) or clause.marker or _has_verb(doc, clause.tokens) \
-                or _states(doc, clause.tokens) or doc[clause.tokens[0]].lower_ in action_verbs:
+                or _states(doc, clause.tokens) or doc[clause.tokens[0]].lower_ in vocabulary.verbs:
             # ("charge after": the tagger's noun is an order's verb, said first)
             continue
         if _CELL_TEXT.fullmatch(clause.text) and _CELL_TEXT.search(before.text):
@@ -930,7 +927,7 @@ def _share_negation_in_choices(clauses: list[RawClause]) -> None:
         start = end
 
 
-def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | None:
+def _head(doc: Doc, clause: RawClause, vocabulary: Vocabulary) -> str | None:
     """The action verb and its particles a clause opens with ("turn on", "go to"), after the
     one who acts and a modal if it names them ("the robot has to reach", "you must go to")."""
     head = []
@@ -944,7 +941,7 @@ def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | No
             head.append(i)
         else:
             break
-    if head and doc[head[0]].pos_ == "VERB" and doc[head[0]].text in action_verbs:
+    if head and doc[head[0]].pos_ == "VERB" and doc[head[0]].text in vocabulary.verbs:
         return _text(doc, head)
     return None
 
@@ -952,8 +949,7 @@ def _head(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> str | No
 _PRONOUNS = re.compile(rf"\b({alternatives(_WORDS['pronouns'])})\b")
 
 
-def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozenset[str] = frozenset(),
-                      thing_words: frozenset[str] = frozenset(), world_words: frozenset[str] = frozenset()) -> None:
+def _resolve_pronouns(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"If the gate is open, close it": 'it' becomes 'the gate' (the nearest other noun, one
     naming something of the world first; in its clause, the last one outside a prepositional
     phrase: "there is a box in the hall";
@@ -965,15 +961,15 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         tokens = set(clause.tokens)
         chunks = [chunk for chunk in doc.noun_chunks if chunk.root.i in tokens and chunk.root.pos_ in ("NOUN", "PROPN")]
         # one naming something of the world first ("take a look at the box": the box, not the look)
-        chunks = [c for c in chunks if _names_the_world([c.root], world_words)] or chunks
-        direct = [_of_a_thing(doc, chunk, thing_words) for chunk in chunks if chunk.root.dep_ != "pobj"]
+        chunks = [c for c in chunks if _names_the_world([c.root], vocabulary)] or chunks
+        direct = [_of_a_thing(doc, chunk, vocabulary) for chunk in chunks if chunk.root.dep_ != "pobj"]
         if chunks and not direct:
             places.add(index)
         direct = direct or chunks
-        named = [i for i in clause.tokens if doc[i].lower_ in thing_words]
+        named = [i for i in clause.tokens if doc[i].lower_ in vocabulary.things]
         if direct or not named:
             # (a thing its text was given: "check the stove, if on put out": "stove on")
-            given = [word for word in clause.text.split() if word in thing_words]
+            given = [word for word in clause.text.split() if word in vocabulary.things]
             mentions.append(direct[-1].text if direct else given[-1] if given else None)
             continue
         modifiers = [i for i in clause.tokens if i < named[-1]]  # "that box": the whole phrase
@@ -981,7 +977,7 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         mentions.append(_text(doc, [*modifiers, named[-1]]) if whole else doc[named[-1]].lower_)
     for index, clause in enumerate(clauses):
         if index and clauses[index - 1].marker in _CONDITIONAL and mentions[index - 1] and clause.tokens[0] > 0 \
-                and doc[clause.tokens[0]].text in action_verbs and doc[clause.tokens[0]].lower_ not in _WORDS["motion_verbs"] \
+                and doc[clause.tokens[0]].text in vocabulary.verbs and doc[clause.tokens[0]].lower_ not in _WORDS["motion_verbs"] \
                 and all(doc[i].pos_ in ("VERB", "ADP", "PART", "ADV") for i in clause.tokens):
             clause.text = f"{clause.text} {mentions[index - 1]}"  # "stove on? put out": the thing of the condition
             continue
@@ -992,7 +988,7 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
         if not _PRONOUNS.search(clause.text):
             continue
         pronouns = [doc[i] for i in clause.tokens if _PRONOUNS.fullmatch(doc[i].lower_)]
-        if _acts(doc, clause, action_verbs):
+        if _acts(doc, clause, vocabulary):
             if len(_PRONOUNS.findall(clause.text)) < 2:
                 continue
             # "before it has it": the one who acts, then the thing
@@ -1028,16 +1024,16 @@ def _resolve_pronouns(doc: Doc, clauses: list[RawClause], action_verbs: frozense
             named.aside = "mention"  # "the gate, close it", "the gate is open; close it"
 
 
-def _of_a_thing(doc: Doc, chunk, thing_words: frozenset[str]):
+def _of_a_thing(doc: Doc, chunk, vocabulary: Vocabulary):
     """"get hold of the box", "take care of the box": the thing the noun is of."""
     of = next((child for child in chunk.root.children if child.dep_ == "prep" and child.lower_ == "of"), None)
     thing = next((child for child in of.children if child.dep_ == "pobj"), None) if of is not None else None
-    if thing is None or thing.lower_ not in thing_words:
+    if thing is None or thing.lower_ not in vocabulary.things:
         return chunk
     return next((c for c in doc.noun_chunks if c.root == thing), chunk)
 
 
-def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
+def _acts(doc: Doc, clause: RawClause, vocabulary: Vocabulary) -> bool:
     """The clause's first pronoun is the subject of a verb with an object ("it picks up the
     box", "whenever it has the key"), or of an action verb done somewhere ("it arrives at
     the desk"); not "it is going": a thing can go."""
@@ -1050,12 +1046,12 @@ def _acts(doc: Doc, clause: RawClause, action_verbs: frozenset[str]) -> bool:
     if any(child.dep_ == "dobj" for child in verb.children):  # "whenever it has the box": things do not
         return True
     # (a place it is done at, not a time: "it should be put out within 5 seconds" is the stove)
-    return (verb.lemma_ in action_verbs or verb.lower_ in action_verbs) and any(
+    return (verb.lemma_ in vocabulary.verbs or verb.lower_ in vocabulary.verbs) and any(
         child.dep_ == "prep" and child.i > verb.i and not any(t.like_num for t in child.subtree) for child in verb.children)
 
 
 def _set_aside_statements(doc: Doc, clauses: list[RawClause], times: list[TimeBound],
-                          thing_words: frozenset[str]) -> None:
+                          vocabulary: Vocabulary) -> None:
     """"It is dark in here - turn on the light", "there is a box at (7,4), go and get it":
     how a thing is (or "it", "there"), said before an order, is why or where, not a task;
     not what is to be: "see to it that the box is open, then ...", "make sure the box is
@@ -1070,7 +1066,7 @@ def _set_aside_statements(doc: Doc, clauses: list[RawClause], times: list[TimeBo
         if _what_is_to_be(doc, clauses, number) or any(t.clause == number and t.kind == "within" for t in times):
             continue
         subject = next((doc[i] for i in clause.tokens if doc[i].dep_ in ("nsubj", "expl")), None)
-        if subject is None or not (subject.lower_ in thing_words or subject.lower_ in ("it", "there")):
+        if subject is None or not (subject.lower_ in vocabulary.things or subject.lower_ in ("it", "there")):
             continue
         # the next clause with a verb ("it is dark and chilly in here - turn on the light")
         after = next((c for c in clauses[number + 1:] if _has_verb(doc, c.tokens)), None)
@@ -1123,13 +1119,13 @@ def _obliges(doc: Doc, tokens: list[int]) -> bool:
                for i in tokens)
 
 
-def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> None:
+def _set_aside_remarks(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"..., the cat is behind it", "..., you will drop it", "..., it is right there": said
     beside the orders, joined to them by nothing but punctuation, a clause with a subject of
     its own (and no modal of obligation) that tells of someone the world does not have, of
     what will happen to the one who acts, or where or how a thing just named is. The clauses
     after it go with it ("you will short circuit if you get wet")."""
-    remarks = [number for number, clause in enumerate(clauses) if _is_remark(doc, clauses, number, world_words)]
+    remarks = [number for number, clause in enumerate(clauses) if _is_remark(doc, clauses, number, vocabulary)]
     if len(remarks) == sum(clause.aside is None for clause in clauses):
         return  # nothing left to do: more likely an order said in a way not foreseen
     for number in remarks:
@@ -1143,7 +1139,7 @@ def _set_aside_remarks(doc: Doc, clauses: list[RawClause], world_words: frozense
             after.aside = "remark"  # its condition ("if you get wet"), with no order of its own
 
 
-def _set_aside_indifference(doc: Doc, clauses: list[RawClause], world_words: frozenset[str]) -> None:
+def _set_aside_indifference(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
     """"Do one of these, I'm not fussed which: ...", "take a mug, i do not care which": a
     clause that names nothing of the world, with a word of indifference (lexicon
     'any_order_cues') and "which", says the choice is free; it is no task."""
@@ -1151,7 +1147,7 @@ def _set_aside_indifference(doc: Doc, clauses: list[RawClause], world_words: fro
         words = _with_its_opening(doc, clauses, number)
         # (the thing chosen may be named: "which corner is not important")
         rest = [t for t in words if not (t.i > 0 and doc[t.i - 1].lower_ in ("which", "whichever"))]
-        if clause.aside or clause.marker or _names_the_world(rest, world_words) or not _says_any(words, ["which"]) \
+        if clause.aside or clause.marker or _names_the_world(rest, vocabulary) or not _says_any(words, ["which"]) \
                 or any(t.like_num for t in words):
             continue
         if _says_any(words, _WORDS["any_order_cues"]["indifference"]):
@@ -1159,7 +1155,7 @@ def _set_aside_indifference(doc: Doc, clauses: list[RawClause], world_words: fro
 
 
 def _about_the_clause_before(doc: Doc, clauses: list[RawClause], times: list[TimeBound], adverbs: list[tuple],
-                             world_words: frozenset[str]) -> tuple[list[TimeBound], list[tuple]]:
+                             vocabulary: Vocabulary) -> tuple[list[TimeBound], list[tuple]]:
     """"..., which must happen within 5 seconds", "... . do it in 5 seconds": a clause opened
     by a relative pronoun that names nothing of the world, or an order only to do what the
     clause before says (lexicon 'restating'), tells when that clause is done. Its bounds and
@@ -1168,7 +1164,7 @@ def _about_the_clause_before(doc: Doc, clauses: list[RawClause], times: list[Tim
     for number, clause in enumerate(clauses[1:], start=1):
         first = doc[clause.tokens[0]]
         said = _with_its_opening(doc, clauses, number)  # with "do" of "do it"
-        relative = first.tag_ == "WDT" and first.head.dep_ == "relcl" and not _names_the_world(said, world_words)
+        relative = first.tag_ == "WDT" and first.head.dep_ == "relcl" and not _names_the_world(said, vocabulary)
         own = doc[clause.tokens[0] : clause.tokens[-1] + 1].text.lower()
         restated = _RESTATING.fullmatch(said.text.lower()) or _DONE.fullmatch(own)  # "make sure it is done in 5 s"
         if clause.aside or clause.marker or not (relative or restated):
@@ -1210,7 +1206,7 @@ def _set_aside_checks(doc: Doc, clauses: list[RawClause], times: list[TimeBound]
 
 
 def _for_each_consequence(doc: Doc, clauses: list[RawClause], times: list[TimeBound],
-                          world_words: frozenset[str]) -> list[TimeBound]:
+                          vocabulary: Vocabulary) -> list[TimeBound]:
     """"If the box is open, shut it; if not, take the key. Do whichever it is within 5 seconds",
     "..., and 5 seconds for whichever one applies": in a sentence with conditions, a clause
     that names nothing of the world but whichever consequence it is (lexicon
@@ -1220,7 +1216,7 @@ def _for_each_consequence(doc: Doc, clauses: list[RawClause], times: list[TimeBo
         return times
     for number, clause in enumerate(clauses):
         words = [doc[i] for i in clause.tokens]
-        if clause.aside or clause.marker or _names_the_world(words, world_words) or not any(
+        if clause.aside or clause.marker or _names_the_world(words, vocabulary) or not any(
                 t.lower_ in _WORDS["each_consequence"]["words"] for t in words):
             continue
         start = doc[clauses[number - 1].tokens[-1]].idx if number else 0
@@ -1260,7 +1256,7 @@ def _says_of_itself(doc: Doc, clause: RawClause) -> bool:
         and not _obliges(doc, clause.tokens)
 
 
-def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: frozenset[str]) -> bool:
+def _is_remark(doc: Doc, clauses: list[RawClause], number: int, vocabulary: Vocabulary) -> bool:
     clause = clauses[number]
     if clause.aside or clause.marker or clause.joiner or clause.connective_unknown or not any(
             other.aside is None for other in clauses[:number]):
@@ -1269,7 +1265,7 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     # of a choice in filler after it ("any one of them will do")
     span = _said_around(doc, clauses, number)
     said = f" {' '.join(t.lower_ for t in span)} "
-    if any(f" {phrase} " in said for phrase in _WORDS["remarks"]["will_do"]) and not _names_the_world(span, world_words):
+    if any(f" {phrase} " in said for phrase in _WORDS["remarks"]["will_do"]) and not _names_the_world(span, vocabulary):
         return True  # "any one of them will do"
     subject = next((t for t in span if t.i <= clause.tokens[-1] and t.dep_ in ("nsubj", "nsubjpass", "expl")
                     and t.head.i in clause.tokens and t.i < t.head.i), None)
@@ -1287,7 +1283,7 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
     if word in _ADDRESSEE:  # what will happen: "you will drop it" (not "if it is on, you will shut it":
         # an order after a condition that opens the sentence); how you are: "you are in timeout"
         future = any(t.tag_ == "MD" and t.lower_ in _WORDS["remarks"]["future"] and t.i > subject.i for t in tokens)
-        unworldly = subject.head.lemma_ == "be" and not _names_the_world(tokens, world_words)
+        unworldly = subject.head.lemma_ == "be" and not _names_the_world(tokens, vocabulary)
         return (clauses[number - 1].marker is None or number > 1) and (future or unworldly)
     if word in ("it", "that", "this", "there"):  # where or how a thing is: "it is right there"
         return _is_statement(doc, clause)
@@ -1297,8 +1293,8 @@ def _is_remark(doc: Doc, clauses: list[RawClause], number: int, world_words: fro
             wish = subject.head
             return wish.lemma_ not in _WORDS["remarks"]["wish_verbs"] or any(
                 c.dep_ == "advcl" and any(a.lower_ == "to" for a in c.children) for c in wish.children)
-        return not _names_the_world(tokens, world_words)
-    return subject.pos_ in ("NOUN", "PROPN") and not _names_the_world(tokens, world_words) and not any(
+        return not _names_the_world(tokens, vocabulary)
+    return subject.pos_ in ("NOUN", "PROPN") and not _names_the_world(tokens, vocabulary) and not any(
         t.lower_ in _WORDS["actors"] or t.like_num for t in tokens)  # "the cat is behind it"
 
 
@@ -1318,8 +1314,8 @@ def _with_its_opening(doc: Doc, clauses: list[RawClause], number: int):
     return doc[_said_around(doc, clauses, number).start : clauses[number].tokens[-1] + 1]
 
 
-def _names_the_world(tokens, world_words: frozenset[str]) -> bool:
-    return any(t.lower_ in world_words or t.lemma_ in world_words for t in tokens)
+def _names_the_world(tokens, vocabulary: Vocabulary) -> bool:
+    return any(t.lower_ in vocabulary.nouns or t.lemma_ in vocabulary.nouns for t in tokens)
 
 
 def _is_statement(doc: Doc, clause: RawClause) -> bool:

@@ -26,6 +26,7 @@ from dialoguestl.nl.repair import Repair, Repairer
 from dialoguestl.nl.spelling import Correction, Speller
 from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, main_verb, split
 from dialoguestl.nl.trace import watcher
+from dialoguestl.nl.vocabulary import Vocabulary
 from dialoguestl.stl import Atom
 
 CONFIDENCE_THRESHOLD = 0.3
@@ -257,10 +258,8 @@ class DomainLanguage:
         prepared = (self._prepare(t) for t in filler if len(t) > 3)
         examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [t for t in prepared if t is not None]))
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: self._words(phrases))
-        self.action_verbs = self.predictor.extras["verbs"]
-        # the nouns that name its things: the last word of each name ("box" of "red box")
-        self.thing_words = frozenset(name.split()[-1] for name in _names(domain))
-        self.world_words = self.thing_words | self.predictor.extras["nouns"]  # and what is no thing: a rug
+        things = frozenset(name.split()[-1] for name in _names(domain))
+        self.vocabulary = Vocabulary(self.predictor.extras["verbs"], things, things | self.predictor.extras["nouns"])
         self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"],
                               lexicon()["sound_alikes"]["words"],
                               _name_words(domain) | domain.other_words() | set(domain.abbreviations()))
@@ -317,7 +316,7 @@ class DomainLanguage:
             repairs.append(repair)
             doc = self.model.nlp(text)
         watch("repairs")
-        raw = split(doc, self.model.lexicon, self.action_verbs, self.thing_words, self.world_words)
+        raw = split(doc, self.model.lexicon, self.vocabulary)
         rankings: list[list[Ranked]] = []
         watch = watcher("ground", lambda: {"clause": raw.clauses, "atom": [r[0].label for r in rankings]})
         for clause in raw.clauses:
@@ -341,7 +340,7 @@ class DomainLanguage:
         watch("mark_approaches")
         self._mark_headers(doc, raw, grounded, rankings)
         watch("mark_headers")
-        raw = _restated_tasks(doc, raw, rankings, self.world_words)
+        raw = _restated_tasks(doc, raw, rankings, self.vocabulary)
         watch("restated_tasks")
         kept, filler, mapping = [], [], {}
         # a condition ("if it is going") is part of the task's structure: if the classifier
@@ -456,7 +455,7 @@ class DomainLanguage:
         in which the classifier reads no task, is where to go."""
         for i, clause in enumerate(raw.clauses):
             alone = all(doc[t].pos_ in ("DET", "ADJ", "NUM", "PUNCT") or doc[t].pos_ in ("NOUN", "PROPN")
-                        and (doc[t].lower_ in self.world_words or doc[t].lemma_ in self.world_words)
+                        and (doc[t].lower_ in self.vocabulary.nouns or doc[t].lemma_ in self.vocabulary.nouns)
                         for t in clause.tokens)  # (no word it does not know)
             if not alone or clause.marker or clause.aside or rankings[i][0].label != NONE or not (
                     grounded[i].places or grounded[i].cells
@@ -536,7 +535,7 @@ class DomainLanguage:
         while not any(c.dep_ in ("nsubj", "nsubjpass") for c in verb.children) and verb.dep_ in ("conj", "xcomp"):
             verb = verb.head  # "... should end up in your hand and stay there": the subject of the first verb
         subject = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
-        if subject is None or subject.lower_ not in self.thing_words or subject.lower_ in lexicon()["actors"]:
+        if subject is None or subject.lower_ not in self.vocabulary.things or subject.lower_ in lexicon()["actors"]:
             return made
         if made.top.name == NONE or not self._located(made.top.name) or before.top.atom is None or self._located(before.top.name):
             return made
@@ -1022,7 +1021,7 @@ _CHECK_VERBS = frozenset(v for v in lexicon()["checking"]["verbs"] if " " not in
 _MOTION_VERBS = frozenset(v for v in lexicon()["motion_verbs"] if " " not in v)
 
 
-def _restated_tasks(doc, raw: SplitSentence, rankings: list[list[Ranked]], world_words: frozenset[str]) -> SplitSentence:
+def _restated_tasks(doc, raw: SplitSentence, rankings: list[list[Ranked]], vocabulary: Vocabulary) -> SplitSentence:
     """"Open the box and plug in - the box within 8 seconds, the socket within 6 seconds
     after", "get to (7,4) and pick up the mug, reaching it in 10 seconds and the pickup in 4
     after": the tasks said again, each with its bound, after a break. The closing run of
@@ -1035,7 +1034,7 @@ def _restated_tasks(doc, raw: SplitSentence, rankings: list[list[Ranked]], world
     clauses, times = raw.clauses, raw.times
     bounded = {t.clause for t in times if t.clause is not None}
     conditional = any(c.marker in CONDITIONS for c in clauses)
-    words = [_content_words(doc, c, world_words) for c in clauses]
+    words = [_content_words(doc, c, vocabulary) for c in clauses]
 
     def verb(clause: RawClause):
         index = main_verb(doc, clause.tokens)
@@ -1086,14 +1085,14 @@ def _restated_tasks(doc, raw: SplitSentence, rankings: list[list[Ranked]], world
     return raw
 
 
-def _content_words(doc, clause: RawClause, world_words: frozenset[str]) -> tuple[frozenset[str], frozenset[str]]:
+def _content_words(doc, clause: RawClause, vocabulary: Vocabulary) -> tuple[frozenset[str], frozenset[str]]:
     """The lemmas of a clause's own words that say something (verbs, nouns, adjectives;
     a verb with its particle as one word too: "pick up", "the pickup"), and of those the
     nouns naming the world."""
     tokens = [doc[i] for i in clause.tokens]
     said = {t.lemma_.lower() for t in tokens if t.pos_ in ("VERB", "NOUN", "PROPN", "ADJ")}
     said |= {t.lemma_.lower() + c.lower_ for t in tokens for c in t.children if c.dep_ == "prt"}
-    return frozenset(said), frozenset(t.lemma_.lower() for t in tokens if t.lemma_.lower() in world_words)
+    return frozenset(said), frozenset(t.lemma_.lower() for t in tokens if t.lemma_.lower() in vocabulary.nouns)
 
 
 def _restated_conditionals(understanding: Understanding) -> list[int]:

@@ -1,0 +1,20 @@
+"""A world's words as the language layer reads them: built once per world, from its names
+and its phrases, and handed to the passes as one record (not three word lists threaded
+through every signature)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    # the verbs that open the world's imperative phrases: where a new task can start
+    verbs: frozenset[str] = frozenset()
+    # the nouns that name its things: the last word of each name ("box" of "red box")
+    things: frozenset[str] = frozenset()
+    # those and every other noun its phrases use (a rug: no thing, but a word of the world)
+    nouns: frozenset[str] = frozenset()
+
+
+__all__ = ["Vocabulary"]
