@@ -119,15 +119,17 @@ def test_no_question_is_asked_twice(cleanup, language):
     assert not any(q.kind == "order" and q.first == q.second for q in user.asked)  # never "A before A?"
 
 
-@pytest.mark.parametrize("where, sentence", [
+@pytest.mark.parametrize("where, sentence, right", [
     ("dev_paper_outside_6", "I'd be ever so grateful if you would make your way to the square at (7, 4) and pick up "
-                            "the green cube, please."),
-    ("bakery_dev", "get a tray whenevr but dont switch the oven on till u have it"),
+                            "the green cube, please.", True),
+    ("bakery_dev", "get a tray whenevr but dont switch the oven on till u have it", True),
+    ("dev_shapes_11", "Take the thing lying next to the fireplace and drop it on the door's cell.", False),
 ])
-def test_the_same_words_are_never_asked_twice_not_even_about_other_things(where, sentence):
+def test_the_same_words_are_never_asked_twice_not_even_about_other_things(where, sentence, right):
     """Two readings may ground the same phrases otherwise ('the square at (7, 4)': where the
     robot goes, or where the cube is): the second question is then put in the world's words
-    for what it is about, and a question the person saw is never put again."""
+    for what it is about; two clauses that each say 'the thing' are each named in their
+    question; a question the person saw is never put again."""
     from dialoguestl.domain import load_benchmark
     from tests.conftest import ROOT
 
@@ -137,7 +139,8 @@ def test_the_same_words_are_never_asked_twice_not_even_about_other_things(where,
                      task.negatives, task.overrides).run()
     seen = [(e.question.kind, e.question.text) for e in result.exchanges]
     assert len(seen) == len(set(seen))
-    assert canonical(result.formula) == canonical(task.target)
+    if right:  # (the third is read wrongly still: only its questions are checked)
+        assert canonical(result.formula) == canonical(task.target)
 
 
 def test_when_the_rules_and_the_scorer_disagree_and_neither_is_clearly_ahead_the_person_is_asked(

@@ -466,11 +466,14 @@ class Session:
                     whichever, args[position] = position, slot.choices[0]
                     continue
                 names = tuple(self.domain.english(slot.type, v) for v in slot.choices)
-                answer = self.ask(Question(
+                question = Question(
                     "argument", slot.question or f"Which {slot.param} do you mean?", slot=f"{choice.name}.{slot.param}",
                     about=(clause.text,), choices=slot.choices, choice_names=names, atom=choice.name,
                     position=position, taken=tuple(a[position] for a in taken if a[position] is not None),
-                ))
+                )
+                # (asked in those words for another clause: which one this is about, said)
+                answer = self.ask(self._unlike_before(question, lambda: replace(
+                    question, text=f"In '{clause.text}', {question.text[:1].lower()}{question.text[1:]}")))
                 if answer == NOT_APPLICABLE:  # not this atom at all: the likeliest one that is complete, if any
                     return next((a for a in clause.atoms[1:] if a.atom is not None), None)
                 args[position] = answer
