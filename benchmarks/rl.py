@@ -122,9 +122,9 @@ def forget(names: set[str]) -> None:
     they are run again."""
     if not RUNS.exists():
         return
-    rows = json.loads(RUNS.read_text())["rows"]
-    kept = [r for r in rows if names and r["run"]["name"] not in names]
-    RUNS.write_text(json.dumps({**json.loads(RUNS.read_text()), "rows": kept}, indent=2) + "\n")
+    results = json.loads(RUNS.read_text())
+    kept = [r for r in results["rows"] if names and r["run"]["name"] not in names]
+    RUNS.write_text(json.dumps({**results, "rows": kept}, indent=2) + "\n")
 
 
 def main() -> None:

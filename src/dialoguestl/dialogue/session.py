@@ -186,11 +186,6 @@ def check_demos(domain: Domain, positives: Sequence[Sequence[str]], negatives: S
                 raise DemoError(f"{kind} demo {number}: {error}") from None
 
 
-def _as_said(english: str) -> str:
-    """A formula's English as a phrase inside a question: "the robot holds the key"."""
-    return english[:1].lower() + english[1:].rstrip(".")
-
-
 def _words_of(question: Question) -> tuple:
     """What the person sees of a question."""
     return question.kind, question.text, question.choice_names
@@ -698,7 +693,7 @@ class Session:
             return Question("order", f"Should '{a}' happen before '{b}'?", about=(a, b), first=first, second=second)
 
         def in_the_worlds_words() -> Question:
-            a, b = (_as_said(to_english(x, self.domain.phrases(x))) for x in (first, second))
+            a, b = (to_english(x, self.domain.phrases(x)).rstrip(".").lower() for x in (first, second))
             return worded(a, b)
 
         return self._unlike_before(worded(phrases[first], phrases[second]), in_the_worlds_words)

@@ -40,6 +40,7 @@ from dialoguestl.workers import Failed, spread
 
 FORMAT = "dialoguestl-sweep/1"
 OPTIONS = {"steps": 30_000, "reward": None, "plan_seconds": 60}
+TARGET_FIELDS = {"formula", "world", "state", "name"}
 
 
 class SweepError(ValueError):
@@ -103,8 +104,8 @@ def read_spec(path: str | Path) -> list[Run]:
         at = f"{where}: targets[{n}]"
         if not isinstance(target, dict) or not isinstance(target.get("formula"), str):
             raise SweepError(f"{at}: expected an object with a \"formula\"")
-        if set(target) - {"formula", "world", "state", "name"}:
-            raise SweepError(f"{at}: unknown field {sorted(set(target) - {'formula', 'world', 'state', 'name'})[0]!r}")
+        if set(target) - TARGET_FIELDS:
+            raise SweepError(f"{at}: unknown field {sorted(set(target) - TARGET_FIELDS)[0]!r}")
         name = target.get("name")
         if name is not None and not (isinstance(name, str) and name.strip()):
             raise SweepError(f"{at}.name: expected a non-empty string")
