@@ -19,7 +19,8 @@ SETS := dev dev_shapes dev_shapes_2 dev_shapes_3 dev_shapes_4 dev_shapes_5 dev_s
 	dev_paper_outside_9 dev_paper_outside_10 dev_paper_outside_11 cleanup_dev drone_dev cleanup_crowd_dev heldout \
 	heldout_paper cleanup_heldout drone_heldout cleanup_dev_2 drone_dev_2 warehouse_dev office_dev bakery_dev lab_dev \
 	postoffice_dev hotel_dev cleanup_heldout_2 drone_heldout_2 clinic_heldout kitchen_heldout garage_heldout \
-	clinic_deliveries_heldout kitchen_deliveries_heldout museum_heldout small_office_dev library_dev lifts_heldout
+	clinic_deliveries_heldout kitchen_deliveries_heldout museum_heldout small_office_dev library_dev lifts_heldout \
+	drone_dev_3 hospital_dev drone_heldout_3 cafe_heldout
 
 setup: $(INSTALLED)
 

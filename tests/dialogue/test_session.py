@@ -89,6 +89,17 @@ def test_a_time_the_demonstration_contradicts_is_asked_again(paper_tasks):
         _learn(paper_tasks, task, "Pick up the purple cube within 2 seconds", ScriptedUser([4, 5, 3]))
 
 
+def test_a_time_kept_after_it_was_contradicted_is_not_asked_again(paper_tasks):
+    # the person keeps 5 seconds though the demonstration takes 7: that rules the reading out
+    # at once; no reading is asked the same words again, and the session says why it stops
+    task = next(t for t in paper_tasks.tasks if t.id == "task_2")
+    user = ScriptedUser([5, 5])
+    with pytest.raises(SessionError, match=r"you kept 5 seconds for 'Within how many seconds should the task be "
+                                           r"done\?', but positive demo 1 does not fit that \(it needs at least 7\)"):
+        _learn(paper_tasks, task, "Pick up the purple cube within 2 seconds", user)
+    assert user.used == 2  # both answers used, no third question
+
+
 def test_an_ambiguous_cube_is_asked(paper_tasks):
     task = next(t for t in paper_tasks.tasks if t.id == "task_2")
     result = _learn(paper_tasks, task, "Pick up the cube")

@@ -794,7 +794,8 @@ class Session:
     def _fill_bounds(self, formula: Formula, from_sentence) -> Formula:
         """The formula with each parametric bound filled: what ``from_sentence(node, role)`` says
         the sentence gives it, else the person's answer, checked against the
-        demonstrations (asked again, at most MAX_TIME_ASKS times, when they disagree)."""
+        demonstrations: asked again when they disagree, at most MAX_TIME_ASKS times; an
+        answer kept after it was contradicted rules the candidate out at once."""
         values: dict[str, int] = {}
         for node, role, context in _temporal_nodes(formula):
             name = node.interval.hi.name if isinstance(node.interval.hi, Param) else None
@@ -819,16 +820,26 @@ class Session:
                                     f"demonstrations disagree")
                 text = question.text if value is None else (
                     f"{said} {_seconds(value)}, but {unfit} does not fit that{needs}. {question.text}")
-                answer = self.ask(replace(question, text=text))
+                contradicted = [] if value is None else [value, *answers]
+                answer = self._ask_time(replace(question, text=text))
                 if answer == NOT_APPLICABLE:
                     raise _Rejected(f"'{question.text}' does not apply, you said, so the task is not "
                                     f"{_strip_params(formula)}", question.text)
                 value = INF if answer == NO_LIMIT else int(answer)
+                if value in contradicted:  # kept, though told it does not fit: this is another task
+                    raise _Rejected(f"you kept {_seconds(value)} for '{question.text}', but {unfit} does not "
+                                    f"fit that{needs}: the bound and the demonstrations disagree")
                 said = "You said"
                 answers.append(value)
                 self.answered[question.text] = value
             values[name] = value
         return simplify(bind(formula, values))
+
+    def _ask_time(self, question: Question) -> object:
+        """A time question's answer: where its very words were put before (about another
+        reading's bound), the answer given then; the same words are not put twice."""
+        earlier = self.worded.get(_words_of(question))
+        return self.ask(question) if earlier is None else self.answers[earlier]
 
     def _asks_inapplicable(self, candidate: Candidate) -> bool:
         """Whether filling the candidate in would ask a question already answered "does not apply"."""
