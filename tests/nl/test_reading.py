@@ -325,6 +325,9 @@ def office(language_of):
     ("put the laptop in the lobby and head up to floor 2", ["itemIn(laptop,lobby)", "onFloor(2)"], None),
     ("stay on floor 1 and go to the kitchen", ["onFloor(1)", "robotIn(kitchen)"], None),
     ("go up to floor 2 but do not enter the office", ["onFloor(2)", "robotIn(office)"], None),
+    # a place gone to next is a step of its own, unless by the lift or the stairs
+    ("go up to floor 2, go to the office", ["onFloor(2)", "robotIn(office)"], None),
+    ("take the lift up to floor 2 and go to the office", ["robotIn(office)"], "onFloor(2)"),
 ])
 def test_a_floor_said_on_the_way_to_a_thing_on_it_is_part_of_its_mention(office, sentence, atoms, covered):
     lifted = office.lift(sentence)
@@ -346,3 +349,19 @@ def test_a_name_two_devices_share_is_the_one_whose_thing_was_named_before_it(lan
     lifted = library.lift("box of returns to staff room close door after")
     assert [str(m.atom) for m in lifted.mentions] == ["itemIn(box,staff)", "staffClosed"]
     assert library.lift("open the door") is None
+
+
+def test_a_floor_before_a_landmark_on_it_is_a_step_where_the_drone_flies_anywhere(language_of):
+    # the drone world has no lifts: going up to floor 2 is a step, not the way to landmark 2
+    drone = language_for(load_domain("drone"))
+    lifted = drone.lift("go up to floor 2, go to landmark 2, then come back down to floor 1")
+    assert [str(m.atom) for m in lifted.mentions] == ["robotOnFloor(2)", "robotAtLandmark(2)", "robotOnFloor(1)"]
+
+
+def test_an_acronym_that_is_a_stop_word_names_its_thing_only_in_capitals(language_of):
+    """The hospital's operating theatre is also "OR": "to the OR" is the theatre, and "the
+    wheelchair or the tablet" names no theatre."""
+    hospital = language_of("benchmarks/worlds/hospital.json")
+    assert [str(m.atom) for m in hospital.lift("go to the OR within 30 seconds").mentions] == ["robotIn(theatre)"]
+    lifted = hospital.lift("pick up the wheelchair or the tablet in 40 seconds")
+    assert [str(m.atom) for m in lifted.mentions] == ["holding(wheelchair)", "holding(tablet)"]

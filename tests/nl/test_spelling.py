@@ -90,3 +90,14 @@ def test_a_word_between_two_of_the_worlds_names_is_meant_as_typed():
     speller = language_for(load_domain("benchmarks/worlds/office.json", Path(__file__).parent.parent.parent)).speller
     assert speller.correct("make the lights of meeting room on")[0] == "make the lights of meeting room on"
     assert speller.correct("turn the lights of")[0] == "turn the lights off"  # (at the end: the state)
+
+
+@pytest.mark.parametrize(("typed", "meant"), [
+    ("lanmark 1 then flor 2 then green", "landmark 1 then floor 2 then green"),  # not "for 2"
+    ("get to 3rd flor", "get to 3rd floor"),
+])
+def test_a_slip_of_a_word_of_the_world_is_that_word(typed, meant):
+    from dialoguestl.nl import language_for
+
+    language = language_for(load_domain("drone"))
+    assert language.speller.correct(typed)[0] == meant

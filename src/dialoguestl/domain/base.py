@@ -304,6 +304,17 @@ class Domain(ABC):
         office is on floor 2. None where the domain has no levels, or there are several."""
         return None
 
+    def capitalised(self) -> Mapping[str, str]:
+        """The things' one-word names written in capitals (an acronym: "OR" of the operating
+        theatre), each with the thing's English."""
+        return {}
+
+    def is_whereabouts(self, atom: Atom) -> bool:
+        """Whether ``atom`` says only where the robot is (in a room, at a landmark, on a
+        level): a place gone to, not a thing done there ("go up to floor 2, then landmark 2"
+        goes to both; "go up to floor 2 and open the door" opens the door)."""
+        return False
+
     def settings_of(self, state: State) -> dict[str, str]:
         """Each setting's word for ``state`` (what the start state is, shown beside what
         it may be set to)."""

@@ -80,6 +80,9 @@ class Grounder:
                  for name in (value.english, *value.words) if len(as_read(name).split()) == 1}
         whole |= {name.lower() for switch in domain.switches() for name in (switch.english, *switch.words)
                   if len(name.split()) == 1}
+        # an acronym that is a stop word ("OR", the operating theatre) names its thing only in
+        # capitals, which the language reads before casing is lost; "or" is the word
+        acronyms = {name.lower() for name in domain.capitalised() if name.lower() in _STOP_WORDS}
         for type_name, values in domain.values.items():
             index: dict[str, set] = {}
             phrases: dict[tuple[str, ...], set] = {}
@@ -96,7 +99,7 @@ class Grounder:
                         for word in words:
                             if word not in hyphened:  # ("walk" of "walk-in cold room" names nothing alone)
                                 parts.setdefault(word, set()).add(value.symbol)
-                    elif not name.isdigit():
+                    elif not name.isdigit() and name not in acronyms:
                         index.setdefault(name, set()).add(value.symbol)
             # each word of a longer name alone too ("rma" of "rma area"), unless it is another's whole
             # name ("box", the crate, of "parcel box"; "printer", the device, of "printer room") or

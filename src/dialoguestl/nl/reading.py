@@ -281,7 +281,9 @@ class Lifter:
         """Each level said of the thing named next to it ("the 2nd floor office", "the staff
         room on floor 2": the two one mention), or on the way to the thing named next, where the
         robot is on that level whenever it does it ("go up to floor 3 and leave it in the
-        archive"), as part of that thing's mention (see the lexicon's "way"). Before the
+        archive"), as part of that thing's mention (see the lexicon's "way"); a place gone to
+        next is on the way only by the world's lifts or stairs ("go up to floor 2, go to
+        landmark 2" are two steps; "take the lift to floor 2 and go to the office", one). Before the
         deliveries are read (not ``delivered``) a level is not yet on the way to a place a thing
         may be taken to: it may be the way to where the thing goes."""
         mentions = list(mentions)
@@ -301,7 +303,11 @@ class Lifter:
             elif before is not None and self._lies_on(before, level) and \
                     set(tokens[before.end:level.start]) <= _WAY["describing"]:
                 on, merged = number - 1, (before.start, level.end)  # "the staff room on floor 2"
+            # a thing done there ("take the lift up to floor 3 and leave it in the archive"), or a place
+            # gone to by the world's lift or stairs; another place gone to is a step of its own
+            # ("go up to floor 2, go to landmark 2")
             elif after is not None and self._lies_on(after, level) and (delivered or after.type not in self._places) \
+                    and not (self.domain.is_whereabouts(after.atom) and not self.way_words & set(said_before)) \
                     and not _says(between, (*_ORDERING, *_NEGATING, *_STARTING)) and not set(between) & SENTENCE_ENDS:
                 on = number + 1  # "take the lift up to floor 3 and leave it in the archive"
             else:

@@ -69,12 +69,14 @@ def english() -> dict[str, int]:
 
 class Speller:
     def __init__(self, phrases: Iterable[str], informal: dict[str, str],
-                 sound_alikes: dict[str, list[str]] | None = None, names: Iterable[str] = ()) -> None:
+                 sound_alikes: dict[str, list[str]] | None = None, names: Iterable[str] = (),
+                 nouns: Iterable[str] = ()) -> None:
         from symspellpy import SymSpell
 
         self.informal = informal
         self.sound_alikes = sound_alikes or {}
         self.names = frozenset(names)  # the words naming the domain's things (an autocorrected word stood for one)
+        self.world = self.names | frozenset(nouns)  # and the nouns it is spoken of by ("floor", "landmark")
         self.english = english()
         self.pairs: Counter[tuple[str, str]] = Counter()
         self.skips: Counter[tuple[str, str]] = Counter()  # a word and the one after the next
@@ -194,19 +196,27 @@ class Speller:
             return None
         distance = 1 if len(word) <= 5 or rarer_than is not None else 2
         found = self.symspell.lookup(word, Verbosity.CLOSEST, max_edit_distance=distance)
-        if rarer_than is not None:  # an English word: only for a much commoner one, more so out of context
-            found = [c for c in found if c.distance > 0 and self.english.get(c.term, 0) >= rarer_than * (
-                RARE_IN_CONTEXT if rarer_than < UNCOMMON and self._context(before, c.term, after) else RARE)]
+        if rarer_than is not None:  # an English word: only for a much commoner one, more so out of context,
+            found = [c for c in found if c.distance > 0 and (self._world_slip(word, c.term) or  # or the world's
+                     self.english.get(c.term, 0) >= rarer_than * (
+                         RARE_IN_CONTEXT if rarer_than < UNCOMMON and self._context(before, c.term, after) else RARE))]
         if not found:
             return None
 
-        def fit(candidate) -> tuple:  # next to the words around first, then one word from them,
-            # then the likelier slip: two letters swapped, a letter dropped ("wile": "while", not "will")
+        def fit(candidate) -> tuple:  # a slip of one of the world's words first ("flor 2": "floor", not "for"),
+            # then next to the words around, then one word from them, then the likelier slip: two letters
+            # swapped, a letter dropped ("wile": "while", not "will")
             beside = self.pairs[(before, candidate.term)] + self.pairs[(candidate.term, after)]
             near = self._context(before, candidate.term, after)
-            return beside > 0, near > 0, _slip_kind(word, candidate.term), beside, near, candidate.count
+            return (self._world_slip(word, candidate.term), beside > 0, near > 0, _slip_kind(word, candidate.term),
+                    beside, near, candidate.count)
 
         return max(found, key=fit).term
+
+    def _world_slip(self, typed: str, meant: str) -> bool:
+        """Whether ``typed`` is one of the world's words with a letter dropped or two swapped:
+        people say what the world has ("flor", "lanmark", "rom")."""
+        return meant in self.world and _slip_kind(typed, meant) > 0
 
     def _context(self, before: str | None, word: str, after: str | None) -> int:
         """How often ``word`` follows ``before`` and precedes ``after`` in the known phrases,

@@ -13,6 +13,7 @@ from functools import cache, cached_property
 from importlib import resources
 
 import numpy as np
+from spacy.lang.en.stop_words import STOP_WORDS
 
 from dialoguestl.domain import Domain
 from dialoguestl.nl.atoms import NONE, AtomPredictor, Ranked
@@ -244,6 +245,11 @@ class DomainLanguage:
         self.threshold = threshold
         self.grounder = Grounder(domain)
         self.lifter = Lifter(domain, self.grounder)
+        # a one-word name that is an English stop word ("OR", the operating theatre) names its thing
+        # only in the capitals the world file writes it in; in lower case it is the word ("or")
+        self.capitals = {name: english for name, english in domain.capitalised().items() if name.lower() in STOP_WORDS}
+        if self.capitals:
+            self.capitalised = re.compile(r"\b(" + "|".join(map(re.escape, self.capitals)) + r")\b")
         self.short_words = dict(domain.abbreviations())
         if self.short_words:
             words = "|".join(sorted(map(re.escape, self.short_words), key=len, reverse=True))
@@ -262,7 +268,8 @@ class DomainLanguage:
         self.vocabulary = Vocabulary(self.predictor.extras["verbs"], things, things | self.predictor.extras["nouns"])
         self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"],
                               lexicon()["sound_alikes"]["words"],
-                              _name_words(domain) | domain.other_words() | set(domain.abbreviations()))
+                              _name_words(domain) | domain.other_words() | set(domain.abbreviations()),
+                              self.vocabulary.nouns)
 
     def _prepare(self, text: str) -> str | None:
         """The text as the classifier reads it; None if nothing is left of it ("would you please")."""
@@ -284,6 +291,13 @@ class DomainLanguage:
             nouns.update(t.lemma_ for t in doc if t.pos_ in ("NOUN", "PROPN"))
         return {"verbs": frozenset(verbs), "nouns": frozenset(nouns)}
 
+    def _in_capitals(self, sentence: str) -> str:
+        """The sentence with each name said in the world's capitals ("take it to the OR") as
+        the thing's English ("the operating theatre"), before casing is lost."""
+        if not self.capitals:
+            return sentence
+        return self.capitalised.sub(lambda m: self.capitals[m[1]], sentence)
+
     def _spelled_out(self, text: str) -> str:
         """The world's abbreviations as the words they stand for: "fl2" -> "floor 2", "rm" -> "room"."""
         if not self.short_words:
@@ -293,7 +307,7 @@ class DomainLanguage:
     def lift(self, sentence: str) -> Lifted | None:
         """The sentence's words as the language reads them, and the things they name (see
         :mod:`dialoguestl.nl.reading`); None where the domain or the sentence cannot be lifted."""
-        text = self._spelled_out(normalize(sentence, self.speller.correct).text)
+        text = self._spelled_out(normalize(self._in_capitals(sentence), self.speller.correct).text)
         text = self.grounder.list_every(self.grounder.name_numbers(text))
         return self.lifter.lift(self.model.tokens(text).split())
 
@@ -302,7 +316,7 @@ class DomainLanguage:
         return self.model.scorer.readings(lifted, self.domain, self.model.embedder)
 
     def understand(self, sentence: str) -> Understanding:
-        normalized = normalize(sentence, self.speller.correct)
+        normalized = normalize(self._in_capitals(sentence), self.speller.correct)
         text = normalized.text
         watch = watcher("normalize", lambda: {"text": text})
         text = self.grounder.list_every(self.grounder.name_numbers(self._spelled_out(text)))

@@ -39,6 +39,7 @@ KINDS = {"in_room": ("room",), "on_level": ("level",), "at_landmark": ("landmark
          "device": (), "item_in_room": ("item", "room"), "item_at_landmark": ("item", "landmark"),
          "item_on_level": ("item", "level")}
 PLACED = frozenset({"item_in_room", "item_at_landmark", "item_on_level"})  # where an item lies
+WHEREABOUTS = frozenset({"in_room", "at_landmark", "on_level"})  # where the robot is
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _NUMBER = re.compile(r"^[0-9]{1,12}$")  # ASCII digits only: "²".isdigit() is true, and int("²") fails
 MAX_NUMBER = 99  # the largest number a numbered thing may have
@@ -63,6 +64,7 @@ class Thing:
     start: str | None = None  # a device's state at the start
     passable: tuple[str, ...] = ()  # a door's states that let the robot onto its cell
     mark: str | None = None  # a room's character in the map
+    capitals: tuple[str, ...] = ()  # its words the file writes in capitals (an acronym: "OR", "IT")
 
     @property
     def symbol(self) -> str | int:
@@ -505,11 +507,20 @@ class FileWorld(Domain):
             return self._place_cells(KINDS[kind.kind][1], atom.args[1])
         return self._robot_cells(atom)
 
+    def capitalised(self) -> Mapping[str, str]:
+        layout = self.layout
+        return {word: thing.english for thing in (*layout.rooms, *layout.landmarks, *layout.items)
+                for word in thing.capitals}
+
+    def is_whereabouts(self, atom) -> bool:
+        kind = self._kinds.get(atom.name)
+        return kind is not None and kind.kind in WHEREABOUTS
+
     def _robot_cells(self, atom) -> frozenset[Position] | None:
         """The cells the robot is on while a position atom holds; None for other atoms."""
-        kind = self._kinds.get(atom.name)
-        if kind is None or kind.kind not in ("in_room", "at_landmark", "on_level"):
+        if not self.is_whereabouts(atom):
             return None
+        kind = self._kinds[atom.name]
         return self._place_cells(KINDS[kind.kind][0], atom.args[0])
 
     def _place_cells(self, type_name: str, symbol) -> frozenset[Position]:
@@ -711,6 +722,10 @@ class _Reader:
                 self.fail(f"{path}.{key}[{number}]", f"must be a word, not {short(json.dumps(word))}")
         return tuple(w.lower().strip() for w in words)
 
+    def capitals(self, entry: Mapping) -> tuple[str, ...]:
+        """The thing's words (checked by :meth:`words`) written in capitals."""
+        return tuple(w.strip() for w in entry.get("words", ()) if w.strip().isupper() and len(w.strip()) > 1)
+
     def world(self, description: object, name: str) -> FileWorld:
         if not isinstance(description, Mapping):
             self.fail("the top level", "must be an object")
@@ -763,7 +778,7 @@ class _Reader:
                                                 "'#rrggbb')")
             words = (*self.words(entry, path), *english.lower().split(), *nouns["room"])
             rooms.append(Thing(room, english.lower(), tuple(dict.fromkeys(words)), colour, frozenset(cells),
-                               mark=entry["mark"]))
+                               mark=entry["mark"], capitals=self.capitals(entry)))
         level_noun = (nouns["level"] or ("level",))[0]
         named = self.need(description, "level_words", "", dict, {})
         for key in named:
@@ -886,7 +901,8 @@ class _Reader:
         if number is not None:
             words = tuple(w for w in words if not w.isdigit())
         return Thing(symbol, english.lower(), tuple(dict.fromkeys(words)),
-                     cells=frozenset({self.cell(entry, path, open_cells, levels)}), number=number)
+                     cells=frozenset({self.cell(entry, path, open_cells, levels)}), number=number,
+                     capitals=self.capitals(entry))
 
     def device(self, entry: object, path: str, open_cells, levels: int) -> Thing:
         point = self.point(entry, path, open_cells, levels, ())
