@@ -116,6 +116,8 @@ def test_every_landmark_lies_inside_a_room(drone):
     (lambda d: d["atoms"]["robotIn"].update(phrase=["go to {room}"]), "atoms.robotIn.phrase: is not a field here"),
     (lambda d: d["map"].__setitem__(6, "#YYY#GGGGG#"),
      "rooms[3].mark: the robot can never reach the yellow room from the start"),
+    (lambda d: d["language"].update(words={"hover": 3}), "language.words.hover: must map a word to the words"),
+    (lambda d: d["language"].update(verbs={}), "language.verbs: is not a field here"),
 ])
 def test_a_malformed_world_names_the_field(tmp_path, capsys, edit, message):
     description = shipped("cleanup")

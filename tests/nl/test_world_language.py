@@ -126,3 +126,27 @@ def test_a_count_that_is_not_theirs_lists_nothing(read):
 def test_wanting_someone_to_act_is_an_order(drone_read):
     result = drone_read("so I need you to get to an orange room and a purple room, doesn't matter which first")
     assert atoms(result) == ["robotIn(orange)", "robotIn(purple)"] and result.any_order
+
+
+def test_a_worlds_own_words_are_read_as_the_words_they_stand_for(tmp_path):
+    """A world file's ``language.words``: its people's verbs read as the language's ("loiter"
+    is "stay"), in the forms the file lists; unlisted, the word is not understood so."""
+    import json
+    from importlib import resources
+
+    from dialoguestl.dialogue import OracleUser, Session
+    from dialoguestl.rl.planner import plan
+    from dialoguestl.stl import canonical, parse
+
+    text = json.loads(resources.files("dialoguestl.domain.world").joinpath("cleanup.json").read_text())
+    text["language"] = {"abbreviations": {"rm": "room"}, "words": {"loiter": "stay", "loitering": "staying"}}
+    path = tmp_path / "loitering.json"
+    path.write_text(json.dumps(text))
+    domain = load_domain(str(path))
+    language = language_for(domain)
+    lifted = language.lift("go to the green room and loiter there")
+    assert " ".join(lifted.tokens) == "go to the green room and stay there"
+    target = parse("F[0,inf](G[0,inf](robotIn(green)))")
+    demo = list(plan(domain, target, {}).actions)
+    result = Session(domain, "go to the green rm and loiter there", [demo], OracleUser(target, domain, {}), []).run()
+    assert canonical(result.formula) == canonical(target)

@@ -820,15 +820,17 @@ class _Reader:
         return world
 
     def language(self, entry: Mapping) -> dict[str, str]:
-        """The world's own words: ``abbreviations``, each short word and the word it stands for."""
-        self.known(entry, "language", ("abbreviations",))
-        short_words = self.need(entry, "abbreviations", "language", dict, {})
+        """The world's own words: ``abbreviations``, each short word and the word it stands
+        for ("fl": "floor"), and ``words``, each other word its people use and the words of
+        the language it is read as ("hover": "stay", "hovering": "staying"), as written."""
+        self.known(entry, "language", ("abbreviations", "words"))
         out = {}
-        for word, meant in short_words.items():
-            if not _NAME.match(word) or not isinstance(meant, str) or not meant.strip():
-                self.fail(f"language.abbreviations.{short(word)}", "must map a word to the words it stands for, "
-                                                                   f"not {short(json.dumps(meant))}")
-            out[word.lower()] = meant.lower().strip()
+        for key in ("abbreviations", "words"):
+            for word, meant in self.need(entry, key, "language", dict, {}).items():
+                if not _NAME.match(word) or not isinstance(meant, str) or not meant.strip():
+                    self.fail(f"language.{key}.{short(word)}", "must map a word to the words it stands for, "
+                                                                f"not {short(json.dumps(meant))}")
+                out[word.lower()] = meant.lower().strip()
         return out
 
     def plan(self, maps: list, marks: Mapping[str, str]):
