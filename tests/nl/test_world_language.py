@@ -37,6 +37,11 @@ def atoms(result):
     ("go to the first landmark, then the second one", "go to the landmark 1, then the landmark 2"),
     ("visit 3 landmarks", "visit 3 landmarks"),  # counted, not numbered
     ("first go to the red room", "first go to the red room"),  # an order word, not a floor
+    # ordinals listed before a numbered thing, a plural noun before numbers: each of its kind
+    ("visit either the second or third floor", "visit either the floor 2 or the floor 3"),
+    ("the first, second and third floors", "the floor 1, floor 2 and the floor 3"),
+    ("hit both landmarks 1 and 3", "hit both landmark 1 and the landmark 3"),
+    ("go to the red room first, then the third floor", "go to the red room first, then the floor 3"),
 ])
 def test_numbered_things_have_one_spelling(drone, said, spelled):
     assert Grounder(drone).name_numbers(said) == spelled

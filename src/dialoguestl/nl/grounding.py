@@ -32,6 +32,8 @@ def as_read(name: str) -> str:
     return _SPLIT.sub(" ", name)
 _GLUED = re.compile(r"^([a-z]+)#?(\d+)$")  # "lm2", "floor#3"
 _LISTING = frozenset({"", "and", "or", "then", "them", "to", "and then", "or else"})  # words between listed things
+# words a noun phrase begins after ("either the second or third floor": the ordinal begins one)
+_OPENING = frozenset({*_DETERMINERS["definite"], "either", "both", "to", "on", "onto", "at", "of", "from", "in", "into"})
 _STOP_WORDS = STOP_WORDS  # spaCy's: words that name nothing alone ("it" of "IT room", "the")
 _ARTICLES = {*_DETERMINERS["definite"], *_DETERMINERS["indefinite"],
              *(d for kind in ("any", "every") for d in _DETERMINERS[kind] if " " not in d)}
@@ -131,7 +133,7 @@ class Grounder:
             ordinals = "|".join(sorted(map(re.escape, _ORDINALS), key=len, reverse=True))
             numbers = "|".join(sorted(map(re.escape, _NUMBER_WORDS), key=len, reverse=True))
             self.numbered_name = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one)s?\b"
-                                            rf"|(?P<named>{nouns})(?: (?:{numbers}))? ?#? ?(?P<number>\d+|one)\b)")
+                                            rf"|(?P<named>{nouns})s?(?: (?:{numbers}))? ?#? ?(?P<number>\d+|one)\b)")
         self.places = list(domain.places())
         self.place_words: dict[str, set[int]] = {}  # word -> the places it may name
         for number, place in enumerate(self.places):
@@ -218,8 +220,10 @@ class Grounder:
 
     def _numbers_listed(self, text: str) -> str:
         """"Landmark 1, 2 and 3", "floor 2 or 3", "landmark 1 then 2": a bare number listed right
-        after a numbered thing is another of its kind, if that kind has the number."""
-        tokens = text.split(" ")
+        after a numbered thing is another of its kind, if that kind has the number; and "the
+        second or third floor", "2nd and 3rd floors": an ordinal that begins a noun phrase,
+        listed right before one, is another of its kind too."""
+        tokens = self._ordinals_listed(text.split(" "))
         last: tuple[str, int] | None = None  # (the kind of the last numbered thing, the token after it)
         for at, token in enumerate(tokens):
             word = token.strip(",.;:!?")
@@ -235,6 +239,26 @@ class Grounder:
                 tokens[at] = f"the {self.number_noun[last[0]]} {token}"
                 last = (last[0], at + 1)
         return " ".join(tokens)
+
+    def _ordinals_listed(self, tokens: list[str]) -> list[str]:
+        spelled = {noun: type_name for type_name, noun in self.number_noun.items() if " " not in noun}
+        for at in range(len(tokens) - 3, -1, -1):
+            word = tokens[at].strip(",/")
+            if word not in _ORDINALS or at and tokens[at - 1] not in _OPENING and \
+                    tokens[at - 1].strip(",/") not in _ORDINALS:  # (listed after another: "first, second")
+                continue
+            after = at + 1
+            while after < len(tokens) and tokens[after].strip(",/") in {"", "and", "or"}:
+                after += 1
+            if after < len(tokens) and tokens[after] == "the":
+                after += 1
+            if after == at + 1 and not tokens[at].endswith((",", "/")) or after + 1 >= len(tokens):
+                continue  # (nothing listing them: "the first floor 2")
+            type_name = spelled.get(tokens[after])
+            if type_name is not None and tokens[after + 1].strip(",.;:!?").isdigit() \
+                    and _ORDINALS[word] in self.numbered[type_name]:  # (right to left: "the first, second and")
+                tokens[at:at + 1] = [self.number_noun[type_name], f"{_ORDINALS[word]}{tokens[at][len(word):]}"]
+        return tokens
 
     def list_every(self, text: str) -> str:
         """"Visit all 3 landmarks", "every room": each of them, named in a list ("the
