@@ -93,3 +93,8 @@ def _rewrite_examples():
 @pytest.mark.parametrize(("typed", "expected"), list(_rewrite_examples()))
 def test_every_rewrite_does_what_its_examples_say(typed, expected):
     assert normalize(typed).text == expected
+
+
+def test_coordinates_are_read_only_where_the_world_names_cells():
+    assert normalize("visit landmarks 1, 2 and 3", cells=False).text == "visit landmarks 1, 2 and 3"
+    assert normalize("visit landmarks 1, 2 and 3").text == "visit landmarks (1,2) and 3"  # (the paper's world)

@@ -41,6 +41,7 @@ def atoms(result):
     ("visit either the second or third floor", "visit either the floor 2 or the floor 3"),
     ("the first, second and third floors", "the floor 1, floor 2 and the floor 3"),
     ("hit both landmarks 1 and 3", "hit both landmark 1 and the landmark 3"),
+    ("landmark 1 then the 3rd 1", "the landmark 1 then the landmark 3"),  # ("the 3rd one", normalised)
     ("go to the red room first, then the third floor", "go to the red room first, then the floor 3"),
 ])
 def test_numbered_things_have_one_spelling(drone, said, spelled):

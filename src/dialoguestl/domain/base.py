@@ -304,6 +304,11 @@ class Domain(ABC):
         office is on floor 2. None where the domain has no levels, or there are several."""
         return None
 
+    def names_cells(self) -> bool:
+        """Whether atoms name cells by coordinates ("go to (7, 4)"): where none do, "1, 2"
+        said is no cell."""
+        return True
+
     def capitalised(self) -> Mapping[str, str]:
         """The things' one-word names written in capitals (an acronym: "OR" of the operating
         theatre), each with the thing's English."""

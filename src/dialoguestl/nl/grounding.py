@@ -132,7 +132,7 @@ class Grounder:
             nouns = "|".join(sorted(map(re.escape, self.number_nouns), key=len, reverse=True))
             ordinals = "|".join(sorted(map(re.escape, _ORDINALS), key=len, reverse=True))
             numbers = "|".join(sorted(map(re.escape, _NUMBER_WORDS), key=len, reverse=True))
-            self.numbered_name = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one)s?\b"
+            self.numbered_name = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one|1)s?\b"
                                             rf"|(?P<named>{nouns})s?(?: (?:{numbers}))? ?#? ?(?P<number>\d+|one)\b)")
         self.places = list(domain.places())
         self.place_words: dict[str, set[int]] = {}  # word -> the places it may name
@@ -204,7 +204,7 @@ class Grounder:
 
         def spelled(match: re.Match) -> str:
             noun = match["noun"] or match["named"]
-            if noun == "one":
+            if noun in ("one", "1"):  # ("the 3rd one": its "one" a digit by now)
                 if not last:
                     return match[0]
                 type_name = last[-1]

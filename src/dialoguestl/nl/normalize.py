@@ -76,9 +76,11 @@ class InputError(ValueError):
     """A sentence that cannot be read at all (empty, too long, not text)."""
 
 
-def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
+def normalize(sentence: str, correct: Corrector | None = None, cells: bool = True) -> Normalized:
     """The sentence in one spelling of each thing; ``correct`` (a domain's
-    :class:`~dialoguestl.nl.spelling.Speller`) mends misspelt words first."""
+    :class:`~dialoguestl.nl.spelling.Speller`) mends misspelt words first. Coordinates are
+    read only where the world names ``cells`` by them (elsewhere "landmarks 1, 2 and 3" is a
+    list)."""
     if not isinstance(sentence, str):
         raise InputError(f"the task must be text, not {type(sentence).__name__}")
     if not sentence.strip():
@@ -100,7 +102,8 @@ def normalize(sentence: str, correct: Corrector | None = None) -> Normalized:
     text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
     text = _DURATION.sub(_duration, text)
     watch("numbers and durations")
-    text = _coordinates(text)
+    if cells:
+        text = _coordinates(text)
     watch("coordinates")
     text = _numbered_steps(text)
     watch("numbered_steps")

@@ -310,7 +310,7 @@ class DomainLanguage:
     def lift(self, sentence: str) -> Lifted | None:
         """The sentence's words as the language reads them, and the things they name (see
         :mod:`dialoguestl.nl.reading`); None where the domain or the sentence cannot be lifted."""
-        text = self._spelled_out(normalize(self._in_capitals(sentence), self.speller.correct).text)
+        text = self._spelled_out(normalize(self._in_capitals(sentence), self.speller.correct, self.domain.names_cells()).text)
         text = self.grounder.list_every(self.grounder.name_numbers(text))
         return self.lifter.lift(self.model.tokens(text).split())
 
@@ -319,7 +319,7 @@ class DomainLanguage:
         return self.model.scorer.readings(lifted, self.domain, self.model.embedder)
 
     def understand(self, sentence: str) -> Understanding:
-        normalized = normalize(self._in_capitals(sentence), self.speller.correct)
+        normalized = normalize(self._in_capitals(sentence), self.speller.correct, self.domain.names_cells())
         text = normalized.text
         watch = watcher("normalize", lambda: {"text": text})
         text = self.grounder.list_every(self.grounder.name_numbers(self._spelled_out(text)))

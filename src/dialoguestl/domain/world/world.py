@@ -507,6 +507,9 @@ class FileWorld(Domain):
             return self._place_cells(KINDS[kind.kind][1], atom.args[1])
         return self._robot_cells(atom)
 
+    def names_cells(self) -> bool:
+        return False  # (no kind of a world file's atoms names a cell)
+
     def capitalised(self) -> Mapping[str, str]:
         layout = self.layout
         return {word: thing.english for thing in (*layout.rooms, *layout.landmarks, *layout.items)
