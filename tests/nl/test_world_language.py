@@ -42,6 +42,11 @@ def atoms(result):
     ("the first, second and third floors", "the floor 1, floor 2 and the floor 3"),
     ("hit both landmarks 1 and 3", "hit both landmark 1 and the landmark 3"),
     ("landmark 1 then the 3rd 1", "the landmark 1 then the landmark 3"),  # ("the 3rd one", normalised)
+    # a number's sound-alike after the noun, at the end of a phrase, as a dictation app writes it
+    ("the orange room on floor to", "the orange room on the floor 2"),
+    ("landmark won then floor too", "the landmark 1 then the floor 2"),
+    ("go up to floor to the red room", "go up to floor to the red room"),  # (a preposition)
+    ("go to floor for", "go to floor for"),  # (no floor 4)
     ("go to the red room first, then the third floor", "go to the red room first, then the floor 3"),
 ])
 def test_numbered_things_have_one_spelling(drone, said, spelled):
