@@ -365,3 +365,11 @@ def test_an_acronym_that_is_a_stop_word_names_its_thing_only_in_capitals(languag
     assert [str(m.atom) for m in hospital.lift("go to the OR within 30 seconds").mentions] == ["robotIn(theatre)"]
     lifted = hospital.lift("pick up the wheelchair or the tablet in 40 seconds")
     assert [str(m.atom) for m in lifted.mentions] == ["holding(wheelchair)", "holding(tablet)"]
+
+
+def test_a_thing_said_right_before_there_is_taken_to_the_place_said_last(language_of):
+    hotel = language_of("benchmarks/worlds/hotel.json")
+    lifted = hotel.lift("tray to room 14 no later than 40 secs then kettle there too 45 secs after")
+    assert [str(m.atom) for m in lifted.mentions] == ["itemIn(tray,r14)", "itemIn(kettle,r14)"]
+    # "there" after no thing is no place said again ("go to room 12 and stay there")
+    assert [str(m.atom) for m in hotel.lift("go to room 12 and stay there").mentions] == ["robotIn(r12)"]

@@ -210,6 +210,10 @@ class Lifter:
                 mentions.append(Mention(at, at + 1, "switch", before, atom))  # "... on, then back off"
                 at += 1
                 continue
+            if (anaphor := self._place_said_before(tokens, mentions, at)) is not None:
+                mentions.append(anaphor)  # "the tray to room 14, then the kettle there too"
+                at += 1
+                continue
             found = self.grounder.mention_at(tokens, at)
             switch = self._switch_at(tokens, at)
             if switch is not None and switch[1] is None and (found is None or switch[0] > found[0]):
@@ -276,6 +280,16 @@ class Lifter:
             if ok and not taken & set(range(at, found[0])):
                 return True
         return False
+
+    def _place_said_before(self, tokens: Sequence[str], mentions: list[Mention], at: int) -> Mention | None:
+        """A place anaphor ("there") right after a thing that may be taken somewhere, as a
+        mention of the place named last before that thing, where such things are taken."""
+        if tokens[at] not in _DELIVERY["anaphors"] or not mentions or mentions[-1].end != at:
+            return None
+        thing = mentions[-1]
+        place = next((m for m in reversed(mentions[:-1]) if (thing.type, m.type) in self.placed
+                      and m.atom is not None and m.atom.name == self.atom_of.get(m.type)), None)
+        return None if place is None else replace(place, start=at, end=at + 1, covers=())
 
     def _on_the_way(self, tokens: Sequence[str], mentions: list[Mention], delivered: bool = False) -> list[Mention]:
         """Each level said of the thing named next to it ("the 2nd floor office", "the staff
@@ -389,6 +403,9 @@ class Lifter:
         kinds = self._taken_to(place)
         if not kinds:
             return None
+        if tokens[place.start:place.end] == ["there"] and number and mentions[number - 1].type in kinds \
+                and mentions[number - 1].end == place.start:  # ("the kettle there": see _place_said_before)
+            return [number - 1], [number], kinds[mentions[number - 1].type]
         start = mentions[number - 1].end if number else 0
         at = place.start
         while at > start and tokens[at - 1] in _DELIVERY["determiners"] or at > start + 1 and tokens[at - 1] == "'s":
