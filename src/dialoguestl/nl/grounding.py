@@ -84,8 +84,11 @@ class Grounder:
         whole |= {name.lower() for switch in domain.switches() for name in (switch.english, *switch.words)
                   if len(name.split()) == 1}
         # an acronym that is a stop word ("OR", the operating theatre) names its thing only in
-        # capitals, which the language reads before casing is lost; "or" is the word
-        acronyms = {name.lower() for name in domain.capitalised() if name.lower() in _STOP_WORDS}
+        # capitals, which the language reads before casing is lost (each with the thing's
+        # English); in lower case it is the word ("or")
+        self.acronyms = {name: english for name, english in domain.capitalised().items()
+                         if name.lower() in _STOP_WORDS}
+        acronyms = {name.lower() for name in self.acronyms}
         for type_name, values in domain.values.items():
             index: dict[str, set] = {}
             phrases: dict[tuple[str, ...], set] = {}
@@ -249,7 +252,6 @@ class Grounder:
         return " ".join(tokens)
 
     def _ordinals_listed(self, tokens: list[str]) -> list[str]:
-        spelled = {noun: type_name for type_name, noun in self.number_noun.items() if " " not in noun}
         for at in range(len(tokens) - 3, -1, -1):
             word = tokens[at].strip(",/")
             if word not in _ORDINALS or at and tokens[at - 1] not in _OPENING and \
@@ -262,7 +264,7 @@ class Grounder:
                 after += 1
             if after == at + 1 and not tokens[at].endswith((",", "/")) or after + 1 >= len(tokens):
                 continue  # (nothing listing them: "the first floor 2")
-            type_name = spelled.get(tokens[after])
+            type_name = self.number_nouns.get(tokens[after])
             if type_name is not None and tokens[after + 1].strip(",.;:!?").isdigit() \
                     and _ORDINALS[word] in self.numbered[type_name]:  # (right to left: "the first, second and")
                 tokens[at:at + 1] = [self.number_noun[type_name], f"{_ORDINALS[word]}{tokens[at][len(word):]}"]

@@ -403,8 +403,9 @@ class Lifter:
         kinds = self._taken_to(place)
         if not kinds:
             return None
-        if tokens[place.start:place.end] == ["there"] and number and mentions[number - 1].type in kinds \
-                and mentions[number - 1].end == place.start:  # ("the kettle there": see _place_said_before)
+        if place.end - place.start == 1 and tokens[place.start] in _DELIVERY["anaphors"] and number \
+                and mentions[number - 1].type in kinds and mentions[number - 1].end == place.start:  # (see
+            # _place_said_before: "the kettle there")
             return [number - 1], [number], kinds[mentions[number - 1].type]
         start = mentions[number - 1].end if number else 0
         at = place.start

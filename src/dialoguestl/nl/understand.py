@@ -13,7 +13,6 @@ from functools import cache, cached_property
 from importlib import resources
 
 import numpy as np
-from spacy.lang.en.stop_words import STOP_WORDS
 
 from dialoguestl.domain import Domain
 from dialoguestl.nl.atoms import NONE, AtomPredictor, Ranked
@@ -248,11 +247,8 @@ class DomainLanguage:
         self.threshold = threshold
         self.grounder = Grounder(domain)
         self.lifter = Lifter(domain, self.grounder)
-        # a one-word name that is an English stop word ("OR", the operating theatre) names its thing
-        # only in the capitals the world file writes it in; in lower case it is the word ("or")
-        self.capitals = {name: english for name, english in domain.capitalised().items() if name.lower() in STOP_WORDS}
-        if self.capitals:
-            self.capitalised = re.compile(r"\b(" + "|".join(map(re.escape, self.capitals)) + r")\b")
+        if self.grounder.acronyms:  # ("OR", the operating theatre: read in capitals, see _in_capitals)
+            self.capitalised = re.compile(r"\b(" + "|".join(map(re.escape, self.grounder.acronyms)) + r")\b")
         self.short_words = dict(domain.abbreviations())
         if self.short_words:
             words = "|".join(sorted(map(re.escape, self.short_words), key=len, reverse=True))
@@ -297,9 +293,9 @@ class DomainLanguage:
     def _in_capitals(self, sentence: str) -> str:
         """The sentence with each name said in the world's capitals ("take it to the OR") as
         the thing's English ("the operating theatre"), before casing is lost."""
-        if not self.capitals:
+        if not self.grounder.acronyms:
             return sentence
-        return self.capitalised.sub(lambda m: self.capitals[m[1]], sentence)
+        return self.capitalised.sub(lambda m: self.grounder.acronyms[m[1]], sentence)
 
     def _spelled_out(self, text: str) -> str:
         """The world's abbreviations as the words they stand for: "fl2" -> "floor 2", "rm" -> "room"."""
