@@ -82,6 +82,43 @@ def test_a_question_is_asked_when_the_best_reading_is_not_clearly_ahead(cleanup,
     assert canonical(none.formula) == canonical(parse("F[0,inf](robotIn(blue))"))
 
 
+class Aside:
+    """A scorer that sets the second thing said aside as no part of the task, as sure of
+    that as ``odds`` says, and that gives it a part when asked for the alternatives."""
+
+    def __init__(self, kept, given, odds):
+        self.kept, self.given, self.odds = kept, given, odds
+
+    def readings(self, lifted, domain, embedder, most=8):
+        return [Reading(parse(self.kept), 1.0, (Role.STEP, Role.NONE), (), (0.9, self.odds))]
+
+    def alternatives(self, lifted, reading, mentions, domain, embedder, most=8):
+        assert mentions == [1] and reading.roles[1] == Role.NONE
+        return [Reading(parse(self.given), 1.0, (Role.STEP, Role.AVOID), (), (0.9, 0.3))]
+
+
+def test_a_thing_set_aside_unsurely_is_asked_about_with_the_readings_that_give_it_a_part(cleanup, language, monkeypatch):
+    kept, given = "F[0,inf](robotIn(blue))", "F[0,inf](robotIn(blue)) & G[0,inf](!robotIn(red))"
+    sentence = "go to the blue room and at no point be in the red room"
+    monkeypatch.setattr(language.model, "scorer", Aside(kept, given, odds=0.2))
+    result = session(cleanup, language, sentence, given).run()
+    [asked] = [e.question for e in result.exchanges if e.question.kind == "reading"]
+    assert asked.text == "Is 'red room' part of the task? Which of these do you mean?"
+    assert asked.choices[:2] == (str(parse(kept)), str(parse(given))) and asked.choice_names[-1] == "none of these"
+    assert canonical(result.formula) == canonical(parse(given))
+    aside = session(cleanup, language, sentence, given, ScriptedUser(["1"])).run()  # the first: set aside, as read
+    assert canonical(aside.formula) == canonical(parse(kept))
+
+
+def test_a_thing_the_scorer_is_sure_is_no_part_of_the_task_is_set_aside_unasked(cleanup, language, monkeypatch):
+    kept, given = "F[0,inf](robotIn(blue))", "F[0,inf](robotIn(blue)) & G[0,inf](!robotIn(red))"
+    monkeypatch.setattr(language.model, "scorer", Aside(kept, given, odds=0.8))
+    result = session(cleanup, language, "go to the blue room, the red room is being painted", kept).run()
+    assert not [e for e in result.exchanges if e.question.kind == "reading"]
+    assert canonical(result.formula) == canonical(parse(kept))
+    assert "'red room' was read as not part of the task" in result.notes
+
+
 def test_readings_the_demonstrations_rule_out_are_said(cleanup, language, monkeypatch):
     wrong = "F[0,inf](robotIn(green) & F[0,inf](robotIn(blue)))"
     right = "F[0,inf](robotIn(blue) & F[0,inf](robotIn(green)))"

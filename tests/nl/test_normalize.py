@@ -40,6 +40,8 @@ from dialoguestl.nl import InputError, normalize
         ("in 2 minutes", "in 120 seconds"),
         ("in a minute", "in 60 seconds"),
         ("within a minute and a half", "within 90 seconds"),  # (not "60 seconds and a half")
+        ("in one and half minute, any order", "in 90 seconds, any order"),  # (the article left out)
+        ("a minute and half", "90 seconds"),
         ("in a quarter of a minute", "in 15 seconds"),
         ("for three quarters of a minute", "for 45 seconds"),
         ("Open the door and then charge yourself!!", "open the door and then charge yourself"),

@@ -97,6 +97,8 @@ def test_a_word_between_two_of_the_worlds_names_is_meant_as_typed():
     ("get to 3rd flor", "get to 3rd floor"),
     ("go to the orange room then blew room", "go to the orange room then blue room"),  # sounds alike
     ("then a read room then landmark 1", "then a red room then landmark 1"),
+    ("go to flaw too then the green room", "go to floor too then the green room"),  # as dictated
+    ("then land mark one", "then landmark one"),  # a word split in two
 ])
 def test_a_slip_of_a_word_of_the_world_is_that_word(typed, meant):
     from dialoguestl.nl import language_for

@@ -46,6 +46,9 @@ def atoms(result):
     ("the orange room on floor to", "the orange room on the floor 2"),
     ("landmark won then floor too", "the landmark 1 then the floor 2"),
     ("go up to floor to the red room", "go up to floor to the red room"),  # (a preposition)
+    # one that leads no phrase of its own is that number anywhere after the noun
+    ("keep away from floor too until you reach landmark won", "keep away from the floor 2 until you reach the landmark 1"),
+    ("go to the red room on floor too like", "go to the red room on the floor 2 like"),
     ("go to floor for", "go to floor for"),  # (no floor 4)
     ("go to the red room first, then the third floor", "go to the red room first, then the floor 3"),
 ])

@@ -69,6 +69,9 @@ MAX_CHOICES = 3
 OVERRIDE = 0.75
 KEEP_RULES = 0.05
 SURE = 0.9
+UNLIKELY = 0.05  # readings the demonstrations allow that together are less likely than this are not taken unasked
+ASIDE_SURE = 0.5  # a thing said is set aside as no part of the task unasked only where its role is this likely
+MAX_ASIDE = 2  # things set aside at once that are asked about (each of their roles tried)
 MAX_PARAPHRASES = 2  # a phrase not understood is asked again once, in other words, then the session stops
 BEAM = 12
 MAX_PROBE_PLACES = 120  # where a behaviour to label may differ from the demonstrations, at most
@@ -284,6 +287,8 @@ class Session:
         mass = sum(r.probability for r in allowed)
         allowed = [replace(r, probability=r.probability / mass) for r in allowed]
         best = allowed[0]
+        if mass < UNLIKELY:  # what the demonstrations leave, the scorer found unlikely: asked, not taken
+            best = replace(best, probability=min(best.probability, mass))
         if ruled is not None:
             shape = unbounded(ruled.formula)  # (a reading's bounds are filled in last)
             rules = canonical(shape)
@@ -293,11 +298,15 @@ class Session:
             missed = {t for atom in used for t in self._things(atom)} - {t for atom in said for t in self._things(atom)}
             if any(self.language.lifter.names(thing, lifted) for thing in missed):
                 return None  # (the rules read a thing said that the lifting did not: theirs is the fuller reading)
-            if rules == canonical(best.formula):  # the same shape; in a timed world, each time said goes
-                # to the bound nearest it (the reading's bounds), not to its clause's
-                return None if self.untimed else self._reading_result(lifted, best, readings, ruled_out, start)
-            if canonical(without_start(shape, self._holds_at_start)) == canonical(best.formula):
-                return self._reading_result(lifted, best, readings, ruled_out, start)  # the same, less where it starts
+            if rules == canonical(best.formula) or canonical(without_start(shape, self._holds_at_start)) == canonical(
+                    best.formula):  # the same shape (or the same less where it starts)
+                given = self._given_a_part(lifted, best)
+                if given is not None:
+                    return self._reading_result(lifted, given, readings, ruled_out, start)
+                if rules == canonical(best.formula) and self.untimed:
+                    return None
+                # (in a timed world, each time said goes to the bound nearest it, the reading's, not its clause's)
+                return self._reading_result(lifted, best, readings, ruled_out, start)
             unused = [m for m, role in zip(lifted.mentions, best.roles)
                       if m.atom not in used and role not in SET_ASIDE and role != Role.EXCEPT]
             likely = next((r.probability for r in allowed if canonical(r.formula) == rules), 0.0)
@@ -320,7 +329,35 @@ class Session:
             chosen = next(r for r in shown if str(r.formula) == answer)
             if ruled is not None and chosen.formula == unbounded(ruled.formula):
                 return ruled
+        else:
+            chosen = self._given_a_part(lifted, chosen) or chosen
         return self._reading_result(lifted, chosen, readings, ruled_out, start)
+
+    def _given_a_part(self, lifted: Lifted, reading: Reading) -> Reading | None:
+        """Where ``reading`` sets a thing said aside as no part of the task though the scorer
+        is not sure of that, the readings that give it a part, each role tried, that the
+        demonstrations allow, put beside it as a choice: the one chosen if it is another,
+        else None (a thing said is not dropped unasked)."""
+        unsure = [m for m, (role, odds) in enumerate(zip(reading.roles, reading.odds))
+                  if role == Role.NONE and odds < ASIDE_SURE]
+        if not unsure or len(unsure) > MAX_ASIDE:
+            return None
+        others = [r for r in self._started(self.language.alternatives(lifted, reading, unsure), lifted)
+                  if canonical(r.formula) != canonical(reading.formula)]
+        if not self.untimed:
+            others = [r for r in others if not said_times(parametrised(r.formula), lifted, r.roles)[1]]
+        verdicts = self.examples.ruling_out_each([self._as_checked(r, lifted) for r in others])
+        others = [r for r, wrong in zip(others, verdicts) if wrong is None][:MAX_CHOICES - 1]
+        if not others:
+            return None
+        shown = [reading, *others]
+        said = "', '".join(" ".join(lifted.tokens[lifted.mentions[m].start:lifted.mentions[m].end]) for m in unsure)
+        answer = self.ask(Question(
+            "reading", f"Is '{said}' part of the task? Which of these do you mean?", about=(self.sentence,),
+            choices=(*(str(r.formula) for r in shown), NOT_APPLICABLE),
+            choice_names=(*(to_english(r.formula, self.domain.phrases(r.formula)) for r in shown), "none of these"),
+        ))
+        return next((r for r in others if str(r.formula) == answer), None)
 
     def _read_next(self, lifted: Lifted, ruled: Result | None, start: float) -> Result | None:
         """The next lifting's reading, if there is one (a thing carried there, not put down)."""

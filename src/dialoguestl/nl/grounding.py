@@ -19,7 +19,8 @@ _CELL = re.compile(rf"(?:\b(?:the |a )?(?:{_WORDS}) )?\(\s*(\d+)\s*,\s*(\d+)\s*\
 _DETERMINERS = lexicon()["determiners"]
 _ORDINALS = lexicon()["ordinals"]["words"]
 _NUMBER_WORDS = frozenset(lexicon()["ordinals"]["number_words"])
-_NUMBER_SOUNDS = lexicon()["ordinals"]["sound_alikes"]  # "floor to": floor 2, as dictated
+_NUMBER_SOUNDS = lexicon()["ordinals"]["sound_alikes"]  # "floor too": floor 2, as dictated
+_LEADING_SOUNDS = lexicon()["ordinals"]["sound_alikes_leading"]  # ("floor to": floor 2 only at a phrase's end)
 _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
 _EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
@@ -136,8 +137,10 @@ class Grounder:
             nouns = "|".join(sorted(map(re.escape, self.number_nouns), key=len, reverse=True))
             ordinals = "|".join(sorted(map(re.escape, _ORDINALS), key=len, reverse=True))
             numbers = "|".join(sorted(map(re.escape, _NUMBER_WORDS), key=len, reverse=True))
-            alikes = "|".join(sorted(map(re.escape, _NUMBER_SOUNDS), key=len, reverse=True))
-            self.number_sounded = re.compile(rf"\b(?P<noun>{nouns}) (?P<alike>{alikes})(?=$|[,.;:!?]| (?:and|then|or|but)\b)")
+            leading = "|".join(sorted(map(re.escape, _LEADING_SOUNDS), key=len, reverse=True))
+            alikes = "|".join(sorted(map(re.escape, set(_NUMBER_SOUNDS) - set(_LEADING_SOUNDS)), key=len, reverse=True))
+            self.number_sounded = re.compile(rf"\b(?P<noun>{nouns}) (?:(?P<alike>{alikes})\b|(?P<leading>{leading})"
+                                             rf"(?=$|[,.;:!?]| (?:and|then|or|but)\b))")
             self.numbered_name = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one|1)s?\b"
                                             rf"|(?P<named>{nouns})s?(?: (?:{numbers}))? ?#? ?(?P<number>\d+|one)\b)")
         self.places = list(domain.places())
@@ -223,7 +226,7 @@ class Grounder:
             return f"{article}{self.number_noun[type_name]} {number}"
 
         def sounded(match: re.Match) -> str:  # ("on floor to": the floor 2, if there is one)
-            number = _NUMBER_SOUNDS[match["alike"]]
+            number = _NUMBER_SOUNDS[match["alike"] or match["leading"]]
             return f"{match['noun']} {number}" if number in self.numbered[self.number_nouns[match['noun']]] else match[0]
 
         text = self.number_sounded.sub(sounded, text)

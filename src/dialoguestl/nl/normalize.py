@@ -122,7 +122,7 @@ def normalize(sentence: str, correct: Corrector | None = None, cells: bool = Tru
 
 # (before "a minute" is read as 1 minute: "a minute and a half" is not "1 minute and a half")
 _FRACTIONS_OF_A_MINUTE = [(re.compile(rf"\b(?:{pattern})\b"), seconds) for pattern, seconds in (
-    (r"(?:a|one|1) minute and a half|(?:one|1) and a half minutes?|1\.5 minutes?", 90),
+    (r"(?:a|one|1) minutes? and (?:a )?half|(?:one|1) and (?:a )?half (?:of )?(?:a )?minutes?|1\.5 minutes?", 90),
     (r"(?:a |one )?half (?:of )?(?:a |one )?minute", 30),
     (r"three quarters of a minute", 45),
     (r"(?:a |one )?quarter (?:of )?(?:a |one )?minute", 15),

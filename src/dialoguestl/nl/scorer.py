@@ -53,6 +53,7 @@ class Reading:
     probability: float
     roles: tuple[Role, ...]
     links: tuple[Link, ...]
+    odds: tuple[float, ...] = ()  # each mention's role, how likely the role head finds it alone
 
 
 @dataclass(frozen=True)
@@ -123,15 +124,41 @@ class ReadingScorer:
 
     def readings(self, lifted: Lifted, domain: Domain, embedder: Embedder, most: int = 8) -> list[Reading]:
         """The likeliest readings, best first, their probabilities summing to 1 over those found."""
-        mentions = range(len(lifted.mentions))
-        role_rows = self.roles.probabilities([lifted.window(m) for m in mentions],
-                                             [lifted.focused(m) for m in mentions], embedder)
+        role_rows = self._role_rows(lifted, embedder)
         # the role assignments, by beam search along the mentions
         beam: list[tuple[float, tuple[Role, ...]]] = [(0.0, ())]
         for row in role_rows:
             ranked = sorted(row.items(), key=lambda item: -item[1])[:ROLES_EACH]
             beam = heapq.nlargest(BEAM, ((score + math.log(max(p, FLOOR)), (*roles, Role(label)))
                                          for score, roles in beam for label, p in ranked), key=lambda item: item[0])
+        return self._composed(lifted, beam, role_rows, domain, embedder, most)
+
+    def alternatives(self, lifted: Lifted, reading: Reading, mentions: Sequence[int], domain: Domain,
+                     embedder: Embedder, most: int = 8) -> list[Reading]:
+        """Readings that give each of ``mentions`` a part in the task, every other role as in
+        ``reading``: each role of the task, however unlikely the role head finds it (the
+        paper's beam: the next atom or operator when the first fails), best first."""
+        role_rows = self._role_rows(lifted, embedder)
+        parts = [role for role in Role if role not in (Role.NONE, Role.START, Role.PLACE)]
+        beam = []
+        for choice in itertools.product(parts, repeat=len(mentions)):
+            roles = list(reading.roles)
+            for m, role in zip(mentions, choice):
+                roles[m] = role
+            beam.append((sum(math.log(max(role_rows[m].get(role.value, 0.0), FLOOR)) for m, role in enumerate(roles)),
+                         tuple(roles)))
+        return self._composed(lifted, heapq.nlargest(BEAM, beam, key=lambda item: item[0]), role_rows, domain,
+                              embedder, most)
+
+    def _role_rows(self, lifted: Lifted, embedder: Embedder) -> list[dict[str, float]]:
+        mentions = range(len(lifted.mentions))
+        return self.roles.probabilities([lifted.window(m) for m in mentions], [lifted.focused(m) for m in mentions],
+                                        embedder)
+
+    def _composed(self, lifted: Lifted, beam: list[tuple[float, tuple[Role, ...]]], role_rows: list[dict[str, float]],
+                  domain: Domain, embedder: Embedder, most: int) -> list[Reading]:
+        """The formulas the role assignments make with the likeliest links between their
+        steps, one reading for each formula, best first."""
         found: dict[Formula, list] = {}
         link_cache: dict[tuple[int, int], dict[str, float]] = {}
         for score, roles in beam:
@@ -157,7 +184,9 @@ class ReadingScorer:
             return []
         mass = sum(entry[0] for entry in found.values())
         ranked = sorted(found.values(), key=lambda entry: -entry[0])[:most]
-        return [Reading(formula, probability / mass, roles, links) for probability, formula, roles, links, _ in ranked]
+        return [Reading(formula, probability / mass, roles, links,
+                        tuple(row.get(role.value, 0.0) for row, role in zip(role_rows, roles)))
+                for probability, formula, roles, links, _ in ranked]
 
 
 def examples(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link]) -> tuple[list[Example], list[Example]]:

@@ -314,6 +314,10 @@ class DomainLanguage:
         """The scorer's likeliest readings of a lifted sentence, best first."""
         return self.model.scorer.readings(lifted, self.domain, self.model.embedder)
 
+    def alternatives(self, lifted: Lifted, reading: Reading, mentions: Sequence[int]) -> list[Reading]:
+        """Readings that give ``mentions``, which ``reading`` sets aside, a part in the task."""
+        return self.model.scorer.alternatives(lifted, reading, mentions, self.domain, self.model.embedder)
+
     def understand(self, sentence: str) -> Understanding:
         normalized = normalize(self._in_capitals(sentence), self.speller.correct, self.domain.names_cells())
         text = normalized.text
