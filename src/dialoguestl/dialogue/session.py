@@ -49,12 +49,14 @@ from dialoguestl.stl import (
     unbounded,
 )
 from dialoguestl.stl.ast import children, map_children
+from dialoguestl.stl.relations import LASTING, RelationKind
 from dialoguestl.synth.candidates import (
     Candidate, Problem, Relation, enumerate_candidates, fill, precedes, respects, unrespected,
 )
 from dialoguestl.synth.select import Example, Examples, simplify
 
 MAX_LABELS = 3
+_TIMING = frozenset({RelationKind.BEFORE, RelationKind.AFTER, RelationKind.UNTIL, RelationKind.ONCE})  # a time between
 SHOWN = 6  # candidates named in "ruled out"
 MAX_STEPS_PAST_DONE = 3  # a demonstration may go on this many steps after the task is done
 MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
@@ -111,7 +113,7 @@ def _steps_towards(understanding: Understanding, settled: list[AtomChoice | None
     steps: list[int] = []
     for connective in understanding.connectives:
         earlier, later = connective.first, connective.second
-        if connective.kind != "and" or earlier > later or {earlier, later} & {*dropped, *steps}:
+        if connective.kind != RelationKind.AND or earlier > later or {earlier, later} & {*dropped, *steps}:
             continue
         a, b = settled[earlier], settled[later]
         first, second = understanding.clauses[earlier], understanding.clauses[later]
@@ -621,20 +623,20 @@ class Session:
             owners.append(clause.index)
         task = _Task(literals, owners, [], [])
         for k in understanding.connectives:
-            if k.kind == "else":
+            if k.kind == RelationKind.ELSE:
                 condition = literals[k.first]
                 base = condition.arg if isinstance(condition, Not) else condition
                 opposite = base if isinstance(condition, Not) else self.domain.complement(base)
                 task.literals.append(opposite)
                 task.clauses.append(None)
                 extra = len(task.literals) - 1
-                task.relations.append(Relation("else", extra, k.second))
+                task.relations.append(Relation(RelationKind.ELSE, extra, k.second))
                 task.conditions |= {k.first, extra}
                 task.operators += ["->", "&"]
                 continue
             task.relations.append(Relation(k.kind, k.first, k.second, k.denied))
             task.operators.append(k.operator)
-            if k.kind == "if":
+            if k.kind == RelationKind.IF:
                 task.conditions.add(k.first)
         while len(task.operators) < len(task.literals) - 1:
             task.operators.append("&")
@@ -662,10 +664,10 @@ class Session:
         task.constraints = {i for i in always if negated[i]}  # "never A": throughout, whatever else
         task.optional_constraints = always - task.constraints  # "always A": a constraint, or a response
         if self.untimed:  # "stay on floor 2 and reach landmark 2": kept from the start, if it holds there
-            until = {r.first for r in task.relations if r.kind in ("until", "while")}  # (kept until: the until says)
+            until = {r.first for r in task.relations if r.kind in LASTING}  # (kept until: the until says)
             task.optional_constraints |= {i for i in free if clauses[i].held_on and not negated[i]} - reached_kept - until
         # "stay out of the rug until you sit": what is kept off until something is no constraint
-        kept_off = {r.first for r in task.relations if r.kind == "until"}
+        kept_off = {r.first for r in task.relations if r.kind == RelationKind.UNTIL}
         others = [i for i in free if i not in always and i not in kept_off]
         if any(not negated[i] for i in others) or kept_off & set(free):
             # "get the key without touching the stove": a negated task beside a goal is most
@@ -673,14 +675,14 @@ class Session:
             beside = {i for i in others if negated[i]}
             if self.untimed:  # no time question can tell it apart from a later "not A": a constraint,
                 # unless the sentence times it against another task ("not A before B")
-                timed = {i for r in task.relations if r.kind in ("before", "after", "until", "once") for i in (r.first, r.second)}
+                timed = {i for r in task.relations if r.kind in _TIMING for i in (r.first, r.second)}
                 task.constraints |= beside - timed
             else:
                 task.optional_constraints |= beside
         else:
             task.constraints |= {i for i in others if negated[i]}  # only negated tasks: all constraints
         held = {t.clause for t in understanding.times if t.kind == "for" and t.clause is not None}
-        lasting = {r.first for r in task.relations if r.kind in ("until", "while")}  # kept until: the until says
+        lasting = {r.first for r in task.relations if r.kind in LASTING}  # kept until: the until says
         held |= {c.index for c in clauses if c.persists and c.index not in lasting}
         task.stays = {i for i in free if i in held and i not in always and not negated[i]} | reached_kept
         task.any_order = understanding.any_order
@@ -703,7 +705,7 @@ class Session:
                  if a in index_of and b in index_of]
         held = task.constraints | task.optional_constraints  # a constraint holds throughout: no order
         for relation in task.relations:
-            if relation.kind != "and" or task.any_order or {relation.first, relation.second} & held:
+            if relation.kind != RelationKind.AND or task.any_order or {relation.first, relation.second} & held:
                 continue  # ("in any order": nothing to ask)
             a, b = task.literals[relation.first], task.literals[relation.second]
             if a == b:  # two clauses that say one thing: neither comes first (never "should A happen before A?")
@@ -1001,7 +1003,7 @@ def _eventual_until(formula: Formula) -> bool:
 
 def _conditions(understanding: Understanding) -> set[int]:
     """The clauses that are conditions ("if A, ...", and A again for its "else")."""
-    return {k.first for k in understanding.connectives if k.kind in ("if", "else")}
+    return {k.first for k in understanding.connectives if k.kind in (RelationKind.IF, RelationKind.ELSE)}
 
 
 def _seconds(value: int | float) -> str:

@@ -15,6 +15,7 @@ from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from contextvars import ContextVar
 from dataclasses import dataclass, fields, is_dataclass
+from enum import Enum
 
 _STEPS: ContextVar[list | None] = ContextVar("dialoguestl_trace", default=None)
 # (fields that repeat another's information in another form: token indices beside the text)
@@ -82,6 +83,8 @@ def _plain(value) -> object:
         return [_plain(v) for v in value]
     if isinstance(value, (set, frozenset)):
         return sorted(map(repr, value))
+    if isinstance(value, Enum):  # (a relation's kind, a role: shown as the word it is)
+        return value.value
     return value
 
 

@@ -28,6 +28,7 @@ from dialoguestl.nl.split import RawClause, SplitSentence, TimeBound, main_verb,
 from dialoguestl.nl.trace import watcher
 from dialoguestl.nl.vocabulary import Vocabulary
 from dialoguestl.stl import Atom
+from dialoguestl.stl.relations import LASTING, PLAIN, RelationKind
 
 CONFIDENCE_THRESHOLD = 0.3
 PRONOUN_MARGIN = 0.2  # how much surer another reading of a pronoun must be than the nearest
@@ -99,7 +100,7 @@ class Connective:
     roles (condition -> consequence, main U subordinate, earlier then later)."""
 
     text: str
-    kind: str
+    kind: RelationKind
     operator: str
     confidence: float
     certain: bool  # the lexicon and parse fix it
@@ -214,9 +215,9 @@ class LanguageModel:
         self.repairer = Repairer(self.nlp, self.lexicon)
         self.embedder = embedder or shared_embedder()
         data = json.loads(resources.files("dialoguestl.nl").joinpath("data/operators.json").read_text())
-        self.kind_operator = {kind: entry["operator"] for kind, entry in data["kinds"].items()}
+        self.kind_operator = {RelationKind(kind): entry["operator"] for kind, entry in data["kinds"].items()}
         prototypes = [(kind, text) for kind, entry in data["kinds"].items() for text in entry["prototypes"]]
-        self.prototype_kinds = [kind for kind, _ in prototypes]
+        self.prototype_kinds = [RelationKind(kind) for kind, _ in prototypes]
         self.prototype_vectors = self.embedder.embed([text for _, text in prototypes])
 
     @cached_property
@@ -227,7 +228,7 @@ class LanguageModel:
     def tokens(self, text: str) -> str:
         return " ".join(token.text for token in self.nlp.tokenizer(text))
 
-    def kind_of(self, text: str) -> tuple[str, float]:
+    def kind_of(self, text: str) -> tuple[RelationKind, float]:
         """The connective kind nearest in embedding to ``text`` and a softmax confidence."""
         similarity = self.prototype_vectors @ self.embedder.embed([text])[0]
         kinds = sorted(set(self.prototype_kinds))
@@ -388,21 +389,23 @@ class DomainLanguage:
         connectives = self._connectives(raw, mapping)
         relate = watcher("relate", lambda: {"clause": [_shown(c) for c in kept], "connective": connectives})
         if raw.together:  # "A and B at the same time": A while B
-            connectives = tuple(replace(k, kind="while", operator=self.model.kind_operator["while"]) if k.kind == "and"
+            during = self.model.kind_operator[RelationKind.WHILE]
+            connectives = tuple(replace(k, kind=RelationKind.WHILE, operator=during) if k.kind == RelationKind.AND
                                 else k for k in connectives)
         relate("together")
-        kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator["before"], self._opposite)
+        kept, connectives, freed = _not_until(kept, connectives, self.model.kind_operator[RelationKind.BEFORE],
+                                              self._opposite)
         relate("not_until")
-        connectives = _only_after(kept, connectives, self.model.kind_operator["before"])
+        connectives = _only_after(kept, connectives, self.model.kind_operator[RelationKind.BEFORE])
         relate("only_after")
-        kept, connectives = _unless(kept, connectives, self.model.kind_operator["if"])
+        kept, connectives = _unless(kept, connectives, self.model.kind_operator[RelationKind.IF])
         relate("unless")
         kept = _parallel_conditions(kept, connectives, self._opposite)
         relate("parallel_conditions")
-        connectives = _either_way(kept, connectives, self._opposite, self.model.kind_operator["and"])
+        connectives = _either_way(kept, connectives, self._opposite, self.model.kind_operator[RelationKind.AND])
         relate("either_way")
         kept, connectives, merged = _merge_repeats(kept, connectives, self._opposite,
-                                                   until_operator=self.model.kind_operator["until"])
+                                                   until_operator=self.model.kind_operator[RelationKind.UNTIL])
         relate("merge_repeats")
 
         def final(raw_index: int | None) -> int | None:  # a raw clause's index among those kept at last
@@ -739,7 +742,7 @@ class DomainLanguage:
             opened_first = position > 0 and raw.clauses[kept[position - 1]].first and not forward
             if clause.marker == "after" and position > 0 and (coordinated and following is None or opened_first):
                 # "open the box and after you take the key": nothing follows to come after it
-                kind, text = "then", " ".join(filter(None, (clause.joiner_text, clause.marker_text)))
+                kind, text = RelationKind.THEN, " ".join(filter(None, (clause.joiner_text, clause.marker_text)))
             elif clause.marker:
                 kind, text = clause.marker, clause.marker_text
             elif clause.joiner and position > 0:
@@ -750,33 +753,35 @@ class DomainLanguage:
                 certain = False
             elif position > 0 and not attached_forward:
                 # "do this, do that": a list of steps; in any order, a list of things to do
-                kind, text, certain = ("and", ",", True) if raw.any_order else ("then", ",", False)
+                kind, text, certain = ((RelationKind.AND, ",", True) if raw.any_order
+                                       else (RelationKind.THEN, ",", False))
             attached_forward = forward
             if kind is None:
                 continue
             confidence = 1.0 if certain else (confidence if clause.connective_unknown else 0.5)
-            operator = self.model.kind_operator["if" if kind == "consequence" else kind]
+            kind = RelationKind(kind)
+            operator = self.model.kind_operator[RelationKind.IF if kind == RelationKind.CONSEQUENCE else kind]
             if clause.marker:
                 if position == 0 and following is None:
                     continue
                 main = mapping[kept[position + 1]] if forward else mapping[kept[position - 1]]
                 first, second = _roles(kind, main, new)
-                if kind == "if":
+                if kind == RelationKind.IF:
                     last_condition = first
-                elif kind == "unless":  # "unless A, B; otherwise C": A is the condition (see _unless)
+                elif kind == RelationKind.UNLESS:  # "unless A, B; otherwise C": A is the condition (see _unless)
                     last_condition = second
-            elif kind == "else" and last_condition is not None:
+            elif kind == RelationKind.ELSE and last_condition is not None:
                 first, second = last_condition, new
-            elif kind == "else":  # "do this, or else that" with no condition: a choice
-                kind, operator = "or", self.model.kind_operator["or"]
+            elif kind == RelationKind.ELSE:  # "do this, or else that" with no condition: a choice
+                kind, operator = RelationKind.OR, self.model.kind_operator[RelationKind.OR]
                 first, second = mapping[kept[position - 1]], new
-            elif clause.beforehand and kind in ("and", "then"):  # "do A, but B beforehand": B before A
-                kind, operator = "before", self.model.kind_operator["before"]
+            elif clause.beforehand and kind in PLAIN:  # "do A, but B beforehand": B before A
+                kind, operator = RelationKind.BEFORE, self.model.kind_operator[RelationKind.BEFORE]
                 first, second = new, mapping[kept[position - 1]]
             else:
                 first, second = mapping[kept[position - 1]], new
             out.append(Connective(text, kind, operator, confidence, certain, first, second))
-        return _serial_or(out, self.model.kind_operator["or"], raw.choice)
+        return _serial_or(out, self.model.kind_operator[RelationKind.OR], raw.choice)
 
 
 @dataclass(frozen=True)
@@ -838,7 +843,7 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
     have the key" keeps the door open until then (see ``_merge_repeats``)."""
     clauses = list(clauses)
     out, freed = [], set()
-    conditions = {k.first for k in connectives if k.kind == "if"}
+    conditions = {k.first for k in connectives if k.kind == RelationKind.IF}
 
     def undoes_earlier(index: int) -> bool:
         undone = opposite(clauses[index].top.atom) if opposite and clauses[index].top.atom is not None else None
@@ -847,12 +852,12 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
             for c in clauses)
 
     for k in connectives:
-        if k.kind in ("until", "before") and clauses[k.first].negated and not undoes_earlier(k.first) and not (
-                clauses[k.first].locative):  # "stay out of the rug until you sit": kept away until then
+        if k.kind in (RelationKind.UNTIL, RelationKind.BEFORE) and clauses[k.first].negated and not undoes_earlier(
+                k.first) and not clauses[k.first].locative:  # "stay out of the rug until you sit": kept away until then
             clauses[k.first] = replace(clauses[k.first], negated=False, adverbs=tuple(
                 a for a in clauses[k.first].adverbs if a != "G"))
             freed.add(k.first)
-            k = replace(k, kind="before", operator=before, first=k.second, second=k.first, denied=True)
+            k = replace(k, kind=RelationKind.BEFORE, operator=before, first=k.second, second=k.first, denied=True)
         out.append(k)
     return clauses, tuple(out), freed
 
@@ -862,7 +867,7 @@ def _parallel_conditions(clauses: list[Clause], connectives: tuple[Connective, .
     condition that reads as the first one's state, with another thing to do, is more likely
     its opposite, when that is among its readings (the same condition twice would leave the
     second order never done)."""
-    conditions = [k for k in connectives if k.kind == "if"]
+    conditions = [k for k in connectives if k.kind == RelationKind.IF]
     clauses = list(clauses)
     for before, k in zip(conditions, conditions[1:]):
         first, second = clauses[before.first], clauses[k.first]
@@ -882,7 +887,7 @@ def _either_way(clauses: list[Clause], connectives: tuple[Connective, ...], oppo
     between two conditionals whose conditions are opposites (one atom and its opposite, or
     one atom said and denied) is no choice: whichever holds, its order is to be done. Both
     hold, as with "and"."""
-    condition = {part: k.first for k in connectives if k.kind == "if" for part in (k.first, k.second)}
+    condition = {part: k.first for k in connectives if k.kind == RelationKind.IF for part in (k.first, k.second)}
 
     def state(index: int):
         clause = clauses[index]
@@ -895,8 +900,8 @@ def _either_way(clauses: list[Clause], connectives: tuple[Connective, ...], oppo
         return atom == other and negated != denied or negated == denied and opposite(atom) == other
 
     return tuple(
-        replace(k, kind="and", operator=and_operator)
-        if k.kind == "or" and k.first in condition and k.second in condition
+        replace(k, kind=RelationKind.AND, operator=and_operator)
+        if k.kind == RelationKind.OR and k.first in condition and k.second in condition
         and condition[k.first] != condition[k.second] and opposites(condition[k.first], condition[k.second]) else k
         for k in connectives)
 
@@ -915,22 +920,22 @@ def _unless(clauses: list[Clause], connectives: tuple[Connective, ...], if_opera
     """"Unless A, do B", "do B unless A": if not A, do B (a condition on the opposite of A).
     "Do B unless A, in which case C": if A, C, else B."""
     clauses = list(clauses)
-    consequence = {k.first: k for k in connectives if k.kind == "consequence"}  # the clause it follows
-    answered = {k.second for k in connectives if k.kind == "unless" and k.second in consequence}
+    consequence = {k.first: k for k in connectives if k.kind == RelationKind.CONSEQUENCE}  # the clause it follows
+    answered = {k.second for k in connectives if k.kind == RelationKind.UNLESS and k.second in consequence}
     out = []
     for k in connectives:
-        if k.kind == "consequence":
+        if k.kind == RelationKind.CONSEQUENCE:
             if k.first not in answered:  # no "unless" before it: the next thing to do
-                out.append(replace(k, kind="then", operator="&"))
+                out.append(replace(k, kind=RelationKind.THEN, operator="&"))
             continue
-        if k.kind == "unless" and k.second in answered:  # if A, C; else B
-            out += [replace(consequence[k.second], kind="if", operator=if_operator),
-                    replace(k, kind="else", operator=if_operator, first=k.second, second=k.first)]
+        if k.kind == RelationKind.UNLESS and k.second in answered:  # if A, C; else B
+            out += [replace(consequence[k.second], kind=RelationKind.IF, operator=if_operator),
+                    replace(k, kind=RelationKind.ELSE, operator=if_operator, first=k.second, second=k.first)]
             continue
-        if k.kind == "unless":  # roles: first the main clause B, second A
+        if k.kind == RelationKind.UNLESS:  # roles: first the main clause B, second A
             condition = clauses[k.second]
             clauses[k.second] = replace(condition, negated=not condition.negated)
-            k = replace(k, kind="if", operator=if_operator, first=k.second, second=k.first)
+            k = replace(k, kind=RelationKind.IF, operator=if_operator, first=k.second, second=k.first)
         out.append(k)
     return clauses, tuple(out)
 
@@ -942,9 +947,10 @@ def _only_after(clauses: list[Clause], connectives: tuple[Connective, ...], befo
     then, "not the cube until the lamp" (denied): the demonstrations say which."""
     out = []
     for k in connectives:
-        if k.kind in ("after", "once") and set(lexicon()["only_markers"]) & {*k.text.split(), *clauses[k.second].text.split()}:
+        if k.kind in (RelationKind.AFTER, RelationKind.ONCE) and set(lexicon()["only_markers"]) & {
+                *k.text.split(), *clauses[k.second].text.split()}:
             allowed = set(lexicon()["permission"]["words"]) & set(clauses[k.second].text.split())
-            k = replace(k, kind="before", operator=before, denied=bool(allowed) or k.denied)
+            k = replace(k, kind=RelationKind.BEFORE, operator=before, denied=bool(allowed) or k.denied)
         out.append(k)
     return tuple(out)
 
@@ -960,9 +966,9 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
     ``opposite`` gives an atom's). Not when an order's condition follows another's
     consequent: "when A, do B; when B holds, do C" has two conditionals."""
     merged = {c.index: c.index for c in clauses} if merged is None else merged
-    consequents = {k.second for k in connectives if k.kind == "if"}
-    conditions = {k.first for k in connectives if k.kind == "if"}
-    lasting = {k.first for k in connectives if k.kind in ("until", "while")}
+    consequents = {k.second for k in connectives if k.kind == RelationKind.IF}
+    conditions = {k.first for k in connectives if k.kind == RelationKind.IF}
+    lasting = {k.first for k in connectives if k.kind in LASTING}
 
     def same_state(a: Clause, b: Clause) -> bool:
         if a.top.atom is None or b.top.atom is None:
@@ -978,7 +984,7 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         """Both in the same role towards one other clause: "before taking the cube, open the
         gate, and keep it open until the cube is in your hands" (the cube after the gate,
         both times); not "go to A, then B, then A again" (before B, and after it)."""
-        told = [k for k in connectives if k.kind not in ("if", "else", "or")]
+        told = [k for k in connectives if k.kind not in (RelationKind.IF, RelationKind.ELSE, RelationKind.OR)]
         return any(
             (k.first, o.first) == (a.index, b.index) and k.second == o.second
             or (k.second, o.second) == (a.index, b.index) and k.first == o.first
@@ -1005,9 +1011,9 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
         kept_until = lasts and b.persists and not neighbours_only(a, b) and not any(
             k.first == drop and k.second > drop and same_state(a, by_index[k.second]) for k in connectives)
         connectives = tuple(
-            replace(k, kind="until", operator=until_operator) if kept_until and k.first == drop and k.second > drop
-            and k.kind in ("then", "and") and not by_index[k.second].negated else k for k in connectives)
-        lasting = {k.first for k in connectives if k.kind in ("until", "while")}
+            replace(k, kind=RelationKind.UNTIL, operator=until_operator)
+            if kept_until and k.first == drop and k.second > drop and k.kind in PLAIN and not by_index[k.second].negated else k for k in connectives)
+        lasting = {k.first for k in connectives if k.kind in LASTING}
         # a state said to last until something: the until says so, it is not kept a while
         persists = a.persists or (b.persists and b.index not in lasting)
         adverbs = tuple(dict.fromkeys(a.adverbs + b.adverbs))  # "leave it shut, never open it": always
@@ -1033,6 +1039,8 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
     return clauses, connectives, merged
 
 
+_ORDERING = frozenset({RelationKind.THEN, RelationKind.BEFORE, RelationKind.AFTER, RelationKind.ONCE, RelationKind.IF,
+                       RelationKind.UNTIL})  # the kinds that put one clause before the other
 _ANCHORS = ("after", "once")  # "..., the sink within 6 seconds after the box is open": when it is counted from
 _CHECK_VERBS = frozenset(v for v in lexicon()["checking"]["verbs"] if " " not in v)
 _MOTION_VERBS = frozenset(v for v in lexicon()["motion_verbs"] if " " not in v)
@@ -1121,7 +1129,7 @@ def _restated_conditionals(understanding: Understanding) -> list[int]:
 
     said, again = set(), []
     for k in understanding.connectives:
-        if k.kind != "if":
+        if k.kind != RelationKind.IF:
             continue
         pair = (state(k.first), state(k.second))
         if pair in said and pair[0][0] is not None and pair[1][0] is not None:
@@ -1133,9 +1141,9 @@ def _restated_conditionals(understanding: Understanding) -> list[int]:
 def _waits_for(k: Connective) -> int | None:
     """The clause an until or a before waits for: "A until B", "A before B" (kept till B),
     "not B until A" (read as "A before B", denied)."""
-    if k.kind == "until":
+    if k.kind == RelationKind.UNTIL:
         return k.second
-    if k.kind == "before":
+    if k.kind == RelationKind.BEFORE:
         return k.first if k.denied else k.second
     return None
 
@@ -1144,14 +1152,13 @@ def _one_relation_a_pair(connectives: tuple[Connective, ...]) -> tuple[Connectiv
     """Of the relations between one pair of clauses, the one that says most: "open the door
     before you take the cube, and keep it open until you have it" leaves "before" and
     "until" (and an "and") between the door and the cube; "and" says least."""
-    plain = ("and", "then")
     out = []
     for k in connectives:
         pair = {k.first, k.second}
         rivals = [o for o in out if {o.first, o.second} == pair]
         if not rivals:
             out.append(k)
-        elif all(o.kind in plain for o in rivals) and k.kind not in plain:
+        elif all(o.kind in PLAIN for o in rivals) and k.kind not in PLAIN:
             out = [o for o in out if {o.first, o.second} != pair] + [k]
     return tuple(out)
 
@@ -1196,21 +1203,21 @@ def _serial_or(connectives: list[Connective], operator: str, choice: bool) -> tu
     "one of these: ..." every item of the list is an alternative ("A, B and C" too)."""
     out = list(connectives)
     if choice:
-        return tuple(replace(k, kind="or", operator=operator, confidence=1.0, certain=True)
-                     if (k.text == "," and not k.certain) or k.kind in ("and", "then") else k for k in out)
+        return tuple(replace(k, kind=RelationKind.OR, operator=operator, confidence=1.0, certain=True)
+                     if (k.text == "," and not k.certain) or k.kind in PLAIN else k for k in out)
     for i, k in enumerate(out):
-        if k.kind != "or":
+        if k.kind != RelationKind.OR:
             continue
         j = i - 1
         while j >= 0 and out[j].text == "," and not out[j].certain and out[j].second == out[j + 1].first:
-            out[j] = replace(out[j], kind="or", operator=operator, confidence=1.0, certain=True)
+            out[j] = replace(out[j], kind=RelationKind.OR, operator=operator, confidence=1.0, certain=True)
             j -= 1
     return tuple(out)
 
 
 def _roles(kind: str, main: int, sub: int) -> tuple[int, int]:
     """(first, second) of a subordinate relation: the order its operator reads them."""
-    if kind in ("after", "once", "if"):
+    if kind in (RelationKind.AFTER, RelationKind.ONCE, RelationKind.IF):
         return sub, main  # after/once B, A: B then A; if B, A: B -> A
     return main, sub  # A before/until/unless/while B
 
@@ -1220,9 +1227,9 @@ def _order(clauses: Sequence[Clause], connectives: Sequence[Connective]) -> tupl
     pairs = []
     known = True
     for k in connectives:
-        if k.kind in ("then", "before", "after", "once", "if", "until"):
+        if k.kind in _ORDERING:
             pairs.append((k.first, k.second))
-        elif k.kind == "and":
+        elif k.kind == RelationKind.AND:
             firsts = [c.index for c in clauses if c.first and c.index in (k.first, k.second)]
             if firsts:
                 other = k.second if firsts[0] == k.first else k.first

@@ -31,6 +31,7 @@ from dialoguestl.stl import (
     Always, And, Atom, Eventually, Formula, Implies, Interval, Not, Or, Param, Until, canonical, flattened,
 )
 from dialoguestl.stl.ast import map_children
+from dialoguestl.stl.relations import RelationKind, Shape
 
 COMMUTATIVE = {"&", "|"}
 MAX_ENUMERATED = 4  # goals; past this the trees are too many and the connectives decide
@@ -38,14 +39,15 @@ MAX_ENUMERATED = 4  # goals; past this the trees are too many and the connective
 # constraint. The subordinate clause is the relation's first for these kinds, its second for
 # "while" (see the language layer's roles). "A while avoiding B" has no guard: B itself is
 # the constraint.
-GUARDS = {"if": "first", "once": "first", "after": "first", "while": "second"}
+GUARDS = {RelationKind.IF: "first", RelationKind.ONCE: "first", RelationKind.AFTER: "first",
+          RelationKind.WHILE: "second"}
 
 
 @dataclass(frozen=True)
 class Relation:
     """What a connective says about two literals (by index), in its own roles."""
 
-    kind: str  # and, then, before, after, once, if, else, or, until, unless, while
+    kind: RelationKind
     first: int
     second: int
     denied: bool = False  # "do not B until/before A" (kind before): also `!B U A`
@@ -249,7 +251,7 @@ def _readings(problem: Problem, constraints: frozenset[int]) -> Iterator[tuple[F
     while shared:
         shared = False
         for r in problem.relations:
-            if r.kind in ("or", "and") and r.first in constraints and r.second in constraints:
+            if r.kind in (RelationKind.OR, RelationKind.AND) and r.first in constraints and r.second in constraints:
                 for a, b in ((r.first, r.second), (r.second, r.first)):
                     if a in guards and b not in guards:
                         guards[b], shared = guards[a], True
@@ -316,7 +318,7 @@ def _operator_variants(operators: list[str], relations: list[Relation]) -> Itera
     "before you open the box, go to (6,3)" may keep the first until the second (the paper's
     reading) or only put it first (a sequence)."""
     yield tuple(operators)
-    if not any(r.kind == "before" for r in relations):
+    if not any(r.kind == RelationKind.BEFORE for r in relations):
         return
     untils = [i for i, op in enumerate(operators) if op == "U"]
     for count in range(1, len(untils) + 1):
@@ -329,7 +331,7 @@ def _operators_among(problem: Problem, goals: set[int]) -> list[str]:
     with ``&`` to one fewer than the goals."""
     operators, position = [], 0
     for r in problem.relations:
-        count = 2 if r.kind == "else" else 1
+        count = 2 if r.kind == RelationKind.ELSE else 1
         if r.first in goals and r.second in goals:
             operators += problem.operators[position: position + count]
         position += count
@@ -346,7 +348,7 @@ def _connective_readings(problem: Problem, goals: tuple[int, ...], slots: list[F
     for i in reversed(goals[:-1]):
         chain = And((slots[i], Eventually(Interval(), chain)))
     kinds = {r.kind for r in problem.relations}
-    if kinds <= {"or", "unless"} and kinds:
+    if kinds <= {RelationKind.OR, RelationKind.UNLESS} and kinds:
         yield Eventually(Interval(), Or(tuple(slots[i] for i in goals)))
     if problem.any_order:
         yield And(tuple(Eventually(Interval(), slots[i]) for i in goals))
@@ -450,7 +452,7 @@ def prior(formula: Formula, problem: Problem) -> float:
     for relation in problem.relations:
         a, b = placeholder(relation.first), placeholder(relation.second)
         shape = _shape(formula, a, b)
-        kind = "any order" if relation.kind == "and" and problem.any_order else relation.kind
+        kind = RelationKind.ANY_ORDER if relation.kind == RelationKind.AND and problem.any_order else relation.kind
         score += _PRIORS.get(kind, {}).get(shape, 0.0)
     if problem.any_order:  # "in any order": a shape that puts any two of them in an order says more than was said
         present = [placeholder(i) for i in range(len(problem.literals))]
@@ -470,18 +472,19 @@ STAY = 0.8  # a goal the sentence says to keep ("for 5 seconds"), kept
 UNSAID_ORDER = 0.5  # "in any order", and yet two of them ordered
 # relation kind -> the shape the words mean -> score
 _PRIORS = {
-    "then": {"a&Fb": 2, "a&Gb": 2.2, "a&b": 1},
-    "after": {"a&Fb": 2, "a&Gb": 2.2, "a&b": 1},
-    "once": {"a&Fb": 2, "a&Gb": 2.2, "a->Fb": 1, "a&b": 1},
-    "any order": {"Fa&Fb": 3, "a&Fb": 1, "b&Fa": 1, "a&b": 1},
-    "and": {"a&Fb": 1.5, "b&Fa": 1.5, "a&b": 1.2, "Fa&Fb": 1.0},
-    "while": {"a&b": 2},
-    "before": {"aUb": 2, "aUb@top": 1.9, "a&Fb": 1, "!bUa": 2},  # (an eventual until is read first)
-    "until": {"aUb": 2, "aUb@top": 2.2, "a&Fb": 1},
-    "if": {"a->Fb": 2, "a->b": 1},
-    "else": {"a->Fb": 2, "a->b": 1},
-    "or": {"a|b": 2},
-    "unless": {"a|b": 2},
+    RelationKind.THEN: {Shape.A_THEN_B: 2, Shape.A_THEN_KEEP_B: 2.2, Shape.AT_ONCE: 1},
+    RelationKind.AFTER: {Shape.A_THEN_B: 2, Shape.A_THEN_KEEP_B: 2.2, Shape.AT_ONCE: 1},
+    RelationKind.ONCE: {Shape.A_THEN_B: 2, Shape.A_THEN_KEEP_B: 2.2, Shape.IF_A_THEN_LATER_B: 1, Shape.AT_ONCE: 1},
+    RelationKind.ANY_ORDER: {Shape.BOTH: 3, Shape.A_THEN_B: 1, Shape.B_THEN_A: 1, Shape.AT_ONCE: 1},
+    RelationKind.AND: {Shape.A_THEN_B: 1.5, Shape.B_THEN_A: 1.5, Shape.AT_ONCE: 1.2, Shape.BOTH: 1.0},
+    RelationKind.WHILE: {Shape.AT_ONCE: 2},
+    RelationKind.BEFORE: {Shape.A_UNTIL_B: 2, Shape.A_UNTIL_B_FROM_START: 1.9, Shape.A_THEN_B: 1,
+                          Shape.NOT_B_UNTIL_A: 2},  # (an eventual until is read first)
+    RelationKind.UNTIL: {Shape.A_UNTIL_B: 2, Shape.A_UNTIL_B_FROM_START: 2.2, Shape.A_THEN_B: 1},
+    RelationKind.IF: {Shape.IF_A_THEN_LATER_B: 2, Shape.IF_A_THEN_B: 1},
+    RelationKind.ELSE: {Shape.IF_A_THEN_LATER_B: 2, Shape.IF_A_THEN_B: 1},
+    RelationKind.OR: {Shape.EITHER: 2},
+    RelationKind.UNLESS: {Shape.EITHER: 2},
 }
 
 
@@ -490,38 +493,38 @@ def _kept_parts(formula: Formula) -> tuple[Formula, ...]:
     return formula.args if isinstance(formula, And) else (formula,)
 
 
-def _shape(formula: Formula, a: Formula, b: Formula) -> str | None:
+def _shape(formula: Formula, a: Formula, b: Formula) -> Shape | None:
     """How ``a`` and ``b`` are combined where they meet."""
     if isinstance(formula, Until) and a in _kept_parts(formula.left) and formula.right == b:
-        return "aUb@top"  # from the start
+        return Shape.A_UNTIL_B_FROM_START  # from the start
     for node in _nodes(formula):
         match node:
             case Until(_, left, right) if a in _kept_parts(left) and right == b:
-                return "aUb"
+                return Shape.A_UNTIL_B
             case Until(_, left, right) if Not(b) in _kept_parts(left) and right == a:
-                return "!bUa"  # b kept off until a (from the start, or beside other goals)
+                return Shape.NOT_B_UNTIL_A  # b kept off until a (from the start, or beside other goals)
             case Implies(left, right) if left == a and (right == b or right == Eventually(right.interval, b)
                                                            if isinstance(right, Eventually) else right == b):
-                return "a->Fb" if isinstance(right, Eventually) else "a->b"
+                return Shape.IF_A_THEN_LATER_B if isinstance(right, Eventually) else "a->b"
             case Or(args) if a in args and b in args:
-                return "a|b"
+                return Shape.EITHER
             case And(args):
                 if a in args and b in args:
-                    return "a&b"
+                    return Shape.AT_ONCE
                 if a in args and any(isinstance(x, Always) and x.arg == b for x in args):
-                    return "a&Gb"
+                    return Shape.A_THEN_KEEP_B
                 if a in args and any(isinstance(x, Eventually) and _contains(x, b) for x in args):
-                    return "a&Fb"
+                    return Shape.A_THEN_B
                 if b in args and any(isinstance(x, Eventually) and _contains(x, a) for x in args):
-                    return "b&Fa"
+                    return Shape.B_THEN_A
                 # (an until brings about what it waits for: "not B until A, and C" reaches A and C apart)
                 if any(isinstance(x, (Eventually, Until)) and _contains(x, a) and not _contains(x, b) for x in args) \
                         and any(isinstance(y, (Eventually, Until)) and _contains(y, b) and not _contains(y, a)
                                 for y in args):
-                    return "Fa&Fb"
+                    return Shape.BOTH
                 if any(isinstance(x, Implies) and _contains(x, a) and not _contains(x, b) for x in args) and any(
                         isinstance(y, Implies) and _contains(y, b) and not _contains(y, a) for y in args):
-                    return "a&b"  # "do A when B, and C when D": the two conditionals side by side
+                    return Shape.AT_ONCE  # "do A when B, and C when D": the two conditionals side by side
     return None
 
 
