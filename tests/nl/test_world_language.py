@@ -102,15 +102,27 @@ def test_going_to_one_room_then_another_is_two_trips(cleanup_read):
     assert result.order == ((0, 1),)
 
 
-def test_a_bang_denies(cleanup_read):
-    result = cleanup_read("!blue until green")  # "not blue until green": blue kept off until green
-    assert atoms(result) == ["robotIn(blue)", "robotIn(green)"]
-    assert [(k.kind, k.first, k.second, k.denied) for k in result.connectives] == [("before", 1, 0, True)]
+@pytest.mark.parametrize("sentence, target", [
+    ("!blue until green", "!robotIn(blue) U[0,inf] robotIn(green)"),  # a bang denies
+    ("blue / never yellow", "F[0,inf](robotIn(blue)) & G[0,inf](!robotIn(yellow))"),
+    ("red > green > blue", "F[0,inf](robotIn(red) & F[0,inf](robotIn(green) & F[0,inf](robotIn(blue))))"),
+    ("the robot makes it to the yellow room", "F[0,inf](robotIn(yellow))"),
+])
+def test_typed_shorthand_and_idioms_are_read_by_the_beam_without_a_rewrite(sentence, target):
+    """Once rewrites of their own ("!" as "not", "/" before a denial as a comma, ">" as an
+    arrow, "make it to" as "reach"), now read from the sentence as typed."""
+    from dialoguestl.dialogue import OracleUser, Session
+    from dialoguestl.rl.planner import plan
+    from dialoguestl.stl import canonical, parse
+
+    world = load_domain("cleanup")
+    walk = list(plan(world, parse(target)).actions)
+    result = Session(world, sentence, [walk], OracleUser(parse(target), world)).run()
+    assert canonical(result.formula) == canonical(parse(target)) and not result.exchanges
 
 
 @pytest.mark.parametrize("sentence, negated", [
     ("blue/green then yellow", [False, False, False]),
-    ("blue / never yellow", [False, True]),
 ])
 def test_typed_shorthand(cleanup_read, sentence, negated):
     assert [c.negated for c in cleanup_read(sentence).clauses] == negated
