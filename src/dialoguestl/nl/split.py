@@ -455,8 +455,6 @@ def _assemble(doc: Doc, segments: list[dict], lexicon: Lexicon, vocabulary: Voca
     watch("_elliptical_conditions")
     _topic_states(doc, clauses, vocabulary)
     watch("_topic_states")
-    _shared_subjects(doc, clauses, vocabulary)
-    watch("_shared_subjects")
     _going_to(doc, clauses)
     watch("_going_to")
     _share_verbs(doc, clauses, vocabulary)
@@ -693,30 +691,6 @@ def _place_words(doc: Doc, tokens: list[int], start: int) -> int:
             or doc[tokens[end]].dep_ in ("amod", "compound")):
         end += 1
     return end
-
-
-def _shared_subjects(doc: Doc, clauses: list[RawClause], vocabulary: Vocabulary) -> None:
-    """"The box must be shut and stay shut until ...", "the stove should be put out and remain
-    off": a verb joined to another by "and", with no subject, object or thing of its own,
-    that says how something is (a state word after it), is said of the thing the other
-    verb's subject names."""
-    for before, clause in zip(clauses, clauses[1:]):
-        index = main_verb(doc, clause.tokens)
-        # ("remain off": the verb that says it lasts is read apart, the state is the clause)
-        verb = doc[index] if index is not None else doc[clause.tokens[0]].head
-        if verb.pos_ != "VERB" or verb.dep_ != "conj" or verb.head.i not in before.tokens or clause.marker \
-                or before.marker:  # ("..., before the box is shut, and not opened again": the parse may join either)
-            continue
-        words = [doc[i] for i in clause.tokens]
-        if any(t.lower_ in vocabulary.things or t.dep_ in ("nsubj", "nsubjpass", "dobj", "expl") for t in words):
-            continue
-        if not any(t.i > verb.i and (t.pos_ == "ADJ" or t.lower_ in _WORDS["state_particles"]) for t in words):
-            continue
-        subject = next((c for c in verb.head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
-        if subject is None or subject.lower_ not in vocabulary.things or subject.lower_ in _WORDS["actors"]:
-            continue
-        named = next((chunk for chunk in doc.noun_chunks if chunk.root == subject), None)
-        clause.text = f"{(named or subject).text.lower()} {clause.text}"
 
 
 def _says_a_state(doc: Doc, clause: RawClause, vocabulary: Vocabulary) -> bool:
