@@ -22,11 +22,14 @@ def test_the_priors_score_each_kind_by_the_shapes_it_means():
 
 def test_a_formula_joins_two_parts_in_a_named_shape():
     a, b = placeholder(0), placeholder(1)
+
     def shape(text):
-        return _shape(parse(text.replace("a", str(a)).replace("b", str(b))), a, b)
-    assert shape("F[0,inf](a & F[0,inf](b))") == Shape.A_THEN_B
-    assert shape("a U[0,inf] b") == Shape.A_UNTIL_B_FROM_START
-    assert shape("F[0,inf](a) & F[0,inf](b)") == Shape.BOTH
+        return _shape(parse(text.format(a=a, b=b)), a, b)
+
+    assert shape("F[0,inf]({a} & F[0,inf]({b}))") == Shape.A_THEN_B
+    assert shape("{a} U[0,inf] {b}") == Shape.A_UNTIL_B_FROM_START
+    assert shape("F[0,inf]({a}) & F[0,inf]({b})") == Shape.BOTH
+    assert shape("F[0,inf]({a} | {b})") == Shape.EITHER
 
 
 def test_the_trace_shows_a_kind_as_its_word():

@@ -56,7 +56,6 @@ from dialoguestl.synth.candidates import (
 from dialoguestl.synth.select import Example, Examples, simplify
 
 MAX_LABELS = 3
-_TIMING = frozenset({RelationKind.BEFORE, RelationKind.AFTER, RelationKind.UNTIL, RelationKind.ONCE})  # a time between
 SHOWN = 6  # candidates named in "ruled out"
 MAX_STEPS_PAST_DONE = 3  # a demonstration may go on this many steps after the task is done
 MAX_TIME_ASKS = 3  # a bound the demonstrations contradict is asked again, at most this often
@@ -77,6 +76,7 @@ MAX_ASIDE = 2  # things set aside at once that are asked about (each of their ro
 MAX_PARAPHRASES = 2  # a phrase not understood is asked again once, in other words, then the session stops
 BEAM = 12
 MAX_PROBE_PLACES = 120  # where a behaviour to label may differ from the demonstrations, at most
+_TIMING = frozenset({RelationKind.BEFORE, RelationKind.AFTER, RelationKind.UNTIL, RelationKind.ONCE})  # timed against
 
 
 class SessionError(ValueError):
@@ -275,15 +275,10 @@ class Session:
         """The scorer's reading if the rules' result leaves a thing said unused, is
         ruled out, or is far less likely; None to keep the rules' result."""
         readings = self._started(self.language.readings(lifted), lifted)
-        if not self.untimed:  # a reading that gives a time said to no bound leaves a thing said unused
-            placed = [r for r in readings if not said_times(parametrised(r.formula), lifted, r.roles)[1]]
-            readings = placed or readings
+        readings = self._placing(readings, lifted) or readings
         if not readings:
             return self._read_next(lifted, ruled, start)
-        verdicts = self.examples.ruling_out_each([self._as_checked(r, lifted) for r in readings])
-        allowed = [r for r, wrong in zip(readings, verdicts) if wrong is None]
-        ruled_out = [(str(r.formula), self.examples.items[wrong].description)
-                     for r, wrong in zip(readings, verdicts) if wrong is not None][:SHOWN]
+        allowed, ruled_out = self._allowed(readings, lifted)
         if not allowed:
             return self._read_next(lifted, ruled, start)
         mass = sum(r.probability for r in allowed)
@@ -346,10 +341,7 @@ class Session:
             return None
         others = [r for r in self._started(self.language.alternatives(lifted, reading, unsure), lifted)
                   if canonical(r.formula) != canonical(reading.formula)]
-        if not self.untimed:
-            others = [r for r in others if not said_times(parametrised(r.formula), lifted, r.roles)[1]]
-        verdicts = self.examples.ruling_out_each([self._as_checked(r, lifted) for r in others])
-        others = [r for r, wrong in zip(others, verdicts) if wrong is None][:MAX_CHOICES - 1]
+        others = self._allowed(self._placing(others, lifted), lifted)[0][:MAX_CHOICES - 1]
         if not others:
             return None
         shown = [reading, *others]
@@ -360,6 +352,22 @@ class Session:
             choice_names=(*(to_english(r.formula, self.domain.phrases(r.formula)) for r in shown), "none of these"),
         ))
         return next((r for r in others if str(r.formula) == answer), None)
+
+    def _placing(self, readings: list[Reading], lifted: Lifted) -> list[Reading]:
+        """The readings that give each time said a bound (in an untimed world, all): one that
+        leaves a time said to no bound leaves a thing said unused."""
+        if self.untimed:
+            return readings
+        return [r for r in readings if not said_times(parametrised(r.formula), lifted, r.roles)[1]]
+
+    def _allowed(self, readings: list[Reading], lifted: Lifted) -> tuple[list[Reading], list[tuple[str, str]]]:
+        """The readings the demonstrations allow, and the first of those they rule out, each
+        with the demonstration that does."""
+        verdicts = self.examples.ruling_out_each([self._as_checked(r, lifted) for r in readings])
+        allowed = [r for r, wrong in zip(readings, verdicts) if wrong is None]
+        ruled_out = [(str(r.formula), self.examples.items[wrong].description)
+                     for r, wrong in zip(readings, verdicts) if wrong is not None][:SHOWN]
+        return allowed, ruled_out
 
     def _read_next(self, lifted: Lifted, ruled: Result | None, start: float) -> Result | None:
         """The next lifting's reading, if there is one (a thing carried there, not put down)."""

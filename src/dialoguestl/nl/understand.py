@@ -852,8 +852,9 @@ def _not_until(clauses: list[Clause], connectives: tuple[Connective, ...], befor
             for c in clauses)
 
     for k in connectives:
-        if k.kind in (RelationKind.UNTIL, RelationKind.BEFORE) and clauses[k.first].negated and not undoes_earlier(
-                k.first) and not clauses[k.first].locative:  # "stay out of the rug until you sit": kept away until then
+        denied = k.kind in (RelationKind.UNTIL, RelationKind.BEFORE) and clauses[k.first].negated
+        # (not "stay out of the rug until you sit": kept away until then)
+        if denied and not undoes_earlier(k.first) and not clauses[k.first].locative:
             clauses[k.first] = replace(clauses[k.first], negated=False, adverbs=tuple(
                 a for a in clauses[k.first].adverbs if a != "G"))
             freed.add(k.first)
@@ -1012,7 +1013,8 @@ def _merge_repeats(clauses: list[Clause], connectives: tuple[Connective, ...], o
             k.first == drop and k.second > drop and same_state(a, by_index[k.second]) for k in connectives)
         connectives = tuple(
             replace(k, kind=RelationKind.UNTIL, operator=until_operator)
-            if kept_until and k.first == drop and k.second > drop and k.kind in PLAIN and not by_index[k.second].negated else k for k in connectives)
+            if kept_until and k.first == drop and k.second > drop and k.kind in PLAIN and not by_index[k.second].negated
+            else k for k in connectives)
         lasting = {k.first for k in connectives if k.kind in LASTING}
         # a state said to last until something: the until says so, it is not kept a while
         persists = a.persists or (b.persists and b.index not in lasting)
