@@ -45,7 +45,7 @@ def demonstrations(world, target: str, settings: dict, kind: str) -> tuple[list,
                 positives.append(list(kept))
                 break
         positives = positives or [[world.idle_action]]
-        negatives.append(walk(f"F[0,inf]({atoms(parse(target))[0]})"))
+        negatives.append(walk(f"!({target})"))  # (the shortest way to break it: "never A" by reaching A)
         return positives, negatives
     positives.append(walk(target))
     for choice in CHOICE.finditer(target):

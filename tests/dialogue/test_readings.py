@@ -268,3 +268,19 @@ def test_an_atom_of_the_rules_over_things_the_lifting_names_is_nothing_it_missed
     result = session(postoffice, language, "mail sack take to loading dock, and sorting room never go inside",
                      target).run()
     assert canonical(result.formula) == canonical(parse(target))
+
+
+@pytest.mark.parametrize("sentence", ["Please pick up spare key, take it go roof garden.",
+                                      "Please take laundry basket by elevator go to roof garden."])
+def test_a_thing_taken_with_a_verb_of_going_between_is_read_as_delivered(sentence):
+    """The scorer's link between a thing held and a place gone to says whether it is taken
+    there: these are deliveries (the flats' development set), not holding it, then being there."""
+    from dialoguestl.domain import load_benchmark
+    from tests.conftest import ROOT
+
+    benchmark = load_benchmark(ROOT / "benchmarks" / "flats_dev.json")
+    [task] = [t for t in benchmark.tasks if sentence in t.sentences]
+    assert "itemIn" in str(task.target)
+    result = Session(benchmark.domain, sentence, task.positives, OracleUser(task.target, benchmark.domain, task.overrides),
+                     task.negatives, task.overrides).run()
+    assert canonical(result.formula) == canonical(task.target)

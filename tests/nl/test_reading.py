@@ -373,3 +373,22 @@ def test_a_thing_said_right_before_there_is_taken_to_the_place_said_last(languag
     assert [str(m.atom) for m in lifted.mentions] == ["itemIn(tray,r14)", "itemIn(kettle,r14)"]
     # "there" after no thing is no place said again ("go to room 12 and stay there")
     assert [str(m.atom) for m in hotel.lift("go to room 12 and stay there").mentions] == ["robotIn(r12)"]
+
+
+def test_a_thing_and_the_place_it_is_taken_to_named_apart_join_in_one_step(language_of):
+    """"Take the key, go to the roof garden": a link says the thing is taken there
+    (``Link.TAKEN``), one step of where it lies; the same mentions linked ``THEN`` are
+    holding it, then being there. A known formula is labelled either way, as it says."""
+    flats = language_of("benchmarks/worlds/flats.json")
+    lifted = flats.lift("please pick up the spare key, take it go roof garden, then go to the laundry room")
+    assert [str(m.atom) for m in lifted.mentions] == ["holding(key)", "robotIn(roof)", "robotIn(laundry)"]
+    steps = [Role.STEP] * 3
+    delivered = compose(lifted, steps, [Link.TAKEN, Link.THEN], flats.domain)
+    assert canonical(delivered) == canonical(parse("F[0,inf](itemIn(key, roof) & F[0,inf](robotIn(laundry)))"))
+    held = compose(lifted, steps, [Link.THEN, Link.THEN], flats.domain)
+    assert canonical(held) == canonical(parse(
+        "F[0,inf](holding(key) & F[0,inf](robotIn(roof) & F[0,inf](robotIn(laundry))))"))
+    assert labels(lifted, delivered, flats.domain) == (tuple(steps), (Link.TAKEN, Link.THEN))
+    assert labels(lifted, held, flats.domain) == (tuple(steps), (Link.THEN, Link.THEN))
+    # only a thing is taken, and only to a place
+    assert compose(lifted, steps, [Link.THEN, Link.TAKEN], flats.domain) is None

@@ -82,6 +82,7 @@ class Link(str, Enum):
     WITH = "with"  # both at once ("the green room on floor 2")
     ANY = "any order"  # both, in any order
     SAME = "same"  # the same thing named again ("... to the red room, then from the red room ...")
+    TAKEN = "taken to"  # the thing before is taken to this place, one step ("take the key, go to the roof": itemIn)
 
 
 @dataclass(frozen=True)
@@ -591,6 +592,14 @@ def _naming(mention: Mention, value: object) -> Atom:
     return Atom(mention.atom.name, tuple(value if arg == mention.value else arg for arg in mention.atom.args))
 
 
+def taken_to(thing: Mention, place: Mention, domain: Domain) -> Atom | None:
+    """The atom of ``thing`` lying at ``place`` (``itemIn(key, roof)``), if the domain has one."""
+    name = next((name for name, spec in domain.atom_specs.items()
+                 if tuple(param.type for param in spec.params) == (thing.type, place.type) and thing.type != place.type),
+                None)
+    return None if name is None else Atom(name, (thing.value, place.value))
+
+
 def step_mentions(roles: Sequence[Role]) -> list[int]:
     """The mentions that are steps, in the order they are said: a link joins each to the one before."""
     return [number for number, role in enumerate(roles) if role in STEPS]
@@ -607,7 +616,7 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
     # groups of steps that are one step ("red or blue", "green on floor 2", a thing said
     # twice), and the groups in chains, each chain in its order
     groups: list[list[int]] = []
-    kinds: list[type] = []  # Or or And: how a group's mentions join
+    kinds: list = []  # Or, And or Link.TAKEN (a thing and the place it is taken to): how a group's mentions join
     group_of: dict[int, int] = {}
     chains: list[list[int]] = []
     for position, number in enumerate(steps):
@@ -619,8 +628,18 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
         if again is not None:  # the same thing named again ("red via green ... (green first)"), not a return to it
             group_of[number] = group_of[again]
             continue
+        if link == Link.TAKEN:
+            group = group_of[before]
+            if len(groups[group]) > 1 or taken_to(mentions[before], mentions[number], domain) is None:
+                return None  # (one thing taken to one place)
+            groups[group].append(number)
+            kinds[group] = Link.TAKEN
+            group_of[number] = group
+            continue
         if link in (Link.OR, Link.WITH, Link.SAME):
             group = group_of[before]
+            if kinds[group] is Link.TAKEN:
+                return None
             groups[group].append(number)
             wanted = Or if link == Link.OR else And
             if link != Link.SAME and len(groups[group]) > 2 and kinds[group] is not wanted:
@@ -651,6 +670,9 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
             [_naming(mention, value) for value in others]
 
     def group_formula(group: int) -> Formula:
+        if kinds[group] is Link.TAKEN:
+            formula = taken_to(*(mentions[number] for number in groups[group]), domain)
+            return Always(UNBOUNDED, formula) if any(roles[n] == Role.STAY for n in groups[group]) else formula
         parts = list(dict.fromkeys(part for number in groups[group] for part in literal(number)))
         formula = parts[0] if len(parts) == 1 else kinds[group](tuple(parts))
         if any(roles[number] == Role.STAY for number in groups[group]):
@@ -782,6 +804,8 @@ def _named_at(atom: Atom, lifted: Lifted, roles: Sequence[Role]) -> list[tuple[i
     other room), the words of the room excepted."""
     mentions = list(zip(lifted.mentions, roles))
     named = [(m.start, m.end) for m, role in mentions if m.atom == atom and role != Role.EXCEPT]
+    if not named and len(atom.args) == 2:  # a thing taken to a place (Link.TAKEN): both named
+        named = [(m.start, m.end) for m, role in mentions if role in STEPS and m.value in atom.args]
     return named or [(m.start, m.end) for m, role in mentions if role == Role.EXCEPT and m.atom.name == atom.name]
 
 
@@ -815,9 +839,11 @@ def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role,
     if found is None:
         return None
     places, also = found
-    ways = [(places.get(m.atom), *also.get(m.atom, ())) for m in lifted.mentions]
+    taken = _taken(lifted, places, domain)
+    ways = [(places.get(m.atom), *also.get(m.atom, ())) if number not in taken else (places[taken[number]],)
+            for number, m in enumerate(lifted.mentions)]
     for assigned in itertools.islice(itertools.product(*ways), MAX_WAYS):
-        labelled = _labelled(lifted, target, domain, places, assigned)
+        labelled = _labelled(lifted, target, domain, places, assigned, taken)
         if labelled is not None:
             return labelled
     return None
@@ -826,10 +852,28 @@ def labels(lifted: Lifted, target: Formula, domain: Domain) -> tuple[tuple[Role,
 MAX_WAYS = 16  # ways of placing things named more than once, tried in labels
 
 
-def _labelled(lifted: Lifted, target: Formula, domain: Domain, places: dict, assigned: Sequence) \
-        -> tuple[tuple[Role, ...], tuple[Link, ...]] | None:
+def _taken(lifted: Lifted, places: dict, domain: Domain) -> dict[int, Atom]:
+    """The mentions of a thing and of the place it is taken to, each the target's atom of the
+    thing lying there, where the target has that atom and the sentence names the two apart
+    ("take the key, go to the roof garden": ``itemIn(key, roof)``; see Link.TAKEN)."""
+    taken: dict[int, Atom] = {}
+    mentions = lifted.mentions
+    for first, thing in enumerate(mentions):
+        if thing.atom in places or first in taken:
+            continue
+        place = next((later for later in range(first + 1, len(mentions)) if later not in taken
+                      and mentions[later].atom not in places
+                      and taken_to(thing, mentions[later], domain) in places), None)
+        if place is not None:
+            taken[first] = taken[place] = taken_to(thing, mentions[place], domain)
+    return taken
+
+
+def _labelled(lifted: Lifted, target: Formula, domain: Domain, places: dict, assigned: Sequence,
+              taken: dict[int, Atom]) -> tuple[tuple[Role, ...], tuple[Link, ...]] | None:
     """The roles and links of one way of placing each mention (``assigned``: its place in the
-    target, or None), if they compose into the target."""
+    target, or None; ``taken``: the mentions of a thing and the place it is taken to, as
+    ``_taken`` gives them), if they compose into the target."""
     roles: list[Role] = []
     for number, mention in enumerate(lifted.mentions):
         place = assigned[number]
@@ -849,7 +893,7 @@ def _labelled(lifted: Lifted, target: Formula, domain: Domain, places: dict, ass
         if others and all(atom in places and places[atom].role == Role.STEP for atom in others) and len(
                 {places[atom].group for atom in others}) == 1:
             roles[number] = Role.EXCEPT
-    said = {m.atom for m in lifted.mentions}
+    said = {m.atom for m in lifted.mentions} | set(taken.values())
     excepted = {_naming(m, v.symbol) for m, r in zip(lifted.mentions, roles) if r == Role.EXCEPT
                 for v in domain.values.get(m.type, ()) if v.symbol != m.value}
     if any(atom not in said and atom not in excepted for atom in places):
@@ -858,6 +902,9 @@ def _labelled(lifted: Lifted, target: Formula, domain: Domain, places: dict, ass
     links: list[Link] = []
     for before, after in zip(steps, steps[1:]):
         a, b = lifted.mentions[before], lifted.mentions[after]
+        if before in taken and taken.get(after) == taken[before]:
+            links.append(Link.TAKEN)
+            continue
         if a.atom == b.atom:
             links.append(Link.SAME)
             continue
