@@ -284,3 +284,40 @@ def test_a_thing_taken_with_a_verb_of_going_between_is_read_as_delivered(sentenc
     result = Session(benchmark.domain, sentence, task.positives, OracleUser(task.target, benchmark.domain, task.overrides),
                      task.negatives, task.overrides).run()
     assert canonical(result.formula) == canonical(task.target)
+
+
+def test_a_reading_the_scorer_is_sure_of_is_taken_before_the_rules_ask_anything():
+    """The rules split "... and leave it there" into a clause of its own and asked whether
+    it comes before the delivery (twice); the scorer is sure on the words alone that it is
+    the delivery, and the demonstrations allow it: no question."""
+    from dialoguestl.domain import load_benchmark
+    from tests.conftest import ROOT
+
+    benchmark = load_benchmark(ROOT / "benchmarks" / "carehome_dev.json")
+    sentence = "pls take the meds tray up 2 rm 12 n leave it there, u got 1 min thx"
+    [task] = [t for t in benchmark.tasks if sentence in t.sentences]
+    user = OracleUser(task.target, benchmark.domain, task.overrides)
+    talk = Session(benchmark.domain, sentence, task.positives, user, task.negatives, task.overrides)
+    talk._read_by_rules(0.0)
+    assert any(e.question.kind == "order" for e in talk.exchanges)  # (what the rules alone ask)
+    result = Session(benchmark.domain, sentence, task.positives, user, task.negatives, task.overrides).run()
+    assert canonical(result.formula) == canonical(task.target) and result.interactions == 0
+
+
+def test_a_thing_said_that_the_lifting_did_not_take_leaves_the_reading_to_the_rules():
+    """"then to landmark second": the lifting takes no landmark there, the grounder finds one;
+    the scorer's reading, sure of the rest, is not taken unasked, and the rules read it."""
+    from dialoguestl.domain import load_benchmark
+    from tests.conftest import ROOT
+
+    benchmark = load_benchmark(ROOT / "benchmarks" / "drone_dev_2.json")
+    sentence = "Go to purple room, then to landmark second, then you go up in the floor three."
+    language = language_for(benchmark.domain)
+    lifted = language.lift(sentence)
+    assert "robotAtLandmark" not in {m.atom.name for m in lifted.mentions}
+    assert language.lifter.names_unlifted(lifted)
+    assert not language.lifter.names_unlifted(language.lift("go to the purple room, then to landmark 2"))
+    [task] = [t for t in benchmark.tasks if sentence in t.sentences]
+    result = Session(benchmark.domain, sentence, task.positives, OracleUser(task.target, benchmark.domain),
+                     task.negatives).run()
+    assert canonical(result.formula) == canonical(task.target)

@@ -70,6 +70,7 @@ MAX_CHOICES = 3
 OVERRIDE = 0.75
 KEEP_RULES = 0.05
 SURE = 0.9
+LIKELY = 0.6  # the scorer's best reading on the words alone, to be taken before the rules ask anything
 UNLIKELY = 0.05  # readings the demonstrations allow that together are less likely than this are not taken unasked
 ASIDE_SURE = 0.5  # a thing said is set aside as no part of the task unasked only where its role is this likely
 MAX_ASIDE = 2  # things set aside at once that are asked about (each of their roles tried)
@@ -256,6 +257,8 @@ class Session:
         sentence says, else asked.)"""
         start = time.perf_counter()
         lifted = self.language.lift(self.sentence)
+        if lifted is not None and (sure := self._read_when_sure(lifted, start)) is not None:
+            return sure
         try:
             result, failure = self._read_by_rules(start), None
         except SessionError as error:
@@ -270,6 +273,22 @@ class Session:
         if failure is not None:
             raise failure
         return result
+
+    def _read_when_sure(self, lifted: Lifted, start: float) -> Result | None:
+        """The scorer's best reading before the rules ask anything, where it is sure: likely
+        on the words alone, sure among those the demonstrations allow, and setting nothing
+        said aside that it is unsure of; else None (the rules' reading, weighed against it)."""
+        if self.language.lifter.names_unlifted(lifted):
+            return None  # (the rules may read what the lifting did not)
+        readings = self._placing(self._started(self.language.readings(lifted), lifted), lifted)
+        allowed, ruled_out = self._allowed(readings, lifted)
+        mass = sum(r.probability for r in allowed)
+        if not allowed or allowed[0].probability < LIKELY or allowed[0].probability < SURE * mass:
+            return None
+        best = allowed[0]
+        if any(role == Role.NONE and odds < ASIDE_SURE for role, odds in zip(best.roles, best.odds)):
+            return None
+        return self._reading_result(lifted, best, readings, ruled_out, start)
 
     def _read_by_mentions(self, lifted: Lifted, ruled: Result | None, start: float) -> Result | None:
         """The scorer's reading if the rules' result leaves a thing said unused, is

@@ -282,6 +282,26 @@ class Lifter:
                 return True
         return False
 
+    def names_unlifted(self, lifted: Lifted) -> bool:
+        """Whether the words outside the lifting's mentions name a thing none of its mentions
+        is about (nor what a mention covers): "landmark second", which the lifting did not
+        take, where the grounder finds a landmark."""
+        atoms_said = {atom for m in lifted.mentions for atom in (m.atom, *m.covers) if atom is not None}
+        things = {(param.type, arg) for atom in atoms_said
+                  for param, arg in zip(self.domain.atom_specs[atom.name].params, atom.args)}
+        taken = {at for m in lifted.mentions for at in range(m.start, m.end)}
+        for at in range(len(lifted.tokens)):
+            if at in taken:
+                continue
+            if (found := self.grounder.mention_at(lifted.tokens, at)) is not None:
+                if not taken & set(range(at, found[0])) and not {(found[1].type, c) for c in found[1].candidates} & things:
+                    return True
+            elif (switch := self._switch_at(lifted.tokens, at)) is not None and switch[1] is not None:
+                if not taken & set(range(at, switch[0])) and \
+                        not {atom for atom, _ in switch[1].states.values()} & atoms_said:
+                    return True
+        return False
+
     def _place_said_before(self, tokens: Sequence[str], mentions: list[Mention], at: int) -> Mention | None:
         """A place anaphor ("there") right after a thing that may be taken somewhere, as a
         mention of the place named last before that thing, where such things are taken."""
@@ -682,7 +702,8 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
     def chain_body(chain: list[int]) -> Formula:
         body = group_formula(chain[-1])
         for group in reversed(chain[:-1]):
-            body = And((group_formula(group), Eventually(UNBOUNDED, body)))
+            head = group_formula(group)
+            body = And((*(head.args if isinstance(head, And) else (head,)), Eventually(UNBOUNDED, body)))
         return body
 
     held_until: dict[int, list[tuple[int, Role]]] = {}  # chain -> what is kept (off) until its first step
@@ -697,7 +718,8 @@ def compose(lifted: Lifted, roles: Sequence[Role], links: Sequence[Link], domain
     for number, chain in enumerate(chains):
         body = chain_body(chain)
         if number in held_until:
-            kept = [Not(mentions[m].atom) if role == Role.OFF_UNTIL else mentions[m].atom for m, role in held_until[number]]
+            kept = list(dict.fromkeys(Not(mentions[m].atom) if role == Role.OFF_UNTIL else mentions[m].atom
+                                      for m, role in held_until[number]))
             parts.append(Until(UNBOUNDED, kept[0] if len(kept) == 1 else And(tuple(kept)), body))
         else:
             parts.append(Eventually(UNBOUNDED, body))
