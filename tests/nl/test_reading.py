@@ -392,3 +392,41 @@ def test_a_thing_and_the_place_it_is_taken_to_named_apart_join_in_one_step(langu
     assert labels(lifted, held, flats.domain) == (tuple(steps), (Link.THEN, Link.THEN))
     # only a thing is taken, and only to a place
     assert compose(lifted, steps, [Link.THEN, Link.TAKEN], flats.domain) is None
+
+
+def test_a_word_before_another_in_a_things_names_names_it_alone_only_where_it_modifies_nothing(language_of):
+    """"day" of "day room", "morning" of "morning paper": alone they name the thing only
+    where no other word follows that they may be modifying; the words of whose a name is
+    ("Mrs Patel" of "Mrs Patel's room") name it only with a word of its names after them."""
+    care = language_of("benchmarks/worlds/carehome.json")
+
+    def atoms(sentence):
+        return [str(m.atom) for m in care.lift(sentence).mentions]
+
+    assert atoms("the day staff arrive soon, switch the kettle on") == ["kettleOn"]
+    assert atoms("nan says the mornings r lonely, go to the lounge") == ["robotIn(lounge)"]
+    assert atoms("Mrs Patel had a settled night, go to the lounge") == ["robotIn(lounge)"]
+    assert atoms("go to mrs byrne room") == ["robotIn(room15)"]  # (the possessive typed without its 's)
+    assert atoms("go to Mrs Patel's room") == ["robotIn(room12)"]
+    assert atoms("bring the medication to the lounge") == ["itemIn(meds,lounge)"]
+    library = language_of("benchmarks/worlds/library_dev.json")
+    assert [str(m.atom) for m in library.lift("go up to level 3, then kids area").mentions] == [
+        "onFloor(3)", "robotIn(kids)"]  # ("area": a word of every room's, so of this one's too)
+
+
+def test_a_name_of_two_words_typed_as_one_and_a_switch_typed_plural_are_read():
+    from pathlib import Path
+
+    care = language_for(load_domain("benchmarks/worlds/carehome.json", Path(__file__).parent.parent.parent))
+    assert [str(m.atom) for m in care.lift("go to the dayroom or the dining room").mentions] == [
+        "robotIn(lounge)", "robotIn(dining)"]
+    assert [str(m.atom) for m in care.lift("stay in the kitchen til the kettles on").mentions] == [
+        "robotIn(kitchen)", "kettleOn"]
+
+
+def test_an_ordinal_floor_a_world_names_in_its_own_words_is_the_level_it_says(language_of):
+    """The care home's "first floor" is its level 2 (its `level_words`), not floor 1."""
+    care = language_of("benchmarks/worlds/carehome.json")
+    assert [str(m.atom) for m in care.lift("don't go up to the first floor until you've got the tea tray").mentions] \
+        == ["onFloor(2)", "holding(teatray)"]
+    assert [str(m.atom) for m in care.lift("go to the ground floor").mentions] == ["onFloor(1)"]

@@ -1,3 +1,5 @@
+from pathlib import Path
+
 import pytest
 
 from dialoguestl.domain import load_domain
@@ -105,3 +107,13 @@ def test_a_slip_of_a_word_of_the_world_is_that_word(typed, meant):
 
     language = language_for(load_domain("drone"))
     assert language.speller.correct(typed)[0] == meant
+
+
+def test_a_common_word_is_no_slip_of_a_word_of_the_world_inside_it_only_at_its_end():
+    """"had" is no "hand" with a letter dropped (a word this common is meant as typed); "light"
+    is the flats' "hall lights" with its ending dropped."""
+    from dialoguestl.nl import language_for
+
+    speller = language_for(load_domain("benchmarks/worlds/flats.json", Path(__file__).parent.parent.parent)).speller
+    assert speller.correct("he had a nap, go to the laundry room")[0] == "he had a nap, go to the laundry room"
+    assert "lights" in speller.correct("open hall light, after that bring parcel to flat 3A")[0]

@@ -89,11 +89,19 @@ class Grounder:
         # English); in lower case it is the word ("or")
         self.acronyms = {name: english for name, english in domain.capitalised().items()
                          if name.lower() in _STOP_WORDS}
+        # a word that only comes before another in the names it is in ("day" of "day room"):
+        # alone, it names its thing only where it modifies no word after it (see mention_at)
+        self.modifiers: set[str] = set()
+        # the words of whose a name is ("mrs patel" of "Mrs Patel's room"): they name the thing
+        # only with a word of its names after them ("mrs patel room", "childrens section")
+        self.owners: set[str] = set()
         acronyms = {name.lower() for name in self.acronyms}
         for type_name, values in domain.values.items():
             index: dict[str, set] = {}
             phrases: dict[tuple[str, ...], set] = {}
             parts: dict[str, set] = {}  # the words of names of several words
+            heads: set[str] = set()  # the last words of those names
+            joined: dict[str, set] = {}  # those names written as one word
             for value in values:
                 for written in (value.english, *value.words):
                     words = as_read(written).split()
@@ -102,10 +110,15 @@ class Grounder:
                     name = " ".join(words)
                     if len(words) > 1:
                         phrases.setdefault(tuple(words), set()).add(value.symbol)
+                        if "'s" not in words and all(word.isalpha() for word in words):
+                            joined.setdefault("".join(words), set()).add(value.symbol)  # "dayroom", as typed
                         hyphened = {piece for word in written.split() if "-" in word for piece in word.split("-")}
+                        heads.add(words[-1])
+                        if "'s" in words:  # "patel" of "Mrs Patel's room": she is not the room
+                            self.owners.update(words[:words.index("'s")])
                         for word in words:
-                            if word not in hyphened:  # ("walk" of "walk-in cold room" names nothing alone)
-                                parts.setdefault(word, set()).add(value.symbol)
+                            if word not in hyphened and word != "'s":  # ("walk" of "walk-in cold room"
+                                parts.setdefault(word, set()).add(value.symbol)  # names nothing alone)
                     elif not name.isdigit() and name not in acronyms:
                         index.setdefault(name, set()).add(value.symbol)
             # each word of a longer name alone too ("rma" of "rma area"), unless it is another's whole
@@ -114,10 +127,15 @@ class Grounder:
             for word, symbols in parts.items():
                 if word not in index and word not in whole and word not in _STOP_WORDS and not word.isdigit():
                     index[word] = symbols
+                    if word not in heads:
+                        self.modifiers.add(word)
+            for word, symbols in joined.items():
+                index.setdefault(word, symbols)
             if index:
                 self.word_values[type_name] = index
             self.phrase_values[type_name] = sorted(phrases.items(), key=lambda item: -len(item[0]))
         self.order = {type_name: [v.symbol for v in values] for type_name, values in domain.values.items()}
+        self.own_names = {" ".join(phrase) for phrases in self.phrase_values.values() for phrase, _ in phrases}
         # numbered values ("floor 2"): the nouns all of a type's values share, and each number's value
         self.numbered: dict[str, dict[int, object]] = {}
         self.number_nouns: dict[str, str] = {}  # noun -> its type
@@ -213,6 +231,9 @@ class Grounder:
 
         def spelled(match: re.Match) -> str:
             noun = match["noun"] or match["named"]
+            if match["ordinal"] and match[0].removeprefix("the ") in self.own_names:
+                last.append(self.number_nouns.get(noun, last[-1] if last else None))
+                return match[0]  # the world's own words first ("the first floor", where it is level 2)
             if noun in ("one", "1"):  # ("the 3rd one": its "one" a digit by now)
                 if not last:
                     return match[0]
@@ -372,9 +393,8 @@ class Grounder:
         """The mention that starts at token ``start``, if one does, and the token after it: of
         the things of every kind named there, the longest name ("the mail tray", an item,
         not "mail" of the mail room)."""
-        if self.numbered and (numbered := self._numbered(tokens, start)) is not None:
-            return numbered
-        found = None
+        numbered = self._numbered(tokens, start) if self.numbered else None
+        found, phrased = None, False
         for type_name, index in self.word_values.items():
             end = start
             candidates: set | None = None
@@ -384,8 +404,13 @@ class Grounder:
                         tokens[start + size - 1] == phrase[-1] or _stem(tokens[start + size - 1], {phrase[-1]: ()})):
                     candidates, end = set(symbols), start + size
                     break
-            while end < len(tokens) and _stem(tokens[end], index) is not None:
-                symbols = index[_stem(tokens[end], index)]
+            while end < len(tokens) and (word := _stem(tokens[end], index)) is not None:
+                if candidates is None and (word in self.modifiers or word in self.owners) and \
+                        not _continues(tokens, end, index, self.owners) and \
+                        (word in self.owners or word != tokens[end] or _modifies(tokens, end, index)):
+                    break  # "the day staff", "the mornings", "Mrs Patel had a settled night": no day room,
+                    # no newspaper, no room of hers
+                symbols = index[word]
                 narrowed = set(symbols) if candidates is None else candidates & symbols
                 if not narrowed:  # "the green room yellow room": the next one's words begin
                     break
@@ -394,7 +419,32 @@ class Grounder:
             if end > start and candidates and (found is None or end > found[0]):
                 ordered = tuple(s for s in self.order[type_name] if s in candidates)
                 found = end, Mention(type_name, " ".join(tokens[start:end]), ordered)
+                phrased = any(tuple(tokens[start:end]) == phrase for phrase, _ in self.phrase_values[type_name])
+        if numbered is not None and not (phrased and found[0] >= numbered[0]):
+            return numbered  # ("the first floor" as a world names it, where it is level 2: its own words)
         return found
+
+
+def _continues(tokens: Sequence[str], at: int, index: Mapping[str, set], owners: frozenset | set = frozenset()) -> bool:
+    """Whether a word of a name of the thing the word at ``at`` names comes after it, past the
+    words of whose it is (``owners``: "mrs patel room", "childrens section")."""
+    symbols = index[_stem(tokens[at], index)]
+    for after in tokens[at + 1:]:
+        following = _stem(after, index)
+        if following is None or not index[following] & symbols:
+            return False
+        if following not in owners:
+            return True
+        symbols = symbols & index[following]
+    return False
+
+
+def _modifies(tokens: Sequence[str], at: int, index: Mapping[str, set]) -> bool:
+    """Whether the word at ``at`` comes before a word it may be modifying that names nothing
+    with it: a word that is no stop word, number or mark ("the day staff arrive"), and no word
+    of the same thing's names ("kids area", "area" a word of every room)."""
+    after = tokens[at + 1] if at + 1 < len(tokens) else ""
+    return after.isalpha() and after not in _STOP_WORDS and not _continues(tokens, at, index)
 
 
 def _whichever(before: Sequence[str]) -> bool:

@@ -502,7 +502,8 @@ class Lifter:
         """The switch named at ``at`` and the token after its name; a name several switches
         share is the one whose own words were said last before it (None if none was)."""
         for words, switches in self.switch_names:
-            if tuple(tokens[at:at + len(words)]) == words:
+            said = tuple(tokens[at:at + len(words)])
+            if said == words or said[:-1] == words[:-1] and said[-1:] == (words[-1] + "s",):  # ("the kettles on")
                 if len(switches) == 1:
                     return at + len(words), switches[0]
                 own = {switch.english: self._name_words[switch.english] - set(words) for switch in switches}

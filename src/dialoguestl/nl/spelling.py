@@ -197,7 +197,9 @@ class Speller:
         distance = 1 if len(word) <= 5 or rarer_than is not None else 2
         found = self.symspell.lookup(word, Verbosity.CLOSEST, max_edit_distance=distance)
         if rarer_than is not None:  # an English word: only for a much commoner one, more so out of context,
-            found = [c for c in found if c.distance > 0 and (self._world_slip(word, c.term) or  # or the world's
+            found = [c for c in found if c.distance > 0 and (  # or the world's ("light": the hall lights), not
+                     self._world_slip(word, c.term) and (rarer_than < IN_PLACE_COMMON or c.term.startswith(word)) or
+                     # inside a word this common ("had": no hand)
                      self.english.get(c.term, 0) >= rarer_than * (
                          RARE_IN_CONTEXT if rarer_than < UNCOMMON and self._context(before, c.term, after) else RARE))]
         if not found:
