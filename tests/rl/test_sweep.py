@@ -118,8 +118,11 @@ def test_ctrl_c_stops_the_workers_and_keeps_the_finished_rows(tmp_path, workers)
     spec = _spec(tmp_path, {**SPEC, "targets": quick + slow, "seeds": [0, 1], "steps": 150_000})
     results = tmp_path / "results.json"
     command = [str(Path(sys.executable).parent / "dialoguestl"), "sweep", str(spec), "-o", str(results), *workers]
+    # (a token of the test's own for the Ray instance the command starts: on a machine where Ray
+    # never ran, Ray would otherwise make one in ~/.ray and say so on stderr)
+    env = {**os.environ, "RAY_AUTH_TOKEN": "0123456789abcdef" * 4}
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                               start_new_session=True)
+                               start_new_session=True, env=env)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and (not results.exists() or len(json.loads(results.read_text())["rows"]) < 2):
         time.sleep(0.2)
