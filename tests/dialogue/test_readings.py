@@ -321,3 +321,20 @@ def test_a_thing_said_that_the_lifting_did_not_take_leaves_the_reading_to_the_ru
     result = Session(benchmark.domain, sentence, task.positives, OracleUser(task.target, benchmark.domain),
                      task.negatives).run()
     assert canonical(result.formula) == canonical(task.target)
+
+
+@pytest.mark.parametrize("sentence, target, place", [
+    ("take the council laptop from the Jubilee Room to the Victoria Room", "F[0,inf](itemIn(laptop,victoria))",
+     "jubilee"),
+    ("go to the records office and pick up the ballot box", "F[0,inf](holding(ballot))", "records"),
+    ("could you turn on the microphones in the council chamber", "F[0,inf](micsOn)", "chamber"),
+])
+def test_where_fetching_a_thing_or_switching_a_device_takes_the_robot_is_no_step_of_the_task(sentence, target, place):
+    """The ballot box lies in the records office, the microphones are in the council chamber:
+    being there is how the robot gets them, not a step the person asked for, and the result
+    says where it went."""
+    town = load_domain("benchmarks/worlds/townhall.json")
+    result = session(town, language_for(town), sentence, target).run()
+    assert canonical(result.formula) == canonical(parse(target))
+    assert place not in str(result.formula)
+    assert any("where the thing" in note for note in result.notes), result.notes

@@ -100,3 +100,18 @@ def test_every_rewrite_does_what_its_examples_say(typed, expected):
 def test_coordinates_are_read_only_where_the_world_names_cells():
     assert normalize("visit landmarks 1, 2 and 3", cells=False).text == "visit landmarks 1, 2 and 3"
     assert normalize("visit landmarks 1, 2 and 3").text == "visit landmarks (1,2) and 3"  # (the paper's world)
+
+
+@pytest.mark.parametrize(("message", "task"), [
+    ("Dear Robbie,\nPlease take the agendas to the chamber.\nKind regards,\nMargaret Hollis\nTown Clerk",
+     "please take the agendas to the chamber"),
+    ("Good morning Robbie,\nThe Mayor would like you in her office.\nWith thanks,\nM. Hollis, Town Clerk",
+     "the mayor would like you in her office"),
+    ("Dear Robbie, please go to the cafe. Many thanks, Margaret Hollis", "please go to the cafe"),
+    # a greeting's line is one with a comma or names in capitals after it; a sign-off in one
+    # line has its name in capitals: else what is said is the task
+    ("hey go to the kitchen\nthen the lobby", "hey go to the kitchen then the lobby"),
+    ("Go to the lobby. Thanks, go to the kitchen", "go to the lobby. thanks, go to the kitchen"),
+])
+def test_a_letters_greeting_and_sign_off_are_no_part_of_the_task(message, task):
+    assert normalize(message).text == task

@@ -6,7 +6,7 @@ import pytest
 from dialoguestl.domain import load_domain
 from dialoguestl.nl import language_for
 from dialoguestl.nl.reading import Link, Role, compose, labels
-from dialoguestl.stl import canonical, parse
+from dialoguestl.stl import Atom, canonical, parse
 
 
 @pytest.fixture(scope="module")
@@ -99,6 +99,44 @@ def test_the_steps_a_formula_begins_with_that_hold_at_the_start_are_set_aside():
         "F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))")  # (back to where it started: a step)
 
 
+class _Office:
+    """Where things lie at the start, for without_fetched: the laptop in the kitchen."""
+
+    def place(self, literal):
+        return literal.args[0] if isinstance(literal, Atom) and literal.name == "robotIn" else None
+
+    def beside(self, literal):
+        if isinstance(literal, Atom) and literal.name == "holding":
+            return "kitchen"
+        return literal.args[1] if isinstance(literal, Atom) and literal.name == "itemIn" else None
+
+    def source(self, literal):
+        return "kitchen" if isinstance(literal, Atom) and literal.name in ("holding", "itemIn") else None
+
+
+@pytest.mark.parametrize("said, concise", [
+    # "the laptop in the kitchen, pick it up"; "go to the kitchen and get the laptop"
+    ("F[0,inf](holding(laptop) & robotIn(kitchen))", "F[0,inf](holding(laptop))"),
+    ("F[0,inf](robotIn(kitchen) & F[0,inf](holding(laptop)))", "F[0,inf](holding(laptop))"),
+    # "the laptop from the kitchen to the office", said as a step and beside the delivery
+    ("F[0,inf](robotIn(kitchen) & F[0,inf](itemIn(laptop, office)))", "F[0,inf](itemIn(laptop, office))"),
+    ("F[0,inf](robotIn(kitchen)) & F[0,inf](itemIn(laptop, office))", "F[0,inf](itemIn(laptop, office))"),
+    ("F[0,inf](itemIn(laptop, office) & robotIn(office))", "F[0,inf](itemIn(laptop, office))"),  # left there
+    # what fetching does not bring about stays: being elsewhere, a time said for the step alone,
+    # being where the thing lay while it lies elsewhere
+    ("F[0,inf](robotIn(lobby) & F[0,inf](holding(laptop)))", "F[0,inf](robotIn(lobby) & F[0,inf](holding(laptop)))"),
+    ("F[0,20](robotIn(kitchen) & F[0,30](holding(laptop)))", "F[0,20](robotIn(kitchen) & F[0,30](holding(laptop)))"),
+    ("F[0,inf](itemIn(laptop, office) & robotIn(kitchen))", "F[0,inf](itemIn(laptop, office) & robotIn(kitchen))"),
+    ("F[0,inf](holding(laptop) & F[0,inf](robotIn(lobby)))", "F[0,inf](holding(laptop) & F[0,inf](robotIn(lobby)))"),
+    # nor is being again where the step before left the robot ("take it, it is in the kitchen")
+    ("F[0,inf](holding(laptop) & F[0,inf](robotIn(kitchen)))", "F[0,inf](holding(laptop))"),
+])
+def test_where_fetching_a_thing_takes_the_robot_anyway_is_no_step(said, concise):
+    from dialoguestl.nl.reading import without_fetched
+
+    assert without_fetched(parse(said), _Office()) == parse(concise)
+
+
 def test_a_worlds_names_of_several_words_are_read_as_written(tmp_path):
     import json
 
@@ -113,6 +151,16 @@ def test_a_worlds_names_of_several_words_are_read_as_written(tmp_path):
     assert [str(m.atom) for m in lifted.mentions] == ["robotIn(blue)", "robotIn(blue)", "robotIn(green)"]
     assert [str(m.atom) for m in language_for(load_domain(str(path))).lift("the parcel box").mentions] == [
         "robotIn(red)"]
+
+
+def test_a_stop_word_of_a_things_name_names_nothing_alone(language_of):
+    """The world's reader makes each word of a name a word of the thing ("of" of "box of
+    leaflets"): a stop word among them names nothing alone."""
+    town = language_of("benchmarks/worlds/townhall.json")
+    assert [str(m.atom) for m in town.lift("go to the cafe, one of the tables by the window").mentions] == [
+        "robotIn(cafe)"]
+    assert [str(m.atom) for m in town.lift("bring the box of leaflets to the cafe").mentions] == [
+        "itemIn(leaflets,cafe)"]
 
 
 def test_abbreviations_and_numbers_listed_after_a_numbered_thing():

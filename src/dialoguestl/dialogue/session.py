@@ -18,13 +18,14 @@ import itertools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 from dialoguestl.dialogue.questions import Exchange, Question
 from dialoguestl.dialogue.users import NO_LIMIT, NOT_APPLICABLE, User
 from dialoguestl.domain import DemoError, Domain
 from dialoguestl.nl import Understanding, language_for
 from dialoguestl.nl.normalize import InputError
-from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role, said_times, without_start
+from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role, said_times, without_fetched, without_start
 from dialoguestl.nl.scorer import Reading
 from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
 from dialoguestl.stl import (
@@ -266,13 +267,13 @@ class Session:
                 raise
             result, failure = None, error
         if lifted is None:
-            return result
+            return self._concise(result)
         taken = self._read_by_mentions(lifted, result, start)
         if taken is not None:
             return taken
         if failure is not None:
             raise failure
-        return result
+        return self._concise(result)
 
     def _read_when_sure(self, lifted: Lifted, start: float) -> Result | None:
         """The scorer's best reading before the rules ask anything, where it is sure: likely
@@ -314,7 +315,7 @@ class Session:
             missed = {t for atom in used for t in self._things(atom)} - {t for atom in said for t in self._things(atom)}
             if any(self.language.lifter.names(thing, lifted) for thing in missed):
                 return None  # (the rules read a thing said that the lifting did not: theirs is the fuller reading)
-            if rules == canonical(best.formula) or canonical(without_start(shape, self._holds_at_start)) == canonical(
+            if rules == canonical(best.formula) or canonical(without_fetched(without_start(shape, self._holds_at_start), self._fetching)) == canonical(
                     best.formula):  # the same shape (or the same less where it starts)
                 given = self._given_a_part(lifted, best)
                 if given is not None:
@@ -333,7 +334,7 @@ class Session:
                 best = replace(best, probability=0.0)  # (so that the question is asked)
         chosen = best
         if best.probability < CONFIDENT or (len(allowed) > 1 and best.probability - allowed[1].probability < MARGIN):
-            shown = allowed[:MAX_CHOICES]
+            shown = _distinct(allowed)[:MAX_CHOICES]
             texts = [to_english(r.formula, self.domain.phrases(r.formula)) for r in shown]
             answer = self.ask(Question(
                 "reading", "Which of these do you mean?", about=(self.sentence,),
@@ -360,7 +361,7 @@ class Session:
             return None
         others = [r for r in self._started(self.language.alternatives(lifted, reading, unsure), lifted)
                   if canonical(r.formula) != canonical(reading.formula)]
-        others = self._allowed(self._placing(others, lifted), lifted)[0][:MAX_CHOICES - 1]
+        others = _distinct(self._allowed(self._placing(others, lifted), lifted)[0])[:MAX_CHOICES - 1]
         if not others:
             return None
         shown = [reading, *others]
@@ -415,6 +416,11 @@ class Session:
         if not self.untimed:  # its bounds: the times the sentence says, else asked
             formula = parametrised(formula)
             said, _ = said_times(formula, lifted, chosen.roles)
+            # (a step fetching a thing takes the robot to goes where no time was said for it alone)
+            concise = without_fetched(formula, self._fetching, lambda step, other: step.interval.hi.name in said)
+            notes += [f"'{self._said(a)}' is where fetching the thing takes the robot, so it was read as where the "
+                      f"thing is" for a in sorted(set(atoms(formula)) - set(atoms(concise)), key=str)]
+            formula = concise
             try:
                 formula = self._fill_bounds(formula, lambda node, role: said.get(node.interval.hi.name))
             except _Rejected as rejected:
@@ -431,18 +437,47 @@ class Session:
                   if example.accept and not example.prefix]
         return bool(firsts) and all(satisfies(formula, self.domain.signals([state], formula)) for state in firsts)
 
+    @cached_property
+    def _fetching(self) -> _Fetching:
+        return _Fetching(self.domain, self._holds_at_start)
+
+    def _concise(self, result: Result) -> Result:
+        """The rules' result without the steps that hold where the robot starts and where
+        fetching a thing takes it anyway (as the scorer's readings are), each said in a note."""
+        started = without_start(result.formula, self._holds_at_start)
+        formula = without_fetched(started, self._fetching, None if self.untimed else _BOUND_UNKNOWN)
+        if formula == result.formula:
+            return result
+        notes = [*result.notes,
+                 *(f"'{self._said(a)}' holds where the task starts, so it was read as where the robot starts"
+                   for a in sorted(set(atoms(result.formula)) - set(atoms(started)), key=str)),
+                 *(f"'{self._said(a)}' is where fetching the thing takes the robot, so it was read as "
+                   f"where the thing is" for a in sorted(set(atoms(started)) - set(atoms(formula)), key=str))]
+        return replace(result, formula=formula, english=to_english(formula, self.domain.phrases(formula)), notes=notes)
+
+    def _said(self, atom: Atom) -> str:
+        return to_english(atom, self.domain.phrases(atom))
+
     def _started(self, readings: list[Reading], lifted: Lifted) -> list[Reading]:
         """The readings with the steps they begin with that hold at the start set aside as
-        where the robot starts (see :func:`nl.reading.without_start`); readings that become
-        one are one."""
+        where the robot starts (see :func:`nl.reading.without_start`), and the places fetching
+        a thing takes the robot anyway as where the thing is (:func:`nl.reading.without_fetched`);
+        readings that become one are one."""
         merged: dict[Formula, Reading] = {}
         for reading in readings:
-            formula = without_start(reading.formula, self._holds_at_start)
-            if formula != reading.formula:
-                gone = set(atoms(reading.formula)) - set(atoms(formula))
-                roles = tuple(Role.START if m.atom in gone else role for m, role in zip(lifted.mentions, reading.roles))
+            started = without_start(reading.formula, self._holds_at_start)
+            formula = without_fetched(started, self._fetching, None if self.untimed else _BOUND_UNKNOWN)
+            gone = set(atoms(reading.formula)) - set(atoms(started))
+            fetched = set(atoms(started)) - set(atoms(formula))
+            sources = {self._fetching.source(a) for a in atoms(formula)} - {None}
+            roles = tuple(Role.START if m.atom in gone else Role.PLACE if m.atom in fetched or (
+                role == Role.START and self._fetching.place(m.atom) in sources and not self._holds_at_start(m.atom))
+                else role for m, role in zip(lifted.mentions, reading.roles))  # ("the laptop from the office":
+            if formula != reading.formula or roles != reading.roles:  # where it lies, not where the robot starts)
                 reading = replace(reading, formula=formula, roles=roles)
-            key = canonical(formula)
+            # (a reading that says where it starts is the same task: its odds add; one that says
+            # where a thing is fetched from stays a reading of its own, as sure as before)
+            key = canonical(formula) if formula == started else (canonical(formula), len(merged))
             if key in merged:
                 merged[key] = replace(merged[key], probability=merged[key].probability + reading.probability)
             else:
@@ -1007,6 +1042,68 @@ class Session:
         if not self.untimed:
             return str(candidate)
         return str(bind(candidate, {p.name: INF for p in parameters(candidate)}))
+
+
+def _distinct(readings: list[Reading]) -> list[Reading]:
+    """The readings, each formula once (its likeliest), to be shown as choices."""
+    seen: set = set()
+    return [r for r in readings if not (canonical(r.formula) in seen or seen.add(canonical(r.formula)))]
+
+
+def _BOUND_UNKNOWN(step: Formula, other: Formula) -> bool:
+    """A step is kept where its bound is not yet known (a timed world's reading, whose times
+    are given later): whether a time is said for it alone decides (see _reading_result)."""
+    return True
+
+
+class _Fetching:
+    """Where each thing lies where the task starts and each device is, for
+    :func:`nl.reading.without_fetched`: of a literal, the place it has the robot in, the place
+    the robot is in when it comes to hold (where the thing lay, where it was left, where the
+    device is switched) and the place it fetches a thing from or switches a device in."""
+
+    def __init__(self, domain: Domain, holds_at_start: Callable[[Formula], bool]) -> None:
+        kinds = {name: tuple(param.type for param in spec.params) for name, spec in domain.atom_specs.items()}
+        self.in_room = {name for name, kind in kinds.items() if kind == ("room",)}
+        self.holding = {name for name, kind in kinds.items() if kind == ("item",)}
+        self.lying = next((name for name, kind in kinds.items() if kind == ("item", "room")), None)
+        self.rooms = [value.symbol for value in domain.values.get("room", ())]
+        self.holds_at_start = holds_at_start
+        self.domain = domain
+        self.untimed = domain.untimed
+        self.lies: dict = {}
+
+    def _lies(self, item) -> object:
+        if item not in self.lies:
+            self.lies[item] = None if self.lying is None else next(
+                (room for room in self.rooms if self.holds_at_start(Atom(self.lying, (item, room)))), None)
+        return self.lies[item]
+
+    def place(self, literal: Formula) -> object:
+        return literal.args[0] if isinstance(literal, Atom) and literal.name in self.in_room else None
+
+    def beside(self, literal: Formula) -> object:
+        if isinstance(literal, Atom) and literal.name in self.holding:
+            return self._lies(literal.args[0])
+        if isinstance(literal, Atom) and literal.name == self.lying:
+            return literal.args[1]
+        return self._switched_in(literal)
+
+    def source(self, literal: Formula) -> object:
+        fetches = isinstance(literal, Atom) and (literal.name in self.holding or literal.name == self.lying)
+        if fetches:
+            return self._lies(literal.args[0])
+        # (in a timed world, "get to the lounge in 30, then put the tv on in 15" is two steps,
+        # each with its time, even where no time was read for the first)
+        return self._switched_in(literal) if self.untimed else None
+
+    def _switched_in(self, literal: Formula) -> object:
+        """The room of the device whose state ``literal`` is, where it does not hold at the
+        start (the robot goes there to set it)."""
+        if not isinstance(literal, Atom) or literal.args:
+            return None
+        room = self.domain.switched_in(literal.name)
+        return None if room is None or self.holds_at_start(literal) else room
 
 
 def _states_first(formula: Formula) -> Formula:

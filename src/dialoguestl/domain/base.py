@@ -288,6 +288,12 @@ class Domain(ABC):
         sentence names can be read with them."""
         return ()
 
+    def switched_in(self, atom: str) -> Hashable | None:
+        """The room the robot is in whenever it sets the state ``atom`` says (a device's,
+        switched on its cell: "turn on the microphones in the council chamber"), else None (a
+        door, worked from beside it too; no such room)."""
+        return None
+
     def other_words(self) -> frozenset[str]:
         """Words that name things of the world that are no parameter's value (a device: "the
         stove"), so that a reading of what a sentence names knows what it does not cover."""

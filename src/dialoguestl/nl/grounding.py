@@ -103,8 +103,15 @@ class Grounder:
             heads: set[str] = set()  # the last words of those names
             joined: dict[str, set] = {}  # those names written as one word
             for value in values:
+                # the world's reader gives each word of a name of several words as a word of the
+                # thing too ("of" of "tray of glasses"): a stop word among them names nothing alone
+                # (one the file writes alone does: "the front", the foyer)
+                spelt = as_read(value.english).split()
+                derived = set(spelt) & _STOP_WORDS if len(spelt) > 1 else set()
                 for written in (value.english, *value.words):
                     words = as_read(written).split()
+                    if len(words) == 1 and words[0] in derived:
+                        continue
                     while len(words) > 1 and words[0] in _ARTICLES:  # "the crate": the crate
                         words = words[1:]
                     name = " ".join(words)

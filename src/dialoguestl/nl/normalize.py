@@ -46,6 +46,30 @@ _COORDINATES = [
 
 _ROW_COLUMN = re.compile(r"\brow\s+(\d+)\s*,?\s*(?:and\s+)?column\s+(\d+)\b")
 
+_LETTER = lexicon()["letter"]
+# a line of its own that greets: the greeting and at most three words ("Good morning Robbie,")
+# (ended by a comma or the like, or with names in capitals alone after it: "hey go to the hall" is a task)
+_GREETING_LINE = re.compile(rf"(?i:{alternatives(_LETTER['salutations'])})(?:(?:[ \t]+[\w.'-]+){{0,3}}[ \t]*[,:!]"
+                            rf"|(?:[ \t]+[A-Z][\w.'-]*){{0,3}}[ \t]*[.]?)")
+# a line of its own that signs off ("Kind regards,"): it and every line after it
+_SIGN_OFF_LINE = re.compile(rf"(?i:{alternatives(_LETTER['valedictions'])})[ \t]*[,:!.]?")
+# a sign-off after the last sentence, with the name after it in capitals ("... Many thanks, Margaret")
+_SIGN_OFF = re.compile(rf"(?<=[.!?])\s+(?i:{alternatives(_LETTER['valedictions'])})[,:!.]?(?:\s+[A-Z][\w.'-]*,?){{1,5}}\s*$")
+_DEAR = re.compile(r"^\s*(?i:dear)(?:\s+[A-Z][\w.'-]*){1,3}\s*[,:!]")  # "Dear Robbie, please ..."
+
+
+def _without_letter(sentence: str) -> str:
+    """The sentence without a letter's greeting and sign-off (see the lexicon's ``letter``):
+    a line of its own that greets or signs off, and what follows the sign-off; in one line,
+    "Dear Robbie," before the task and a sign-off with a name after the last sentence."""
+    lines = [line.strip() for line in sentence.split("\n")]
+    if len(lines) > 1:
+        if _GREETING_LINE.fullmatch(lines[0]):
+            lines = lines[1:]
+        end = next((n for n, line in enumerate(lines) if n and _SIGN_OFF_LINE.fullmatch(line)), len(lines))
+        sentence = "\n".join(lines[:end])
+    return _SIGN_OFF.sub("", _DEAR.sub("", sentence))
+
 
 
 def _pattern(text: str) -> re.Pattern:
@@ -87,7 +111,7 @@ def normalize(sentence: str, correct: Corrector | None = None, cells: bool = Tru
         raise InputError("the task is empty")
     if len(sentence) > MAX_LENGTH:
         raise InputError(f"the task is {len(sentence)} characters long; at most {MAX_LENGTH}")
-    text = sentence.translate(_QUOTES).lower()
+    text = _without_letter(sentence.translate(_QUOTES)).lower()
     watch = watcher("normalize", lambda: {"text": text})
     for pattern, replacement in _CONTRACTIONS:
         text = pattern.sub(replacement, text)

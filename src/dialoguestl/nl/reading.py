@@ -1069,3 +1069,58 @@ def without_start(formula: Formula, holds_at_start) -> Formula:
     alone = [p for p in kept if not (isinstance(p, Eventually) and not isinstance(p.arg, And) and holds_at_start(p.arg))]
     kept = alone or kept
     return kept[0] if len(kept) == 1 else And(tuple(kept))
+
+
+
+def without_fetched(formula: Formula, things, kept=None) -> Formula:
+    """The formula without where the robot is that fetching a thing takes it to anyway:
+    "the ballot box in records, pick it up", "the laptop from the Jubilee Room to the
+    Victoria Room" are the holding and the delivery alone. ``things`` says, of a literal,
+    the place it has the robot in (``place``), the place the robot is in when it comes to hold
+    (``beside``: where the thing lies at the start, for holding it; where it is left, for
+    leaving it there) and the place the thing is fetched from (``source``), each None where
+    there is none. A step of being in a place before the step that fetches a thing from there
+    goes, and so does one of being in the place the step before left the robot in, unless
+    ``kept(step, other)`` of it and the step it would go into (by default: where their bounds
+    differ, a time said for it alone)."""
+    kept = kept or (lambda step, other: step.interval != other.interval)
+
+    def step(part: Formula) -> Formula:
+        if isinstance(part, And):  # ("in any order": being there beside a delivery from there)
+            parts = [step(p) for p in part.args]
+            left = [p for p in parts if not (isinstance(p, Eventually) and (place := things.place(p.arg)) is not None
+                                             and any(o is not p and isinstance(o, Eventually) and not kept(p, o)
+                                                     and place in _sources(o, things) for o in parts))]
+            return left[0] if len(left) == 1 else And(tuple(left))
+        if not isinstance(part, Eventually):
+            return part
+        literals = [step(a) for a in (part.arg.args if isinstance(part.arg, And) else [part.arg])]
+        beside = {things.beside(a) for a in literals if not isinstance(a, Eventually)} - {None}
+        literals = [a for a in (_past(a, part, beside, things, kept) if isinstance(a, Eventually) else a
+                                for a in literals) if a is not None]
+        later = [a for a in literals if isinstance(a, Eventually)]
+        left = [a for a in literals if isinstance(a, Eventually) or things.place(a) is None or things.place(a) not in beside]
+        now = [a for a in left if not isinstance(a, Eventually)]
+        if len(now) == 1 and len(later) == 1 and not kept(part, later[0]) and \
+                (place := things.place(now[0])) is not None and place in _sources(later[0], things):
+            return later[0]
+        return replace(part, arg=left[0] if len(left) == 1 else And(tuple(left)))
+
+    return step(formula)
+
+
+def _past(later: Eventually, before: Eventually, beside: set, things, kept) -> Formula | None:
+    """A step after one that has the robot in a place, without being in that place again:
+    "take the sword (in the wings), then be in the wings" is taking it."""
+    literals = list(later.arg.args) if isinstance(later.arg, And) else [later.arg]
+    now = [a for a in literals if not isinstance(a, Eventually)]
+    after = [a for a in literals if isinstance(a, Eventually)]
+    if kept(later, before) or len(now) != 1 or things.place(now[0]) not in beside or len(after) > 1:
+        return later
+    return after[0] if after else None
+
+
+def _sources(step: Formula, things) -> set:
+    """The places the first step of a chain fetches a thing from."""
+    literals = list(step.arg.args) if isinstance(step.arg, And) else [step.arg]
+    return {things.source(a) for a in literals if not isinstance(a, Eventually)} - {None}

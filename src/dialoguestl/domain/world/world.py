@@ -437,6 +437,13 @@ class FileWorld(Domain):
     def switches(self) -> Sequence[Switch]:
         return self._switches
 
+    def switched_in(self, atom: str) -> str | None:
+        device = next((d for kind in self.atom_kinds if kind.kind == "device" and kind.name == atom
+                       for d in self.layout.devices if d.name == kind.device), None)
+        if device is None or device.passable:
+            return None
+        return next((room.name for room in self.layout.rooms if device.cells <= room.cells), None)
+
     @cached_property
     def _opposites(self) -> dict[str, str]:
         """Each state's atom of a device with two, to the other's: "the oven is off" holds
