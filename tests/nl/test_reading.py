@@ -163,6 +163,21 @@ def test_a_stop_word_of_a_things_name_names_nothing_alone(language_of):
         "itemIn(leaflets,cafe)"]
 
 
+def test_things_listed_before_what_is_said_of_them_are_all_taken_to_the_place(language_of):
+    """A list of things, then only words that say "all of them" ("both", "one of them you"),
+    then the verb or the place: each is taken there, and "or" between them is a choice."""
+    theatre = language_of("benchmarks/worlds/theatre.json")
+    assert [str(m.atom) for m in theatre.lift("script and costume rail, both bring to dressing room").mentions] == [
+        "itemIn(script,dressing)", "itemIn(rail,dressing)"]
+    assert [str(m.atom) for m in theatre.lift("crown or sword, one of them you put on stage").mentions] == [
+        "itemIn(crown,stage)", "itemIn(sword,stage)"]
+    assert [str(m.atom) for m in theatre.lift("costume rail and the script, both into the dressing rooms").mentions] == [
+        "itemIn(rail,dressing)", "itemIn(script,dressing)"]
+    # a thing picked up before another is taken is not taken along
+    assert [str(m.atom) for m in theatre.lift("pick up the crown and then bring the sword to the stage").mentions] == [
+        "holding(crown)", "itemIn(sword,stage)"]
+
+
 def test_abbreviations_and_numbers_listed_after_a_numbered_thing():
     drone = language_for(load_domain("drone"))
     lifted = drone.lift("fl2. lm1 them 2 then 3, avoid green rm")

@@ -447,14 +447,22 @@ class Lifter:
                 at = back
         pronoun = at > start + 1 and tokens[at - 1] in PRONOUNS and tokens[at - 2] in _DELIVERY["verbs"]
         if pronoun or at > start and tokens[at - 1] in _DELIVERY["verbs"]:
-            # "... and bring it (or bring) to the office": the thing named last
+            # "... and bring it (or bring) to the office": the thing named last, and those listed
+            # with it right before the verb ("script and costume rail, both bring to ...")
             things = [next((t for t in range(number - 1, -1, -1) if mentions[t].type in kinds), None)]
             if things[0] is None:
                 return None
+            if set(tokens[mentions[things[0]].end:at - (2 if pronoun else 1)]) <= _DELIVERY["listed"]:
+                while things[0] > 0 and mentions[things[0] - 1].type == mentions[things[-1]].type and \
+                        set(tokens[mentions[things[0] - 1].end:mentions[things[0]].start]) <= LISTING:
+                    things.insert(0, things[0] - 1)
         else:
             said_from = at
             while at > start and tokens[at - 1] in _DELIVERY["goes"]:
                 at -= 1  # "the mug goes to the office", "the files need to be in the lab"
+            after_list = at
+            while at > start and tokens[at - 1] in _DELIVERY["listed"]:
+                at -= 1  # ("costume rail and the script, both into the dressing rooms": several things)
             goes = bool(set(tokens[at:said_from]) - _DELIVERY["goes_alone"])
             earlier = number - 1
             if at != start and earlier >= 0:
@@ -470,6 +478,8 @@ class Lifter:
             while things[0] > 0 and mentions[things[0] - 1].type == mentions[earlier].type and \
                     set(tokens[mentions[things[0] - 1].end:mentions[things[0]].start]) <= LISTING:
                 things.insert(0, things[0] - 1)  # "the mug and the bowl"
+            if at != after_list and len(things) < 2:
+                return None
             first = mentions[things[0]].start
             clause = next((t + 1 for t in range(first - 1, -1, -1) if tokens[t] in CLAUSE_ENDS - {"and"}), 0)
             near = max(clause, mentions[things[0] - 1].end) if things[0] > 0 else clause  # ("tray to room 12,
