@@ -33,7 +33,8 @@ RESULTS = HERE / "results" / "readings.json"
 DEVELOPMENT = ["cleanup_dev.json", "drone_dev.json", "cleanup_crowd_dev.json", "cleanup_dev_2.json", "drone_dev_2.json",
                "office_dev.json", "warehouse_dev.json", "bakery_dev.json", "lab_dev.json", "postoffice_dev.json",
                "hotel_dev.json", "small_office_dev.json", "library_dev.json", "drone_dev_3.json",
-               "hospital_dev.json", "drone_dev_4.json", "ferry_dev.json", "flats_dev.json", "carehome_dev.json"]  # never a held-out set
+               "hospital_dev.json", "drone_dev_4.json", "ferry_dev.json", "flats_dev.json", "carehome_dev.json",
+               "townhall_dev.json", "theatre_dev.json"]  # never a held-out set
 FOLDS = 5
 
 
