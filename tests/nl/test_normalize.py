@@ -115,3 +115,11 @@ def test_coordinates_are_read_only_where_the_world_names_cells():
 ])
 def test_a_letters_greeting_and_sign_off_are_no_part_of_the_task(message, task):
     assert normalize(message).text == task
+
+
+@pytest.mark.parametrize(("said", "seconds"), [
+    ("two and a half minutes", "150 seconds"), ("2 minutes and a half", "150 seconds"),
+    ("two minute and half", "150 seconds"), ("a minute and a half", "90 seconds"),
+])
+def test_minutes_and_a_half_either_way_round(said, seconds):
+    assert normalize(f"bring it within {said}").text == f"bring it within {seconds}"

@@ -123,6 +123,7 @@ def normalize(sentence: str, correct: Corrector | None = None, cells: bool = Tru
     for pattern, seconds in _FRACTIONS_OF_A_MINUTE:
         text = pattern.sub(f"{seconds} seconds", text)
     text = _NUMBER_RUN.sub(_number_words, text)
+    text = _HALVES.sub(lambda m: f"{int(m[1] or m[2]) * 60 + 30} seconds", text)
     text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
     text = _DURATION.sub(_duration, text)
     watch("numbers and durations")
@@ -152,6 +153,10 @@ _FRACTIONS_OF_A_MINUTE = [(re.compile(rf"\b(?:{pattern})\b"), seconds) for patte
     (r"(?:a |one )?quarter (?:of )?(?:a |one )?minute", 15),
 )]
 
+
+# minutes and a half, said either way round ("two and a half minutes", "2 minutes and a half",
+# "two minute and half"), once the numbers are digits
+_HALVES = re.compile(rf"\b(?:(\d+) and (?:a )?half {_MINUTES}|(\d+) {_MINUTES} and (?:a )?half)\b")
 
 _DETERMINER = r"\b(?:that|this|any|each|every|the|which|whichever|whatever|no|only|just|another|other|either)"
 _PRONOUN_ONE = re.compile(rf"{_DETERMINER} $")
