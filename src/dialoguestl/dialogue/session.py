@@ -315,8 +315,8 @@ class Session:
             missed = {t for atom in used for t in self._things(atom)} - {t for atom in said for t in self._things(atom)}
             if any(self.language.lifter.names(thing, lifted) for thing in missed):
                 return None  # (the rules read a thing said that the lifting did not: theirs is the fuller reading)
-            if rules == canonical(best.formula) or canonical(without_fetched(without_start(shape, self._holds_at_start), self._fetching)) == canonical(
-                    best.formula):  # the same shape (or the same less where it starts)
+            if rules == canonical(best.formula) or canonical(self._concise_formula(shape)[1]) == canonical(
+                    best.formula):  # the same shape (or the same less where it starts and what fetching brings)
                 given = self._given_a_part(lifted, best)
                 if given is not None:
                     return self._reading_result(lifted, given, readings, ruled_out, start)
@@ -418,8 +418,7 @@ class Session:
             said, _ = said_times(formula, lifted, chosen.roles)
             # (a step fetching a thing takes the robot to goes where no time was said for it alone)
             concise = without_fetched(formula, self._fetching, lambda step, other: step.interval.hi.name in said)
-            notes += [f"'{self._said(a)}' is where fetching the thing takes the robot, so it was read as where the "
-                      f"thing is" for a in sorted(set(atoms(formula)) - set(atoms(concise)), key=str)]
+            notes += self._notes(formula, formula, concise)
             formula = concise
             try:
                 formula = self._fill_bounds(formula, lambda node, role: said.get(node.interval.hi.name))
@@ -439,24 +438,37 @@ class Session:
 
     @cached_property
     def _fetching(self) -> _Fetching:
-        return _Fetching(self.domain, self._holds_at_start)
+        return _Fetching(self.domain, self.language.lifter, self._holds_at_start, self.untimed)
+
+    def _concise_formula(self, formula: Formula) -> tuple[Formula, Formula]:
+        """The formula without the steps it begins with that hold where the robot starts, and
+        that without where fetching a thing takes the robot anyway (in a timed world, where
+        the bounds are not known yet, only beside the thing's step): both."""
+        started = without_start(formula, self._holds_at_start)
+        return started, without_fetched(started, self._fetching, None if self.untimed else _keep_every_step)
 
     def _concise(self, result: Result) -> Result:
-        """The rules' result without the steps that hold where the robot starts and where
-        fetching a thing takes it anyway (as the scorer's readings are), each said in a note."""
-        started = without_start(result.formula, self._holds_at_start)
-        formula = without_fetched(started, self._fetching, None if self.untimed else _BOUND_UNKNOWN)
+        """The rules' result as concise as the scorer's readings are (see _concise_formula),
+        each thing set aside said in a note."""
+        started, formula = self._concise_formula(result.formula)
         if formula == result.formula:
             return result
-        notes = [*result.notes,
-                 *(f"'{self._said(a)}' holds where the task starts, so it was read as where the robot starts"
-                   for a in sorted(set(atoms(result.formula)) - set(atoms(started)), key=str)),
-                 *(f"'{self._said(a)}' is where fetching the thing takes the robot, so it was read as "
-                   f"where the thing is" for a in sorted(set(atoms(started)) - set(atoms(formula)), key=str))]
-        return replace(result, formula=formula, english=to_english(formula, self.domain.phrases(formula)), notes=notes)
+        return replace(result, formula=formula, english=to_english(formula, self.domain.phrases(formula)),
+                       notes=[*result.notes, *self._notes(result.formula, started, formula)])
 
-    def _said(self, atom: Atom) -> str:
-        return to_english(atom, self.domain.phrases(atom))
+    def _notes(self, said: Formula, started: Formula, concise: Formula) -> list[str]:
+        """What the notes say of the atoms set aside from ``said``: those gone by ``started``
+        as where the robot starts, those gone after by ``concise`` as where a thing is."""
+        def english(atom: Atom) -> str:
+            return to_english(atom, self.domain.phrases(atom))
+
+        def gone(before: Formula, after: Formula) -> list[Atom]:
+            return sorted(set(atoms(before)) - set(atoms(after)), key=str)
+
+        return [*(f"'{english(a)}' holds where the task starts, so it was read as where the robot starts"
+                  for a in gone(said, started)),
+                *(f"'{english(a)}' is where fetching the thing takes the robot, so it was read as where the thing is"
+                  for a in gone(started, concise))]
 
     def _started(self, readings: list[Reading], lifted: Lifted) -> list[Reading]:
         """The readings with the steps they begin with that hold at the start set aside as
@@ -465,8 +477,7 @@ class Session:
         readings that become one are one."""
         merged: dict[Formula, Reading] = {}
         for reading in readings:
-            started = without_start(reading.formula, self._holds_at_start)
-            formula = without_fetched(started, self._fetching, None if self.untimed else _BOUND_UNKNOWN)
+            started, formula = self._concise_formula(reading.formula)
             gone = set(atoms(reading.formula)) - set(atoms(started))
             fetched = set(atoms(started)) - set(atoms(formula))
             sources = {self._fetching.source(a) for a in atoms(formula)} - {None}
@@ -1050,7 +1061,7 @@ def _distinct(readings: list[Reading]) -> list[Reading]:
     return [r for r in readings if not (canonical(r.formula) in seen or seen.add(canonical(r.formula)))]
 
 
-def _BOUND_UNKNOWN(step: Formula, other: Formula) -> bool:
+def _keep_every_step(step: Formula, other: Formula) -> bool:
     """A step is kept where its bound is not yet known (a timed world's reading, whose times
     are given later): whether a time is said for it alone decides (see _reading_result)."""
     return True
@@ -1062,35 +1073,35 @@ class _Fetching:
     the robot is in when it comes to hold (where the thing lay, where it was left, where the
     device is switched) and the place it fetches a thing from or switches a device in."""
 
-    def __init__(self, domain: Domain, holds_at_start: Callable[[Formula], bool]) -> None:
-        kinds = {name: tuple(param.type for param in spec.params) for name, spec in domain.atom_specs.items()}
-        self.in_room = {name for name, kind in kinds.items() if kind == ("room",)}
-        self.holding = {name for name, kind in kinds.items() if kind == ("item",)}
-        self.lying = next((name for name, kind in kinds.items() if kind == ("item", "room")), None)
+    def __init__(self, domain: Domain, lifter, holds_at_start: Callable[[Formula], bool], untimed: bool) -> None:
+        self.in_room = lifter.atom_of.get("room")  # (the lifting's atoms of a room, of an item, of where one lies)
+        self.holding = lifter.atom_of.get("item")
+        self.lying = lifter.placed.get(("item", "room"))
         self.rooms = [value.symbol for value in domain.values.get("room", ())]
         self.holds_at_start = holds_at_start
         self.domain = domain
-        self.untimed = domain.untimed
-        self.lies: dict = {}
+        self.untimed = untimed
+        self.lying_in: dict = {}
 
     def _lies(self, item) -> object:
-        if item not in self.lies:
-            self.lies[item] = None if self.lying is None else next(
+        """The room the item lies in where the task starts (None if carried, or no such atom)."""
+        if item not in self.lying_in:
+            self.lying_in[item] = None if self.lying is None else next(
                 (room for room in self.rooms if self.holds_at_start(Atom(self.lying, (item, room)))), None)
-        return self.lies[item]
+        return self.lying_in[item]
 
     def place(self, literal: Formula) -> object:
-        return literal.args[0] if isinstance(literal, Atom) and literal.name in self.in_room else None
+        return literal.args[0] if isinstance(literal, Atom) and literal.name == self.in_room else None
 
     def beside(self, literal: Formula) -> object:
-        if isinstance(literal, Atom) and literal.name in self.holding:
+        if isinstance(literal, Atom) and literal.name == self.holding:
             return self._lies(literal.args[0])
         if isinstance(literal, Atom) and literal.name == self.lying:
             return literal.args[1]
         return self._switched_in(literal)
 
     def source(self, literal: Formula) -> object:
-        fetches = isinstance(literal, Atom) and (literal.name in self.holding or literal.name == self.lying)
+        fetches = isinstance(literal, Atom) and literal.name in (self.holding, self.lying)
         if fetches:
             return self._lies(literal.args[0])
         # (in a timed world, "get to the lounge in 30, then put the tv on in 15" is two steps,

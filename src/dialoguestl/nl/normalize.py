@@ -123,8 +123,8 @@ def normalize(sentence: str, correct: Corrector | None = None, cells: bool = Tru
     for pattern, seconds in _FRACTIONS_OF_A_MINUTE:
         text = pattern.sub(f"{seconds} seconds", text)
     text = _NUMBER_RUN.sub(_number_words, text)
-    text = _HALVES.sub(lambda m: f"{int(m[1] or m[2]) * 60 + 30} seconds", text)
     text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
+    text = _HALVES.sub(lambda m: f"{int(m[1] or m[2]) * 60 + 30} seconds", text)
     text = _DURATION.sub(_duration, text)
     watch("numbers and durations")
     if cells:
@@ -147,8 +147,8 @@ def normalize(sentence: str, correct: Corrector | None = None, cells: bool = Tru
 
 # (before "a minute" is read as 1 minute: "a minute and a half" is not "1 minute and a half")
 _FRACTIONS_OF_A_MINUTE = [(re.compile(rf"\b(?:{pattern})\b"), seconds) for pattern, seconds in (
-    (r"(?:a|one|1) minutes? and (?:a )?half|(?:one|1) and (?:a )?half (?:of )?(?:a )?minutes?|1\.5 minutes?", 90),
-    (r"(?:a |one )?half (?:of )?(?:a |one )?minute", 30),
+    (r"1\.5 minutes?", 90),  # (whole minutes and a half: _HALVES)
+    (r"(?<!and )(?<!and a )(?:a |one )?half (?:of )?(?:a |one )?minute", 30),  # (not "one and a half minutes")
     (r"three quarters of a minute", 45),
     (r"(?:a |one )?quarter (?:of )?(?:a |one )?minute", 15),
 )]
@@ -156,7 +156,7 @@ _FRACTIONS_OF_A_MINUTE = [(re.compile(rf"\b(?:{pattern})\b"), seconds) for patte
 
 # minutes and a half, said either way round ("two and a half minutes", "2 minutes and a half",
 # "two minute and half"), once the numbers are digits
-_HALVES = re.compile(rf"\b(?:(\d+) and (?:a )?half {_MINUTES}|(\d+) {_MINUTES} and (?:a )?half)\b")
+_HALVES = re.compile(rf"\b(?:(\d+) and (?:a )?half (?:of )?(?:a |1 )?{_MINUTES}|(\d+) {_MINUTES} and (?:a )?half)\b")
 
 _DETERMINER = r"\b(?:that|this|any|each|every|the|which|whichever|whatever|no|only|just|another|other|either)"
 _PRONOUN_ONE = re.compile(rf"{_DETERMINER} $")
