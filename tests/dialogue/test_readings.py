@@ -338,3 +338,22 @@ def test_where_fetching_a_thing_or_switching_a_device_takes_the_robot_is_no_step
     assert canonical(result.formula) == canonical(parse(target))
     assert place not in str(result.formula)
     assert any("where the thing" in note for note in result.notes), result.notes
+
+
+@pytest.mark.parametrize("task_id, sentence", [
+    ("brew_8", "okay so the malt the sack of malt can you bring it over to the brew house thanks"),  # held first
+    ("brew_19", "so first take the bottle crate up to the loading bay and then after um put the keg in the cold "
+                "store the keg from the bar"),
+])
+def test_what_another_step_of_the_task_brings_about_is_no_step_of_its_own(task_id, sentence):
+    """Bringing the malt to the brewhouse is holding it first, putting the keg in the cold
+    store is being there holding it: the task is the deliveries (each thing said is in it)."""
+    from dialoguestl.domain import load_benchmark
+    from tests.conftest import ROOT
+
+    benchmark = load_benchmark(ROOT / "benchmarks" / "brewery_dev.json")
+    [task] = [t for t in benchmark.tasks if t.id == task_id]
+    result = Session(benchmark.domain, sentence, task.positives, OracleUser(task.target, benchmark.domain),
+                     task.negatives, task.overrides).run()
+    assert canonical(result.formula) == canonical(task.target)
+    assert "holding" not in str(result.formula)

@@ -137,6 +137,61 @@ def test_where_fetching_a_thing_takes_the_robot_anyway_is_no_step(said, concise)
     assert without_fetched(parse(said), _Office()) == parse(concise)
 
 
+class _Cellar:
+    """What steps bring about, for without_implied: the kitchen and the cellar are on floor 1,
+    the office on floor 2; the keg lies in the office."""
+
+    LEVELS = {"kitchen": 1, "cellar": 1, "office": 2}
+
+    def implied(self, literal):
+        if not isinstance(literal, Atom):
+            return ()
+        if literal.name == "robotIn":
+            return (Atom("onFloor", (self.LEVELS[literal.args[0]],)),)
+        if literal.name == "itemIn":
+            return (Atom("robotIn", (literal.args[1],)), Atom("onFloor", (self.LEVELS[literal.args[1]],)))
+        return ()
+
+    def needed(self, literal):
+        return (Atom("holding", (literal.args[0],)),) if isinstance(literal, Atom) and literal.name == "itemIn" else ()
+
+    def excludes(self, literal, other):
+        return isinstance(literal, Atom) and isinstance(other, Atom) and literal.name == other.name == "onFloor" \
+            and literal.args != other.args
+
+    def own_step(self, literal):
+        return isinstance(literal, Atom) and literal.name == "onFloor"
+
+
+@pytest.mark.parametrize("said, concise", [
+    # "the kitchen on the first floor": being in it is being on its floor; a floor said as a
+    # step of its own stays one ("go down to floor 1, then the kitchen")
+    ("F[0,inf](robotIn(kitchen) & onFloor(1))", "F[0,inf](robotIn(kitchen))"),
+    ("F[0,inf](onFloor(1) & F[0,inf](robotIn(kitchen)))", "F[0,inf](onFloor(1) & F[0,inf](robotIn(kitchen)))"),
+    ("F[0,inf](robotIn(kitchen) & F[0,inf](onFloor(1)))", "F[0,inf](robotIn(kitchen) & F[0,inf](onFloor(1)))"),
+    # the same step said twice is one
+    ("F[0,inf](robotIn(kitchen) & F[0,inf](robotIn(kitchen)))", "F[0,inf](robotIn(kitchen))"),
+    # "take the keg and bring it to the cellar": delivering it is holding it first, and being there
+    ("F[0,inf](holding(keg) & F[0,inf](itemIn(keg, cellar)))", "F[0,inf](itemIn(keg, cellar))"),
+    ("F[0,inf](holding(keg)) & F[0,inf](itemIn(keg, cellar))", "F[0,inf](itemIn(keg, cellar))"),
+    ("F[0,inf](holding(keg) & robotIn(cellar) & F[0,inf](itemIn(keg, cellar)))", "F[0,inf](itemIn(keg, cellar))"),
+    ("F[0,inf](robotIn(office) & F[0,inf](holding(keg)) & F[0,inf](itemIn(keg, cellar)))",
+     "F[0,inf](robotIn(office) & F[0,inf](itemIn(keg, cellar)))"),
+    # "stay upstairs and never go down"
+    ("G[0,inf](onFloor(2)) & G[0,inf](!(onFloor(1)))", "G[0,inf](onFloor(2))"),
+    # what no other step brings about stays: the other floor, holding it after leaving it, a
+    # bound of its own
+    ("F[0,inf](robotIn(kitchen) & F[0,inf](onFloor(2)))", "F[0,inf](robotIn(kitchen) & F[0,inf](onFloor(2)))"),
+    ("F[0,inf](itemIn(keg, cellar) & F[0,inf](holding(keg)))", "F[0,inf](itemIn(keg, cellar) & F[0,inf](holding(keg)))"),
+    ("F[0,20](holding(keg) & F[0,30](itemIn(keg, cellar)))", "F[0,20](holding(keg) & F[0,30](itemIn(keg, cellar)))"),
+    ("G[0,inf](onFloor(2)) & G[0,inf](!(robotIn(office)))", "G[0,inf](onFloor(2)) & G[0,inf](!(robotIn(office)))"),
+])
+def test_what_another_step_brings_about_is_no_step(said, concise):
+    from dialoguestl.nl.reading import without_implied
+
+    assert without_implied(parse(said), _Cellar()) == parse(concise)
+
+
 def test_a_worlds_names_of_several_words_are_read_as_written(tmp_path):
     import json
 
@@ -270,6 +325,16 @@ def test_a_device_states_words_come_from_its_actions_and_its_phrases(bakery):
     assert "the" not in words["oven"]["on"] and "cold" not in words["oven"]["off"]
     assert [str(m.atom) for m in language_for(bakery).lift("kill the mixer then preheat the oven").mentions] == [
         "mixerOff", "ovenOn"]
+
+
+def test_a_word_every_action_of_a_device_has_names_the_device_not_a_state():
+    """The brewery's kettle is worked by "heatKettle" and "stopKettle" and only "on" is an
+    atom: "kettle" names it and says no state, so "beside the kettle" turns nothing on."""
+    brewery = load_domain("benchmarks/worlds/brewery.json")
+    words = {s.english: {state: said for state, (_, said) in s.states.items()} for s in brewery.switches()}
+    assert "kettle" not in words["brew kettle"]["on"] and "heat" in words["brew kettle"]["on"]
+    assert "lights" not in words["taproom lights"]["on"]
+    assert [str(m.atom) for m in language_for(brewery).lift("heat the kettle").mentions] == ["kettleOn"]
 
 
 def test_a_state_the_target_names_by_its_opposite_is_labelled_as_the_sentence_says_it(bakery):

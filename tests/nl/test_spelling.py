@@ -117,3 +117,12 @@ def test_a_common_word_is_no_slip_of_a_word_of_the_world_inside_it_only_at_its_e
     speller = language_for(load_domain("benchmarks/worlds/flats.json", Path(__file__).parent.parent.parent)).speller
     assert speller.correct("he had a nap, go to the laundry room")[0] == "he had a nap, go to the laundry room"
     assert "lights" in speller.correct("open hall light, after that bring parcel to flat 3A")[0]
+
+
+def test_an_english_word_is_no_slip_for_another_form_of_itself():
+    """"bottled" is no slip for the brewery's "bottles" (of its "crate of bottles"), though one
+    letter apart; a name's singular is still its plural ("hall light")."""
+    from dialoguestl.nl import language_for
+
+    speller = language_for(load_domain("benchmarks/worlds/brewery.json", Path(__file__).parent.parent.parent)).speller
+    assert speller.correct("the bar has run out of bottled pale ale")[0] == "the bar has run out of bottled pale ale"

@@ -176,3 +176,12 @@ def test_a_worlds_own_words_are_read_as_the_words_they_stand_for(tmp_path):
     demo = list(plan(domain, target, {}).actions)
     result = Session(domain, "go to the green rm and loiter there", [demo], OracleUser(target, domain, {}), []).run()
     assert canonical(result.formula) == canonical(target)
+
+
+def test_no_clause_begins_inside_a_name_of_the_world(language_of):
+    """"from the cold store": the tagger takes "store" for a verb, but it is the second word of
+    the brewery's "cold store"; the clause goes on (one task, not "store" on its own)."""
+    brewery = language_of("benchmarks/worlds/brewery.json")
+    assert brewery.vocabulary.inside_names(["from", "the", "cold", "store", "and", "go"]) == {3}
+    result = brewery.understand("please fetch the hop box from the cold store and put it down in the brewhouse")
+    assert [c.text for c in result.clauses][0].endswith("cold store")

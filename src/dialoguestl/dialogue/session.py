@@ -25,7 +25,7 @@ from dialoguestl.dialogue.users import NO_LIMIT, NOT_APPLICABLE, User
 from dialoguestl.domain import DemoError, Domain
 from dialoguestl.nl import Understanding, language_for
 from dialoguestl.nl.normalize import InputError
-from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role, said_times, without_fetched, without_start
+from dialoguestl.nl.reading import SET_ASIDE, Lifted, Role, said_times, without_fetched, without_implied, without_start
 from dialoguestl.nl.scorer import Reading
 from dialoguestl.nl.understand import AtomChoice, Clause, DomainLanguage
 from dialoguestl.stl import (
@@ -417,7 +417,10 @@ class Session:
             formula = parametrised(formula)
             said, _ = said_times(formula, lifted, chosen.roles)
             # (a step fetching a thing takes the robot to goes where no time was said for it alone)
-            concise = without_fetched(formula, self._fetching, lambda step, other: step.interval.hi.name in said)
+            def kept(step, other) -> bool:
+                return step.interval.hi.name in said
+
+            concise = without_implied(without_fetched(formula, self._fetching, kept), self._fetching, kept)
             notes += self._notes(formula, formula, concise)
             formula = concise
             try:
@@ -445,7 +448,8 @@ class Session:
         that without where fetching a thing takes the robot anyway (in a timed world, where
         the bounds are not known yet, only beside the thing's step): both."""
         started = without_start(formula, self._holds_at_start)
-        return started, without_fetched(started, self._fetching, None if self.untimed else _keep_every_step)
+        kept = None if self.untimed else _keep_every_step
+        return started, without_implied(without_fetched(started, self._fetching, kept), self._fetching, kept)
 
     def _concise(self, result: Result) -> Result:
         """The rules' result as concise as the scorer's readings are (see _concise_formula),
@@ -458,7 +462,8 @@ class Session:
 
     def _notes(self, said: Formula, started: Formula, concise: Formula) -> list[str]:
         """What the notes say of the atoms set aside from ``said``: those gone by ``started``
-        as where the robot starts, those gone after by ``concise`` as where a thing is."""
+        as where the robot starts, those gone after by ``concise`` as where a thing is or as
+        what another step brings about."""
         def english(atom: Atom) -> str:
             return to_english(atom, self.domain.phrases(atom))
 
@@ -468,6 +473,8 @@ class Session:
         return [*(f"'{english(a)}' holds where the task starts, so it was read as where the robot starts"
                   for a in gone(said, started)),
                 *(f"'{english(a)}' is where fetching the thing takes the robot, so it was read as where the thing is"
+                  if self._fetching.place(a) is not None else
+                  f"'{english(a)}' comes with another step of the task, so it is no step of its own"
                   for a in gone(started, concise))]
 
     def _started(self, readings: list[Reading], lifted: Lifted) -> list[Reading]:
@@ -479,7 +486,8 @@ class Session:
         for reading in readings:
             started, formula = self._concise_formula(reading.formula)
             gone = set(atoms(reading.formula)) - set(atoms(started))
-            fetched = set(atoms(started)) - set(atoms(formula))
+            fetched = {a for a in set(atoms(started)) - set(atoms(formula))
+                       if a.name != self._fetching.holding}  # (a thing held before it is left: still said)
             sources = {self._fetching.source(a) for a in atoms(formula)} - {None}
             roles = tuple(Role.START if m.atom in gone else Role.PLACE if m.atom in fetched or (
                 role == Role.START and self._fetching.place(m.atom) in sources and not self._holds_at_start(m.atom))
@@ -1077,7 +1085,9 @@ class _Fetching:
         self.in_room = lifter.atom_of.get("room")  # (the lifting's atoms of a room, of an item, of where one lies)
         self.holding = lifter.atom_of.get("item")
         self.lying = lifter.placed.get(("item", "room"))
+        self.on_level = lifter.atom_of.get("level")
         self.rooms = [value.symbol for value in domain.values.get("room", ())]
+        self.levels = [value.symbol for value in domain.values.get("level", ())]
         self.holds_at_start = holds_at_start
         self.domain = domain
         self.untimed = untimed
@@ -1107,6 +1117,32 @@ class _Fetching:
         # (in a timed world, "get to the lounge in 30, then put the tv on in 15" is two steps,
         # each with its time, even where no time was read for the first)
         return self._switched_in(literal) if self.untimed else None
+
+    def implied(self, literal: Formula) -> tuple[Atom, ...]:
+        """What holds whenever the robot makes ``literal`` hold, where it does not hold at the
+        start: being on its level (the floor of a room; of where a thing lies, for holding
+        it) and, for a thing left in a room, being in that room."""
+        if not isinstance(literal, Atom) or self.holds_at_start(literal):
+            return ()
+        room = (Atom(self.in_room, (literal.args[1],)),) if literal.name == self.lying and self.in_room else ()
+        level = None if self.on_level is None or literal.name == self.on_level else self.domain.level_of(literal)
+        return room + tuple(Atom(self.on_level, (symbol,)) for symbol in self.levels if str(symbol) == str(level))
+
+    def own_step(self, literal: Formula) -> bool:
+        """A level: said as a step, it is one, though the next step's room be on it."""
+        return isinstance(literal, Atom) and literal.name == self.on_level
+
+    def excludes(self, literal: Formula, other: Formula) -> bool:
+        """Whether the two never hold at once: being in two rooms, on two levels."""
+        return isinstance(literal, Atom) and isinstance(other, Atom) and literal.name == other.name \
+            and literal.name in (self.in_room, self.on_level) and literal.args != other.args
+
+    def needed(self, literal: Formula) -> tuple[Atom, ...]:
+        """Holding the thing a literal has lie somewhere it does not lie at the start."""
+        if isinstance(literal, Atom) and literal.name == self.lying and self.holding is not None \
+                and not self.holds_at_start(literal):
+            return (Atom(self.holding, (literal.args[0],)),)
+        return ()
 
     def _switched_in(self, literal: Formula) -> object:
         """The room of the device whose state ``literal`` is, where it does not hold at the

@@ -1119,6 +1119,67 @@ def without_fetched(formula: Formula, things, kept=None) -> Formula:
     return step(formula)
 
 
+def without_implied(formula: Formula, things, kept=None) -> Formula:
+    """The formula without the literals another step of it brings about anyway:
+    "bring it to the staff lounge on the second floor" is the delivery (being there is
+    being on its floor); "take the hop box and bring it to the hall" is the delivery
+    (delivering it is holding it first). ``things.implied(literal)`` are the literals that
+    hold whenever the robot makes ``literal`` hold (the floor of the room it is in), and
+    ``things.needed(literal)`` those that must have held before (holding a thing it leaves
+    somewhere). A literal goes from a step where another literal of the step implies it; a
+    step goes where all its literals are implied by the step before it or needed or implied
+    by the step after it, and an "in any order" part goes where another part's first step
+    needs or implies it; unless ``kept(step, other)`` of it and the step it goes into (by
+    default: where their bounds differ), or ``things.own_step`` of it: a level, which people
+    say as a step of its own ("go up to floor 2, then the meeting room"), goes only from a step
+    whose other literal implies it ("the staff lounge on the second floor"). "Never A" goes
+    beside "always B" where ``things.excludes(B, A)`` (two levels: "stay upstairs and never
+    go down")."""
+    kept = kept or (lambda step, other: step.interval != other.interval)
+
+    def now_of(part: Formula) -> list[Formula]:
+        literals = part.arg.args if isinstance(part.arg, And) else (part.arg,)
+        return [a for a in literals if not isinstance(a, Eventually)]
+
+    def brought(literals: Sequence[Formula], needed: bool) -> set:  # (by another step: not a level said as a step)
+        return {b for a in literals for b in (a, *things.implied(a), *(things.needed(a) if needed else ()))
+                if not things.own_step(b)}
+
+    def kept_out(part: Formula, parts) -> bool:  # (G !A beside G B, where B excludes A: "stay upstairs, never go down")
+        return isinstance(part, Always) and isinstance(part.arg, Not) and any(
+            o is not part and isinstance(o, Always) and o.interval == part.interval
+            and things.excludes(o.arg, part.arg.arg) for o in parts)
+
+    def step(part: Formula) -> Formula:
+        if isinstance(part, And):
+            parts = [step(p) for p in part.args]
+            left = [p for p in parts if not (isinstance(p, Eventually) and not isinstance(p.arg, And) and any(
+                o is not p and isinstance(o, Eventually) and not kept(p, o) and p.arg in brought(now_of(o), True)
+                for o in parts)) and not kept_out(p, parts)]
+            return left[0] if len(left) == 1 else And(tuple(left))
+        if not isinstance(part, Eventually):
+            return part
+        literals = [step(a) for a in (part.arg.args if isinstance(part.arg, And) else [part.arg])]
+        now = [a for a in literals if not isinstance(a, Eventually)]
+        later = [a for a in literals if isinstance(a, Eventually)]
+        now = [a for a in now if not any(b is not a and a in things.implied(b) for b in now)] or now
+        if len(later) > 1:  # (after this step, in any order: one the other needs)
+            later = [a for a in later if not (not isinstance(a.arg, And) and any(
+                o is not a and not kept(a, o) and a.arg in brought(now_of(o), True) for o in later))]
+        if len(later) == 1 and not kept(later[0], part):  # (the step after, brought about by this one)
+            after = now_of(later[0])
+            if after and set(after) <= brought(now, False):
+                rest = [a for a in ((later[0].arg.args if isinstance(later[0].arg, And) else (later[0].arg,)))
+                        if isinstance(a, Eventually)]
+                later = rest
+        if len(later) == 1 and now and not kept(part, later[0]) and set(now) <= brought(now_of(later[0]), True):
+            return later[0]
+        args = [*now, *later]
+        return replace(part, arg=args[0] if len(args) == 1 else And(tuple(args)))
+
+    return step(formula)
+
+
 def _past(later: Eventually, before: Eventually, beside: set, things, kept) -> Formula | None:
     """A step after one that has the robot in a place, without being in that place again:
     "take the sword (in the wings), then be in the wings" is taking it."""

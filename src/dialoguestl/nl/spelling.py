@@ -48,6 +48,27 @@ class Correction:
     meant: str
 
 
+def _stems(word: str) -> set[str]:
+    """The word and what it is with an inflection's suffix taken off ("bottled": "bottl", "bottle")."""
+    stems = {word}
+    for suffix, restore in SUFFIXES:
+        if word.endswith(suffix) and len(word) - len(suffix) >= 3:
+            stems |= {word[: -len(suffix)], word[: -len(suffix)] + restore}
+    return stems
+
+
+def _forms_of_one(a: str, b: str) -> bool:
+    """Whether two words are forms of one word ("your", "yours"; "bottled", "bottles"): an
+    English word typed is no slip for another form of itself (but for its plural, a name's:
+    "hall light")."""
+    return bool(_stems(a) & _stems(b))
+
+
+def _plural(a: str, b: str) -> bool:
+    """Whether one word is the other with an "s" ("light", the hall "lights")."""
+    return a + "s" == b or b + "s" == a
+
+
 def _slip_kind(typed: str, meant: str) -> int:
     """2 if two letters of ``meant`` were swapped, 1 if one was dropped, else 0."""
     if sorted(typed) == sorted(meant):
@@ -151,7 +172,7 @@ class Speller:
                 or self.pairs[(word, after)]:
             return None
         found = {c.term for c in self.symspell.lookup(word, Verbosity.ALL, max_edit_distance=1) if c.distance == 1
-                 and c.term.rstrip("s") != word.rstrip("s")}  # not another form of it ("yours", "your")
+                 and not _forms_of_one(c.term, word)}  # not another form of it ("yours", "your"; "bottled", "bottles")
         fitting = [w for w in found if w in self.names and (self.pairs[(before, w)] or self.pairs[(w, after)])]
         return fitting[0] if len(fitting) == 1 else None
 
@@ -197,7 +218,7 @@ class Speller:
         distance = 1 if len(word) <= 5 or rarer_than is not None else 2
         found = self.symspell.lookup(word, Verbosity.CLOSEST, max_edit_distance=distance)
         if rarer_than is not None:  # an English word: only for a much commoner one, more so out of context,
-            found = [c for c in found if c.distance > 0 and (  # or the world's ("light": the hall lights), not
+            found = [c for c in found if c.distance > 0 and (not _forms_of_one(c.term, word) or _plural(c.term, word)) and (  # or the world's ("light": the hall lights), not
                      self._world_slip(word, c.term) and (rarer_than < IN_PLACE_COMMON or c.term.startswith(word)) or
                      # inside a word this common ("had": no hand)
                      self.english.get(c.term, 0) >= rarer_than * (

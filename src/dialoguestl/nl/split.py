@@ -86,6 +86,7 @@ def split(doc: Doc, lexicon: Lexicon, vocabulary: Vocabulary) -> SplitSentence:
     pieces = [p for p in pieces if p is not None and not _a_determiner(doc, p) and not _a_preposition(doc, p)]
     pieces = _resolve(pieces)
     by_start = {piece.start: piece for piece in pieces}
+    inside = vocabulary.inside_names(token.lower_ for token in doc)  # ("from the cold store": "store" no verb)
     segments: list[dict] = []
     current = _new_segment()
     i = 0
@@ -137,8 +138,8 @@ def split(doc: Doc, lexicon: Lexicon, vocabulary: Vocabulary) -> SplitSentence:
                 current["pieces"].append(piece)
             i = piece.end
             continue
-        if _starts_task(doc, i, current, vocabulary, lexicon.subordinators) or \
-                _next_terse_order(doc, i, current, vocabulary):
+        if i not in inside and (_starts_task(doc, i, current, vocabulary, lexicon.subordinators)
+                                or _next_terse_order(doc, i, current, vocabulary)):
             segments.append(current)
             current = _new_segment()
         current["content"].append(i)

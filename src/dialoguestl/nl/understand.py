@@ -265,7 +265,8 @@ class DomainLanguage:
         examples[NONE] = list(dict.fromkeys(examples.get(NONE, []) + [t for t in prepared if t is not None]))
         self.predictor = AtomPredictor.cached(examples, model.embedder, lambda: self._words(phrases))
         things = frozenset(name.split()[-1] for name in _names(domain))
-        self.vocabulary = Vocabulary(self.predictor.extras["verbs"], things, things | self.predictor.extras["nouns"])
+        names = frozenset(tuple(name.lower().split()) for name in _names(domain) if len(name.split()) > 1)
+        self.vocabulary = Vocabulary(self.predictor.extras["verbs"], things, things | self.predictor.extras["nouns"], names)
         self.speller = Speller(_known_phrases(domain, phrases), lexicon()["informal_spellings"],
                               lexicon()["sound_alikes"]["words"],
                               _name_words(domain) | domain.other_words() | set(domain.abbreviations()),

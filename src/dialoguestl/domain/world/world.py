@@ -400,7 +400,7 @@ class FileWorld(Domain):
         """Each device with the words of each state: its name, its actions' words ("unlockDoor",
         "turn_on": "unlock", "turn on") and its atom's phrases' words less the names of the
         world's things in them ("kill the {device}", "light up the shop"), less any word every
-        state has."""
+        state or every action has."""
         def words_of(*names: str) -> set[str]:
             return {w for name in names for w in re.findall(r"[a-z]+", name.lower())}
 
@@ -416,12 +416,16 @@ class FileWorld(Domain):
         found = []
         for device in self.layout.devices:
             states = {}
+            # a word of every action names the device, not a state ("kettle" of "heatKettle",
+            # "stopKettle"), though only one state be an atom
+            action_words = {action: {w.lower() for w in re.findall(r"[A-Z]?[a-z]+", action)} for action in device.actions}
+            naming = set.intersection(*action_words.values()) if len(action_words) > 1 else set()
             for kind in self.atom_kinds:
                 if kind.kind == "device" and kind.device == device.name:
                     said = {kind.state.lower()}
                     for action, state in device.actions.items():
                         if state == kind.state:
-                            said |= {w.lower() for w in re.findall(r"[A-Z]?[a-z]+", action)}
+                            said |= action_words[action] - naming
                     for phrase in kind.phrases:
                         said |= words_of(unnamed(phrase)) - _ANY_STATE
                     said -= _ANY_STATE
