@@ -169,8 +169,9 @@ class _Cellar:
     ("F[0,inf](robotIn(kitchen) & onFloor(1))", "F[0,inf](robotIn(kitchen))"),
     ("F[0,inf](onFloor(1) & F[0,inf](robotIn(kitchen)))", "F[0,inf](onFloor(1) & F[0,inf](robotIn(kitchen)))"),
     ("F[0,inf](robotIn(kitchen) & F[0,inf](onFloor(1)))", "F[0,inf](robotIn(kitchen) & F[0,inf](onFloor(1)))"),
-    # the same step said twice is one
+    # the same step said twice is one, in a chain or in any order
     ("F[0,inf](robotIn(kitchen) & F[0,inf](robotIn(kitchen)))", "F[0,inf](robotIn(kitchen))"),
+    ("F[0,inf](robotIn(kitchen)) & F[0,inf](robotIn(kitchen))", "F[0,inf](robotIn(kitchen))"),
     # "take the keg and bring it to the cellar": delivering it is holding it first, and being there
     ("F[0,inf](holding(keg) & F[0,inf](itemIn(keg, cellar)))", "F[0,inf](itemIn(keg, cellar))"),
     ("F[0,inf](holding(keg)) & F[0,inf](itemIn(keg, cellar))", "F[0,inf](itemIn(keg, cellar))"),

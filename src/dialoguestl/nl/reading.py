@@ -1150,12 +1150,20 @@ def without_implied(formula: Formula, things, kept=None) -> Formula:
             o is not part and isinstance(o, Always) and o.interval == part.interval
             and things.excludes(o.arg, part.arg.arg) for o in parts)
 
+    def unbrought(parts: list[Formula]) -> list[Formula]:
+        """The parts (in any order) but each "eventually A" that another part left needs or implies."""
+        left = list(parts)
+        for p in parts:
+            if isinstance(p, Eventually) and not isinstance(p.arg, And) and any(
+                    o is not p and isinstance(o, Eventually) and not kept(p, o) and p.arg in brought(now_of(o), True)
+                    for o in left):
+                left.remove(p)
+        return left
+
     def step(part: Formula) -> Formula:
         if isinstance(part, And):
             parts = [step(p) for p in part.args]
-            left = [p for p in parts if not (isinstance(p, Eventually) and not isinstance(p.arg, And) and any(
-                o is not p and isinstance(o, Eventually) and not kept(p, o) and p.arg in brought(now_of(o), True)
-                for o in parts)) and not kept_out(p, parts)]
+            left = [p for p in unbrought(parts) if not kept_out(p, parts)]
             return left[0] if len(left) == 1 else And(tuple(left))
         if not isinstance(part, Eventually):
             return part
@@ -1163,9 +1171,7 @@ def without_implied(formula: Formula, things, kept=None) -> Formula:
         now = [a for a in literals if not isinstance(a, Eventually)]
         later = [a for a in literals if isinstance(a, Eventually)]
         now = [a for a in now if not any(b is not a and a in things.implied(b) for b in now)] or now
-        if len(later) > 1:  # (after this step, in any order: one the other needs)
-            later = [a for a in later if not (not isinstance(a.arg, And) and any(
-                o is not a and not kept(a, o) and a.arg in brought(now_of(o), True) for o in later))]
+        later = unbrought(later)  # (after this step, in any order: one the other needs)
         if len(later) == 1 and not kept(later[0], part):  # (the step after, brought about by this one)
             after = now_of(later[0])
             if after and set(after) <= brought(now, False):
