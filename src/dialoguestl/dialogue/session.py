@@ -417,10 +417,7 @@ class Session:
             formula = parametrised(formula)
             said, _ = said_times(formula, lifted, chosen.roles)
             # (a step fetching a thing takes the robot to goes where no time was said for it alone)
-            def kept(step, other) -> bool:
-                return step.interval.hi.name in said
-
-            concise = without_implied(without_fetched(formula, self._fetching, kept), self._fetching, kept)
+            concise = self._brought_anyway(formula, lambda step, other: step.interval.hi.name in said)
             notes += self._notes(formula, formula, concise)
             formula = concise
             try:
@@ -445,11 +442,16 @@ class Session:
 
     def _concise_formula(self, formula: Formula) -> tuple[Formula, Formula]:
         """The formula without the steps it begins with that hold where the robot starts, and
-        that without where fetching a thing takes the robot anyway (in a timed world, where
-        the bounds are not known yet, only beside the thing's step): both."""
+        that without what fetching a thing or another step brings about anyway (in a timed
+        world, where the bounds are not known yet, only beside the thing's step): both."""
         started = without_start(formula, self._holds_at_start)
-        kept = None if self.untimed else _keep_every_step
-        return started, without_implied(without_fetched(started, self._fetching, kept), self._fetching, kept)
+        return started, self._brought_anyway(started, None if self.untimed else _keep_every_step)
+
+    def _brought_anyway(self, formula: Formula, kept) -> Formula:
+        """The formula without the steps fetching a thing or another step brings about anyway
+        (:func:`nl.reading.without_fetched`, :func:`nl.reading.without_implied`), but those
+        ``kept`` keeps."""
+        return without_implied(without_fetched(formula, self._fetching, kept), self._fetching, kept)
 
     def _concise(self, result: Result) -> Result:
         """The rules' result as concise as the scorer's readings are (see _concise_formula),
@@ -1126,7 +1128,7 @@ class _Fetching:
             return ()
         room = (Atom(self.in_room, (literal.args[1],)),) if literal.name == self.lying and self.in_room else ()
         level = None if self.on_level is None or literal.name == self.on_level else self.domain.level_of(literal)
-        return room + tuple(Atom(self.on_level, (symbol,)) for symbol in self.levels if str(symbol) == str(level))
+        return room + ((Atom(self.on_level, (level,)),) if level in self.levels else ())
 
     def own_step(self, literal: Formula) -> bool:
         """A level: said as a step, it is one, though the next step's room be on it."""

@@ -1061,25 +1061,36 @@ def _places(target: Formula) -> tuple[dict[Atom, _Place], dict[Atom, list[_Place
     return places, also
 
 
+def _conjuncts(formula: Formula) -> list[Formula]:
+    """The parts of a conjunction; a formula that is none, alone."""
+    return list(formula.args) if isinstance(formula, And) else [formula]
+
+
+def _conjunction(parts: Sequence[Formula]) -> Formula:
+    """The parts joined by "and"; one part, itself."""
+    return parts[0] if len(parts) == 1 else And(tuple(parts))
+
+
+def _now_and_later(step: Eventually) -> tuple[list[Formula], list[Formula]]:
+    """A chain's step: what holds at once, and the steps after it."""
+    parts = _conjuncts(step.arg)
+    return [a for a in parts if not isinstance(a, Eventually)], [a for a in parts if isinstance(a, Eventually)]
+
+
 def without_start(formula: Formula, holds_at_start) -> Formula:
     """The formula without the steps it begins with that already hold where the robot
     starts (``holds_at_start`` of a step): "you are in the red room, go to the blue room"
     is to reach the blue room. A chain that is nothing else is kept (it is the task)."""
-    parts = list(formula.args) if isinstance(formula, And) else [formula]
     kept = []
-    for part in parts:
+    for part in _conjuncts(formula):
         while isinstance(part, Eventually) and isinstance(part.arg, And):
-            later = [a for a in part.arg.args if isinstance(a, Eventually)]
-            now = [a for a in part.arg.args if not isinstance(a, Eventually)]
-            head = now[0] if len(now) == 1 else And(tuple(now)) if now else None
-            if len(later) != 1 or head is None or not holds_at_start(head):
+            now, later = _now_and_later(part)
+            if len(later) != 1 or not now or not holds_at_start(_conjunction(now)):
                 break
             part = later[0]
         kept.append(part)
     alone = [p for p in kept if not (isinstance(p, Eventually) and not isinstance(p.arg, And) and holds_at_start(p.arg))]
-    kept = alone or kept
-    return kept[0] if len(kept) == 1 else And(tuple(kept))
-
+    return _conjunction(alone or kept)
 
 
 def without_fetched(formula: Formula, things, kept=None) -> Formula:
@@ -1101,10 +1112,10 @@ def without_fetched(formula: Formula, things, kept=None) -> Formula:
             left = [p for p in parts if not (isinstance(p, Eventually) and (place := things.place(p.arg)) is not None
                                              and any(o is not p and isinstance(o, Eventually) and not kept(p, o)
                                                      and place in _sources(o, things) for o in parts))]
-            return left[0] if len(left) == 1 else And(tuple(left))
+            return _conjunction(left)
         if not isinstance(part, Eventually):
             return part
-        literals = [step(a) for a in (part.arg.args if isinstance(part.arg, And) else [part.arg])]
+        literals = [step(a) for a in _conjuncts(part.arg)]
         beside = {things.beside(a) for a in literals if not isinstance(a, Eventually)} - {None}
         literals = [a for a in (_past(a, part, beside, things, kept) if isinstance(a, Eventually) else a
                                 for a in literals) if a is not None]
@@ -1114,7 +1125,7 @@ def without_fetched(formula: Formula, things, kept=None) -> Formula:
         if len(now) == 1 and len(later) == 1 and not kept(part, later[0]) and \
                 (place := things.place(now[0])) is not None and place in _sources(later[0], things):
             return later[0]
-        return replace(part, arg=left[0] if len(left) == 1 else And(tuple(left)))
+        return replace(part, arg=_conjunction(left))
 
     return step(formula)
 
@@ -1138,8 +1149,7 @@ def without_implied(formula: Formula, things, kept=None) -> Formula:
     kept = kept or (lambda step, other: step.interval != other.interval)
 
     def now_of(part: Formula) -> list[Formula]:
-        literals = part.arg.args if isinstance(part.arg, And) else (part.arg,)
-        return [a for a in literals if not isinstance(a, Eventually)]
+        return _now_and_later(part)[0]
 
     def brought(literals: Sequence[Formula], needed: bool) -> set:  # (by another step: not a level said as a step)
         return {b for a in literals for b in (a, *things.implied(a), *(things.needed(a) if needed else ()))
@@ -1164,24 +1174,20 @@ def without_implied(formula: Formula, things, kept=None) -> Formula:
         if isinstance(part, And):
             parts = [step(p) for p in part.args]
             left = [p for p in unbrought(parts) if not kept_out(p, parts)]
-            return left[0] if len(left) == 1 else And(tuple(left))
+            return _conjunction(left)
         if not isinstance(part, Eventually):
             return part
-        literals = [step(a) for a in (part.arg.args if isinstance(part.arg, And) else [part.arg])]
-        now = [a for a in literals if not isinstance(a, Eventually)]
-        later = [a for a in literals if isinstance(a, Eventually)]
+        part = replace(part, arg=_conjunction([step(a) for a in _conjuncts(part.arg)]))
+        now, later = _now_and_later(part)
         now = [a for a in now if not any(b is not a and a in things.implied(b) for b in now)] or now
         later = unbrought(later)  # (after this step, in any order: one the other needs)
         if len(later) == 1 and not kept(later[0], part):  # (the step after, brought about by this one)
-            after = now_of(later[0])
+            after, rest = _now_and_later(later[0])
             if after and set(after) <= brought(now, False):
-                rest = [a for a in ((later[0].arg.args if isinstance(later[0].arg, And) else (later[0].arg,)))
-                        if isinstance(a, Eventually)]
                 later = rest
         if len(later) == 1 and now and not kept(part, later[0]) and set(now) <= brought(now_of(later[0]), True):
             return later[0]
-        args = [*now, *later]
-        return replace(part, arg=args[0] if len(args) == 1 else And(tuple(args)))
+        return replace(part, arg=_conjunction([*now, *later]))
 
     return step(formula)
 
@@ -1189,9 +1195,7 @@ def without_implied(formula: Formula, things, kept=None) -> Formula:
 def _past(later: Eventually, before: Eventually, beside: set, things, kept) -> Formula | None:
     """A step after one that has the robot in a place, without being in that place again:
     "take the sword (in the wings), then be in the wings" is taking it."""
-    literals = list(later.arg.args) if isinstance(later.arg, And) else [later.arg]
-    now = [a for a in literals if not isinstance(a, Eventually)]
-    after = [a for a in literals if isinstance(a, Eventually)]
+    now, after = _now_and_later(later)
     if kept(later, before) or len(now) != 1 or things.place(now[0]) not in beside or len(after) > 1:
         return later
     return after[0] if after else None
@@ -1199,5 +1203,4 @@ def _past(later: Eventually, before: Eventually, beside: set, things, kept) -> F
 
 def _sources(step: Formula, things) -> set:
     """The places the first step of a chain fetches a thing from."""
-    literals = list(step.arg.args) if isinstance(step.arg, And) else [step.arg]
-    return {things.source(a) for a in literals if not isinstance(a, Eventually)} - {None}
+    return {things.source(a) for a in _now_and_later(step)[0]} - {None}

@@ -198,14 +198,7 @@ class Speller:
 
     def _english(self, word: str) -> bool:
         """An English word, or an inflection of one the dictionary lacks ("colored")."""
-        if word in self.english:
-            return True
-        for suffix, restore in SUFFIXES:
-            if word.endswith(suffix) and len(word) - len(suffix) >= 3:
-                stem = word[: -len(suffix)]
-                if stem in self.english or stem + restore in self.english:
-                    return True
-        return False
+        return any(stem in self.english for stem in _stems(word))
 
     def _nearest(self, word: str, before: str | None, after: str | None, rarer_than: int | None = None) -> str | None:
         """The known word nearest to ``word``; for an English word as common as ``rarer_than``,
