@@ -46,8 +46,6 @@ from dialoguestl.nl import InputError, normalize
         ("for three quarters of a minute", "for 45 seconds"),
         ("Open the door and then charge yourself!!", "open the door and then charge yourself"),
         ("grab a cube", "grab a cube"),
-        ("Fetch the purple-colored cube", "fetch the purple cube"),
-        ("take the red coloured block", "take the red block"),
         ("Choose between sitting down and opening the door", "sitting down or opening the door"),
         ("Do not open the oven without switching it off first", "do not open the oven before switching it off"),
         ("The oven, if hot, should be switched off", "if the oven is hot, the oven should be switched off"),

@@ -1376,3 +1376,10 @@ def test_one_before_a_place_is_any_of_them_and_which_is_free(read):
     result = read("go in 12 seconds to one corner of the room, which corner is not important")
     assert len(result.clauses) == 1 and result.clauses[0].top.name == "robotAt"
     assert len(result.clauses[0].top.alternatives) == 4
+
+
+@pytest.mark.parametrize("sentence", ["Fetch the purple-colored cube", "take the purple coloured block"])
+def test_an_items_colour_said_as_coloured_names_it(read, sentence):
+    """Once a rewrite of its own ("purple-colored" as "purple"), now read as typed."""
+    best = read(sentence).clauses[0].atoms[0]
+    assert (best.name, best.args) == ("itemOnRobot", ("purpleCube",))

@@ -76,8 +76,6 @@ def test_a_thing_on_a_floor_is_both_at_once(drone_read):
 @pytest.mark.parametrize("sentence", [
     "go to the red room via the blue room",
     "red via blue",
-    "go to the red room, passing through the blue room on the way",
-    "reach the red room by going through the blue room",
     "go to the red room through the blue room",
     "go to red room thru blue room",
 ])
@@ -107,15 +105,23 @@ def test_going_to_one_room_then_another_is_two_trips(cleanup_read):
     ("blue / never yellow", "F[0,inf](robotIn(blue)) & G[0,inf](!robotIn(yellow))"),
     ("red > green > blue", "F[0,inf](robotIn(red) & F[0,inf](robotIn(green) & F[0,inf](robotIn(blue))))"),
     ("the robot makes it to the yellow room", "F[0,inf](robotIn(yellow))"),
+    ("keep out of red until you have made it to the yellow room", "!robotIn(red) U[0,inf] robotIn(yellow)"),
+    # a place passed on the way comes first
+    ("go to the red room, passing through the blue room on the way",
+     "F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))"),
+    ("reach the red room by going through the blue room", "F[0,inf](robotIn(blue) & F[0,inf](robotIn(red)))"),
+    # "avoid" typed after a name without a comma starts an order of its own
+    ("go to landmark 3 avoid red rooms", "F[0,inf](robotAtLandmark(3)) & G[0,inf](!robotIn(red))"),
 ])
 def test_typed_shorthand_and_idioms_are_read_by_the_beam_without_a_rewrite(sentence, target):
     """Once rewrites of their own ("!" as "not", "/" before a denial as a comma, ">" as an
-    arrow, "make it to" as "reach"), now read from the sentence as typed."""
+    arrow, "make it to" as "reach", ", passing through" as "after passing through", a comma
+    before "avoid"), now read from the sentence as typed."""
     from dialoguestl.dialogue import OracleUser, Session
     from dialoguestl.rl.planner import plan
     from dialoguestl.stl import canonical, parse
 
-    world = load_domain("cleanup")
+    world = load_domain("drone" if "landmark" in sentence else "cleanup")
     walk = list(plan(world, parse(target)).actions)
     result = Session(world, sentence, [walk], OracleUser(parse(target), world)).run()
     assert canonical(result.formula) == canonical(parse(target)) and not result.exchanges
@@ -126,12 +132,6 @@ def test_typed_shorthand_and_idioms_are_read_by_the_beam_without_a_rewrite(sente
 ])
 def test_typed_shorthand(cleanup_read, sentence, negated):
     assert [c.negated for c in cleanup_read(sentence).clauses] == negated
-
-
-def test_avoid_typed_without_a_comma_starts_an_order(drone_read):
-    result = drone_read("go to landmark 3 avoid red rooms")
-    assert atoms(result) == ["robotAtLandmark(3)", "robotIn(red)"]
-    assert [c.negated for c in result.clauses] == [False, True]
 
 
 def test_every_thing_of_a_kind_is_each_of_them(drone_read):
