@@ -38,8 +38,8 @@ def test_a_reading_that_leaves_a_thing_said_unused_is_not_the_answer(cleanup, la
 
 
 def test_when_the_rules_find_nothing_the_scorers_readings_are_tried(cleanup, language):
-    target = "F[0,inf](robotIn(blue)) & G[0,inf](!robotIn(red))"
-    sentence = "go into the blue room without going through the red room"
+    target = "F[0,inf](robotIn(red) & F[0,inf](robotIn(green)))"
+    sentence = "head to the red room head to the green room"  # (two steps with no connective)
     with pytest.raises(SessionError, match="no formula fits both the sentence and the demonstrations"):
         session(cleanup, language, sentence, target)._read_by_rules(0.0)
     result = session(cleanup, language, sentence, target).run()
