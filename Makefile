@@ -22,7 +22,7 @@ SETS := dev dev_shapes dev_shapes_2 dev_shapes_3 dev_shapes_4 dev_shapes_5 dev_s
 	clinic_deliveries_heldout kitchen_deliveries_heldout museum_heldout small_office_dev library_dev lifts_heldout \
 	drone_dev_3 hospital_dev drone_heldout_3 cafe_heldout \
 	drone_dev_4 ferry_dev cleanup_heldout_3 school_heldout carehome_dev community_heldout \
-	townhall_dev theatre_dev vets_heldout brewery_dev firestation_heldout
+	townhall_dev theatre_dev vets_heldout brewery_dev firestation_heldout supermarket_dev datacentre_dev station_heldout
 
 setup: $(INSTALLED)
 
