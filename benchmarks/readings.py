@@ -34,7 +34,8 @@ DEVELOPMENT = ["cleanup_dev.json", "drone_dev.json", "cleanup_crowd_dev.json", "
                "office_dev.json", "warehouse_dev.json", "bakery_dev.json", "lab_dev.json", "postoffice_dev.json",
                "hotel_dev.json", "small_office_dev.json", "library_dev.json", "drone_dev_3.json",
                "hospital_dev.json", "drone_dev_4.json", "ferry_dev.json", "flats_dev.json", "carehome_dev.json",
-               "townhall_dev.json", "theatre_dev.json", "brewery_dev.json"]  # never a held-out set
+               "townhall_dev.json", "theatre_dev.json", "brewery_dev.json", "supermarket_dev.json",
+               "datacentre_dev.json"]  # never a held-out set
 FOLDS = 5
 
 

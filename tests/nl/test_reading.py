@@ -559,3 +559,80 @@ def test_an_ordinal_floor_a_world_names_in_its_own_words_is_the_level_it_says(la
     assert [str(m.atom) for m in care.lift("don't go up to the first floor until you've got the tea tray").mentions] \
         == ["onFloor(2)", "holding(teatray)"]
     assert [str(m.atom) for m in care.lift("go to the ground floor").mentions] == ["onFloor(1)"]
+
+
+def test_a_name_of_two_words_is_read_put_with_of_and_after_its_owner_as_her_or_his(language_of):
+    townhall = language_of("benchmarks/worlds/townhall.json")
+    lifted = townhall.lift("Go first to records office, and then to office of the mayor.")
+    assert [str(m.atom) for m in lifted.mentions] == ["robotIn(records)", "robotIn(mayor)"]
+    lifted = townhall.lift("go see the mayor in her office")
+    assert [str(m.atom) for m in lifted.mentions] == ["robotIn(mayor)"]
+    # "her" with no owner named before it is nobody's office
+    assert townhall.lift("go to her office") is None or not townhall.lift("go to her office").mentions
+
+
+def test_a_word_of_a_things_english_names_it_alone_only_where_no_other_things_file_writes_it(language_of):
+    """The data centre's file writes "tape" for the tape cartridge; "tape" of "tape library"
+    is a word the reader takes from the room's English, so "the tape" is the cartridge."""
+    datacentre = language_of("benchmarks/worlds/datacentre.json")
+    lifted = datacentre.lift("Bring the Tape to the Loading Dock and leave it there")
+    assert [str(m.atom) for m in lifted.mentions] == ["itemIn(tape,dock)"]
+    # a word only of longer names, before "one", names the thing before it, not its own
+    lifted = datacentre.lift("the tape cartridge, the backup one, can you pick that up")
+    assert [str(m.atom) for m in lifted.mentions] == ["holding(tape)"]
+
+
+@pytest.mark.parametrize("world, sentence, atoms", [
+    ("townhall", "open archive door go in then close it again", ["archiveOpen", "robotIn(archive)", "archiveClosed"]),
+    ("brewery", "Open door of cold store, but inside you don't go.", ["doorOpen", "robotIn(coldstore)"]),
+    # a place named after "in" is where to go, not the door's room
+    ("brewery", "open the cold store door and go in the taproom", ["doorOpen", "robotIn(taproom)"]),
+    # no door named: "in" is no room
+    ("brewery", "go to the taproom and wait in there", ["robotIn(taproom)"]),
+])
+def test_going_in_after_a_door_is_named_goes_into_the_room_it_leads_into(language_of, world, sentence, atoms):
+    lifted = language_of(f"benchmarks/worlds/{world}.json").lift(sentence)
+    assert [str(m.atom) for m in lifted.mentions] == atoms
+
+
+def test_a_door_leads_into_the_room_beside_it_that_shares_its_name():
+    from pathlib import Path
+
+    root = Path(__file__).parent.parent.parent
+    townhall = load_domain("benchmarks/worlds/townhall.json", root)
+    assert {s.english: townhall.entered_through(s) for s in townhall.switches()}["archive door"] == "archive"
+    assert all(townhall.entered_through(s) is None for s in townhall.switches() if s.english != "archive door")
+
+
+def test_a_thing_taken_to_a_place_and_not_put_down_is_held_there(language_of):
+    """The plain lifting (no thing taken anywhere) keeps each thing and the place it was taken
+    to as a pair held at once, unless a word of order stands between them."""
+    brewery = language_of("benchmarks/worlds/brewery.json")
+    lifted = brewery.lift("Take keg to loading bay and stay holding it, driver takes from you.")
+    assert [str(m.atom) for m in lifted.mentions] == ["itemIn(keg,loading)"]
+    assert lifted.plain.carried == ((0, 1),)
+    best = brewery.readings(lifted.plain)[0]
+    assert canonical(best.formula) == canonical(parse("F[0,inf](holding(keg) & robotIn(loading))"))
+    carehome = language_of("benchmarks/worlds/carehome.json")
+    lifted = carehome.lift("grab the paper in 30 secs then get 2 the lounge in another 30")
+    assert lifted.plain is None or lifted.plain.carried == ()
+
+
+@pytest.mark.parametrize("sentence, atoms, taken_back", [
+    ("go to the bakery, no wait, the deli first, then the bakery, and then come to the tills",
+     ["robotIn(deli)", "robotIn(bakery)", "robotIn(checkouts)"], ["robotIn(bakery)"]),
+    ("go to the deli or the, no, not the deli, the checkouts or customer service, either one",
+     ["robotIn(checkouts)", "robotIn(custservice)"], ["robotIn(deli)", "robotIn(deli)"]),
+    ("switch the coffee machine off, no, what am I saying, the freezer alarm, silence the freezer alarm",
+     ["alarmOff", "alarmOff"], ["coffeeOff"]),
+    ("turn the lights off, no, on", ["lightsOn"], ["lightsOff"]),
+    # a thing of another kind than what is meant stays: the first aid kit is still taken
+    ("go to the bakery with the first aid kit, no, the deli", ["holding(firstaidkit)", "robotIn(deli)"],
+     ["robotIn(bakery)"]),
+    # no marker, nothing taken back ("no rush" says no time limit)
+    ("take the mop to the deli, no rush", ["itemIn(mop,deli)"], []),
+])
+def test_what_a_speaker_takes_back_is_no_mention(language_of, sentence, atoms, taken_back):
+    lifted = language_of("benchmarks/worlds/supermarket.json").lift(sentence)
+    assert [str(m.atom) for m in lifted.mentions] == atoms
+    assert [str(m.atom) for m in lifted.taken_back] == taken_back

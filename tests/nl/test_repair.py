@@ -42,3 +42,17 @@ def test_words_of_a_repair_that_take_nothing_back(read, sentence):
 def test_an_apology_about_the_speaker_takes_nothing_back(read):
     result = read("fetch the green cube. Sorry, I'm mumbling, it's late.")
     assert [c.top.text for c in result.clauses] == ["itemOnRobot(greenCube)"] and not result.repairs
+
+
+@pytest.mark.parametrize(("words", "markers"), [
+    ("go to the bakery , no wait , the deli first", [(4, 8)]),
+    ("go to the deli , no , hang on , the checkouts , sorry , get to the checkouts", [(4, 10), (12, 15)]),
+    # after a connective only a phrase is a repair ("or, actually, ..." widens); "no" alone needs commas
+    ("get the price gun , or actually the delivery note", []),
+    ("take the mop to the deli , no rush", []),
+    ("hello , sorry , could you take the mop", [(1, 4)]),
+])
+def test_a_sentences_words_give_each_repairs_marker_and_what_is_meant(words, markers):
+    from dialoguestl.nl.understand import shared_model
+
+    assert shared_model().repairer.markers(words.split()) == markers

@@ -1045,6 +1045,12 @@ def test_within_the_next_is_a_window_from_now(read):
     assert atoms(result) == ["fireOff"] and [(t.seconds, t.kind) for t in result.times] == [(5, "window")]
 
 
+def test_until_a_number_of_seconds_is_a_window_from_now(read):
+    # as a German speaker says "bis": by then for what is to be done, till then for what is to hold
+    result = read("Put out the Fire until 20 Seconds, please.")
+    assert atoms(result) == ["fireOff"] and [(t.seconds, t.kind) for t in result.times] == [(20, "window")]
+
+
 def test_more_informal_and_non_native_spellings(read):
     result = read("stay outta the water at all times k? thx")
     assert atoms(result) == ["robotAtWater"] and result.clauses[0].negated

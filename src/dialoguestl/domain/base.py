@@ -42,6 +42,7 @@ class Value:
     english: str
     words: tuple[str, ...] = ()
     number: int | None = None  # a numbered value ("floor 2"): named by its number beside one of its words
+    written: tuple[str, ...] = ()  # (a world file's) the names its file writes, not the words of its English
 
 
 @dataclass(frozen=True)
@@ -292,6 +293,11 @@ class Domain(ABC):
         """The room the robot is in whenever it sets the state ``atom`` says (a device's,
         switched on its cell: "turn on the microphones in the council chamber"), else None (a
         door, worked from beside it too; no such room)."""
+        return None
+
+    def entered_through(self, switch: Switch) -> Hashable | None:
+        """The room a door leads into ("the archive door": the archive), what "go in" means
+        after it is named; None where the switch is no door or leads into no one room."""
         return None
 
     def other_words(self) -> frozenset[str]:

@@ -25,6 +25,8 @@ _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
 _EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _BETWEEN = _QUALIFYING | _ON_THE_WAY
+_POSSESSIVE_PRONOUNS = frozenset({"her", "his", "their"})
+_PRONOUN_REACH = 8  # tokens back a possessive pronoun's owner may be named
 _SPLIT = re.compile(r"(?<=\w)-(?=\w)|(?<=\w)(?='s\b)")
 
 
@@ -95,7 +97,17 @@ class Grounder:
         # the words of whose a name is ("mrs patel" of "Mrs Patel's room"): they name the thing
         # only with a word of its names after them ("mrs patel room", "childrens section")
         self.owners: set[str] = set()
+        # type -> each name of whose it is: its owner's words, its own ("office"), its things
+        self.possessed: dict[str, list[tuple[tuple[str, ...], tuple[str, ...], set]]] = {}
         acronyms = {name.lower() for name in self.acronyms}
+        # the one-word names a world file writes for a thing itself (not a word of its English the
+        # reader adds, nor a noun all things of its type share): "tape", the tape cartridge's
+        alone: dict[str, set] = {}
+        for values in domain.values.values():
+            for value in values:
+                for name in value.written:
+                    if len(words := as_read(name).split()) == 1:
+                        alone.setdefault(words[0].lower(), set()).add(value.symbol)
         for type_name, values in domain.values.items():
             index: dict[str, set] = {}
             phrases: dict[tuple[str, ...], set] = {}
@@ -107,7 +119,10 @@ class Grounder:
                 # thing too ("of" of "tray of glasses"): a stop word among them names nothing alone
                 # (one the file writes alone does: "the front", the foyer)
                 spelt = as_read(value.english).split()
-                derived = set(spelt) & _STOP_WORDS if len(spelt) > 1 else set()
+                # (nor one another thing's file writes as its name: "tape" of "tape library", the
+                # tape cartridge's)
+                derived = {w for w in spelt if w in _STOP_WORDS or alone.get(w.lower(), set()) - {value.symbol}} \
+                    if len(spelt) > 1 else set()
                 for written in (value.english, *value.words):
                     words = as_read(written).split()
                     if len(words) == 1 and words[0] in derived:
@@ -128,6 +143,11 @@ class Grounder:
                                 parts.setdefault(word, set()).add(value.symbol)  # names nothing alone)
                     elif not name.isdigit() and name not in acronyms:
                         index.setdefault(name, set()).add(value.symbol)
+            for phrase, symbols in [*phrases.items()]:  # "office of the mayor", "office of records"
+                for variant in _of_phrasings(phrase):
+                    phrases.setdefault(variant, set(symbols))
+                if len(phrase) > 2 and phrase[-2] == "'s":  # "the mayor ... her office"
+                    self.possessed.setdefault(type_name, []).append((phrase[:-2], phrase[-1:], symbols))
             # each word of a longer name alone too ("rma" of "rma area"), unless it is another's whole
             # name ("box", the crate, of "parcel box"; "printer", the device, of "printer room") or
             # names nothing alone ("it" of "IT room")
@@ -411,6 +431,11 @@ class Grounder:
                         tokens[start + size - 1] == phrase[-1] or _stem(tokens[start + size - 1], {phrase[-1]: ()})):
                     candidates, end = set(symbols), start + size
                     break
+            if candidates is None and tokens[start] in _POSSESSIVE_PRONOUNS:  # "attend the mayor in her office"
+                for owner, head, symbols in self.possessed.get(type_name, ()):
+                    if tuple(tokens[start + 1:start + 1 + len(head)]) == head and _said_before(tokens[:start], owner):
+                        candidates, end = set(symbols), start + 1 + len(head)
+                        break
             while end < len(tokens) and (word := _stem(tokens[end], index)) is not None:
                 if candidates is None and (word in self.modifiers or word in self.owners) and \
                         not _continues(tokens, end, index, self.owners) and \
@@ -432,6 +457,24 @@ class Grounder:
         return found
 
 
+def _of_phrasings(words: tuple[str, ...]) -> tuple[tuple[str, ...], ...]:
+    """A name of two words ("records office", "mayor 's office") as people put it with "of",
+    as formal and non-native speakers do: "the office of the mayor", "office of records"."""
+    if len(words) == 3 and words[1] == "'s":
+        owner, head = words[:1], words[2:]
+    elif len(words) == 2 and all(w.isalpha() and w not in _STOP_WORDS for w in words):
+        owner, head = words[:1], words[1:]
+    else:
+        return ()
+    return (*head, "of", "the", *owner), (*head, "of", *owner)
+
+
+def _said_before(tokens: Sequence[str], words: tuple[str, ...]) -> bool:
+    """Whether ``words`` come, in order, among the last few tokens (the owner a pronoun stands for)."""
+    recent = tuple(tokens[-_PRONOUN_REACH:])
+    return any(recent[i:i + len(words)] == words for i in range(len(recent) - len(words) + 1))
+
+
 def _continues(tokens: Sequence[str], at: int, index: Mapping[str, set], owners: frozenset | set = frozenset()) -> bool:
     """Whether a word of a name of the thing the word at ``at`` names comes after it, past the
     words of whose it is (``owners``: "mrs patel room", "childrens section")."""
@@ -451,6 +494,8 @@ def _modifies(tokens: Sequence[str], at: int, index: Mapping[str, set]) -> bool:
     with it: a word that is no stop word, number or mark ("the day staff arrive"), and no word
     of the same thing's names ("kids area", "area" a word of every room)."""
     after = tokens[at + 1] if at + 1 < len(tokens) else ""
+    if after in ("one", "ones"):
+        return True  # "the backup one": the thing named before it
     return after.isalpha() and after not in _STOP_WORDS and not _continues(tokens, at, index)
 
 

@@ -22,7 +22,7 @@ scorer is trained on.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from functools import cached_property
 from enum import Enum
@@ -60,6 +60,8 @@ AGAIN = frozenset(_WORDS["again"])
 CLAUSE_ENDS = frozenset(_WORDS["clause_ends"])
 LISTING = frozenset(_WORDS["listing"])
 PRONOUNS = frozenset(_WORDS["pronouns"])
+_DENIED = frozenset({"not", "the", "a", "an", ","})  # the words before a thing taken back, said again: "no, not the deli"
+_ENTERING = {key: frozenset(words) for key, words in _WORDS["entering"].items() if key != "about"}
 _DELIVERY = {key: frozenset(words) for key, words in _WORDS["delivery"].items() if key != "about"}
 _WAY = {key: frozenset(words) if key != "starting" else words for key, words in _WORDS["way"].items() if key != "about"}
 _NEEDING = tuple(tuple(phrase.split()) for phrase in _DELIVERY["needing"])
@@ -117,6 +119,9 @@ class Lifted:
     open_time: bool = False
     plain: Lifted | None = None  # the same words with no thing taken anywhere (held there, if the
     # demonstrations never put it down): the next lifting to try
+    taken_back: tuple[Mention, ...] = ()  # things the speaker took back ("go to the deli, no wait, the bakery")
+    carried: tuple[tuple[int, int], ...] = ()  # (a plain lifting's) each thing and the place it is
+    # taken to, as their mentions' numbers in the order said: held there, both at once
 
     def focused(self, focus: int) -> str:
         """The sentence with mention ``focus`` as X and the others as Y: what a role is read from."""
@@ -153,9 +158,11 @@ class Lifter:
     lift: one that names something else of the world (a device), or a thing it cannot
     tell apart ("the room", "the floor": which?), if it names nothing at all."""
 
-    def __init__(self, domain: Domain, grounder: Grounder) -> None:
+    def __init__(self, domain: Domain, grounder: Grounder,
+                 markers: Callable[[Sequence[str]], list[tuple[int, int]]] = lambda words: []) -> None:
         self.domain = domain
         self.grounder = grounder
+        self.markers = markers  # each repair's marker and what is meant after it (nl/repair.py)
         self.switches = tuple(domain.switches())
         switched = {atom for switch in self.switches for atom, _ in switch.states.values()}
         by_type: dict[str, list[str]] = {}
@@ -196,12 +203,19 @@ class Lifter:
         times = _durations(tokens)
         timed = {at for duration in times for at in range(duration.start, duration.end)}
         tokens = ["N" if at in timed and token.isdigit() else token for at, token in enumerate(tokens)]
+        marks = self.markers(tokens)
+        meant = {start for _, start in marks}
         mentions, at = [], 0
         while at < len(tokens):
             if at in timed:
                 at += 1
                 continue
             before = next((m.value for m in reversed(mentions) if m.type == "switch"), None)
+            if before is not None and at in meant and (
+                    atom := next((Atom(a) for a, words in before.states.values() if tokens[at] in words), None)):
+                mentions.append(Mention(at, at + 1, "switch", before, atom))  # "turn the lights off, no, on"
+                at += 1
+                continue
             if tokens[at] in PRONOUNS and before is not None:  # "turn the oven on, then off again": the oven
                 if (atom := self._state(tokens, at, at + 1, before, width=3, alone=False)) is not None:
                     mentions.append(Mention(at, at + 1, "switch", before, atom))
@@ -213,6 +227,10 @@ class Lifter:
                 continue
             if (anaphor := self._place_said_before(tokens, mentions, at)) is not None:
                 mentions.append(anaphor)  # "the tray to room 14, then the kettle there too"
+                at += 1
+                continue
+            if (entered := self._entered(tokens, mentions, at)) is not None:
+                mentions.append(entered)  # "unlock the archive's way in, go in": the archive
                 at += 1
                 continue
             found = self.grounder.mention_at(tokens, at)
@@ -237,14 +255,17 @@ class Lifter:
                 value = mention.candidates[0]
                 mentions.append(Mention(at, end, mention.type, value, Atom(self.atom_of[mention.type], (value,))))
             at = end
+        mentions, taken_back = self._taken_back(tokens, mentions, marks)
         mentions = _named_once(tokens, _states_shared(tokens, mentions))
         if not mentions or any(m.atom is None for m in mentions):
             return None  # a switch named, but not which state: the rules read it
         mentions = self._on_the_way(tokens, mentions)
-        lifted = Lifted(tuple(tokens), tuple(mentions), times, no_time_limit(" ".join(tokens)))
+        lifted = Lifted(tuple(tokens), tuple(mentions), times, no_time_limit(" ".join(tokens)), taken_back=taken_back)
         delivered = self._on_the_way(tokens, self._deliveries(tokens, mentions, timed), delivered=True)  # ("go up to floor 2
         # and leave the parcel in the office": the floor is on the way to where the parcel goes)
-        return lifted if delivered == mentions else replace(lifted, mentions=tuple(delivered), plain=lifted)
+        if delivered == mentions:
+            return lifted
+        return replace(lifted, mentions=tuple(delivered), plain=replace(lifted, carried=self._carried(tokens, mentions, delivered)))
 
     def _named_after(self, words: tuple[str, ...]) -> list[tuple[str, ...]]:
         """A switch's name that begins with a thing's ("meeting room lights") said with the
@@ -270,7 +291,7 @@ class Lifter:
         type, ``("room", "staff")``, as the grounder finds it, or a switch's state atom, by the
         switch's name ("the lights of the meeting room" names the lights, not the room)."""
         tokens = lifted.tokens
-        taken = {at for m in lifted.mentions for at in range(m.start, m.end)}
+        taken = {at for m in (*lifted.mentions, *lifted.taken_back) for at in range(m.start, m.end)}
         for at in range(len(tokens)):
             if isinstance(thing, tuple):
                 found = self.grounder.mention_at(tokens, at)
@@ -289,7 +310,7 @@ class Lifter:
         atoms_said = {atom for m in lifted.mentions for atom in (m.atom, *m.covers) if atom is not None}
         things = {(param.type, arg) for atom in atoms_said
                   for param, arg in zip(self.domain.atom_specs[atom.name].params, atom.args)}
-        taken = {at for m in lifted.mentions for at in range(m.start, m.end)}
+        taken = {at for m in (*lifted.mentions, *lifted.taken_back) for at in range(m.start, m.end)}
         for at in range(len(lifted.tokens)):
             if at in taken:
                 continue
@@ -311,6 +332,48 @@ class Lifter:
         place = next((m for m in reversed(mentions[:-1]) if (thing.type, m.type) in self.placed
                       and m.atom is not None and m.atom.name == self.atom_of.get(m.type)), None)
         return None if place is None else replace(place, start=at, end=at + 1, covers=())
+
+    def _taken_back(self, tokens: Sequence[str], mentions: list[Mention],
+                    marks: list[tuple[int, int]]) -> tuple[list[Mention], tuple[Mention, ...]]:
+        """The mentions left, and those the speaker takes back: each said before a repair's
+        marker (since the one before) where what is meant, up to the next marker, names a thing
+        of its kind ("go to the deli, no wait, the bakery"; the same thing again too: "the
+        bakery, no wait, the deli first, then the bakery" says it anew), and one said right
+        after the marker as what is not meant ("no, not the deli, the checkouts")."""
+        back: set[int] = set()
+        since = 0
+        for (start, meant), (following, _) in zip(marks, [*marks[1:], (len(tokens), len(tokens))]):
+            before = [n for n, m in enumerate(mentions) if since <= m.start and m.end <= start]
+            after = [n for n, m in enumerate(mentions) if meant <= m.start and m.end <= following]
+            kinds = {mentions[n].type for n in after}
+            taken = {n for n in before if mentions[n].type in kinds}
+            for n in after:
+                said = tokens[meant:mentions[n].start]
+                if "not" in said and set(said) <= _DENIED and any(mentions[n].value == mentions[t].value for t in taken):
+                    taken.add(n)
+            back |= taken
+            since = meant
+        return [m for n, m in enumerate(mentions) if n not in back], tuple(mentions[n] for n in sorted(back))
+
+    def _entered(self, tokens: Sequence[str], mentions: list[Mention], at: int) -> Mention | None:
+        """A word of going in with no place after it ("go in", "inside you do not go"), after
+        a way in is named (a switch the robot passes through), as a mention of the room it leads
+        into (the lexicon's "entering")."""
+        if tokens[at] not in _ENTERING["words"]:
+            return None
+        way = next((m for m in reversed(mentions) if m.type == "switch"), None)
+        room = None if way is None else self.domain.entered_through(way.value)
+        if room is None:
+            return None
+        after = tokens[at + 1] if at + 1 < len(tokens) else ""
+        placed_after = after in STOP_WORDS or self.grounder.mention_at(tokens, at + 1) is not None \
+            or self._switch_at(tokens, at + 1) is not None  # ("go in the cold store": that, said)
+        went = bool(set(tokens[max(0, at - 2):at]) & _ENTERING["verbs"]) and (
+            not after.isalpha() or after in _ENTERING["ends"] or not placed_after)
+        if not went and after not in _ENTERING["inverted"]:
+            return None
+        type_name = next(t for t, values in self.domain.values.items() if any(v.symbol == room for v in values))
+        return Mention(at, at + 1, type_name, room, Atom(self.atom_of[type_name], (room,)))
 
     def _on_the_way(self, tokens: Sequence[str], mentions: list[Mention], delivered: bool = False) -> list[Mention]:
         """Each level said of the thing named next to it ("the 2nd floor office", "the staff
@@ -396,6 +459,28 @@ class Lifter:
                 del mentions[at]
             number = max(carriers) + 1 - sum(1 for at in gone if at < max(carriers))
         return mentions
+
+    def _carried(self, tokens: Sequence[str], mentions: Sequence[Mention],
+                 delivered: Sequence[Mention]) -> tuple[tuple[int, int], ...]:
+        """Each delivery's thing and place among the mentions before the deliveries were
+        found (the nearest of each to the delivery's words), their numbers in the order said,
+        where no word of order comes between them."""
+        pairs = []
+        for delivery in delivered:
+            types = next((types for types, name in self.placed.items() if name == delivery.atom.name), None)
+            if types is None or delivery.atom.args == (delivery.value,):
+                continue
+            ends = []
+            for type_name, value in zip(types, delivery.atom.args):
+                said = [n for n, m in enumerate(mentions) if m.type == type_name and m.value == value]
+                ends.append(min(said, key=lambda n: abs(mentions[n].start - delivery.start), default=None))
+            if None in ends or ends[0] == ends[1]:
+                continue
+            first, second = sorted(ends)
+            between = tokens[mentions[first].end:mentions[second].start]
+            if not _says(between, _ORDERING) and not set(between) & SENTENCE_ENDS:  # ("grab the mug, then get
+                pairs.append((first, second))  # to the office": two steps, whatever was taken where)
+        return tuple(pairs)
 
     def _taken_to(self, place: Mention) -> dict[str, str]:
         """The kinds of things that may be taken to a mention's place, each to the atom of where

@@ -10,6 +10,7 @@ before it when the speaker had said nothing since ("otherwise - no wait, if ..."
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from spacy.tokens import Doc, Token
@@ -43,12 +44,13 @@ class Repairer:
         self.not_meant = frozenset(data["not_meant"])  # "i mean it": emphasis, nothing taken back
         self.speaker = frozenset(data["speaker"])  # "... sorry, i am mumbling": an apology
         self.pronouns = frozenset(p for p in lexicon()["pronouns"] if " " not in p)
+        self.connective_words = frozenset(w for kind in lexicon()["connectives"].values() for w in kind if " " not in w)
 
     def repair(self, doc: Doc) -> tuple[str, Repair] | None:
         """The sentence with its first repair made, and what it took back; None if it has none.
         The lexicon's pieces are matched only once a marker is found (most sentences have none)."""
         pieces: list | None = None
-        for start, meant, units, last_word in self._chains(doc, [t.lower_ for t in doc]):
+        for start, meant, units, last_word in self._chains([t.lower_ for t in doc]):
             if pieces is None:
                 pieces = self.lexicon.pieces(doc)
                 connectives = {p.end: p.start for p in pieces if p.kind == "connective"}
@@ -57,37 +59,52 @@ class Repairer:
             return self._made(doc, start, meant, pieces, connectives)
         return None
 
-    def _chains(self, doc: Doc, words: list[str]):
+    def _chains(self, words: list[str]):
         """Chains of markers: (where one starts, where what is meant starts, the kinds of its
         units, where the words before it end). A lone marker set off by commas must be
         followed by one ("..., no, the blue one", not "no water"); a lone lead-in must not
         ("i mean the desk", not the hedge "..., i mean, go")."""
-        for i in range(1, len(doc)):
+        for i in range(1, len(words)):
             after_boundary = words[i - 1] in _BOUNDARIES
             j, units = i, []
-            while j < len(doc):
+            while j < len(words):
                 unit = self._unit(words, j, after_boundary or j > i)
                 if unit is None:
                     break
                 units.append(unit[0])
                 j += len(unit[1])
-                while j < len(doc) and words[j] in _SET_OFF:
+                while j < len(words) and words[j] in _SET_OFF:
                     j += 1
-            if not units or j >= len(doc):
+            if not units or j >= len(words):
                 continue
             comma_after = words[j - 1] in _SET_OFF
             if units == ["set_off"] and not comma_after or units == ["lead_in"] and comma_after:
                 continue
-            if words[j] in self.not_meant and (j + 1 == len(doc) or not doc[j + 1].is_alpha):
+            if words[j] in self.not_meant and (j + 1 == len(words) or not words[j + 1].isalpha()):
                 continue  # "i mean it!"
             if words[j] in self.speaker and words[i - 1] in _SENTENCE_ENDS and "lead_in" not in units:
                 continue  # "... . sorry, i am mumbling": a new sentence about the speaker
             start = i - 1 if after_boundary else i
             last_word = start
-            while last_word > 0 and not doc[last_word - 1].is_alpha:
+            while last_word > 0 and not words[last_word - 1].isalpha():
                 last_word -= 1
-            if any(t.is_alpha for t in doc[:start]):
+            if any(w.isalpha() for w in words[:start]):
                 yield start, j, units, last_word
+
+    def markers(self, words: Sequence[str]) -> list[tuple[int, int]]:
+        """Each repair in a sentence's words (lower case, as the lifting reads them): where its
+        marker starts and where what is meant starts. Right after a connective only a phrase
+        is one ("or, actually, ...": a hedge)."""
+        words = list(words)
+        found, reached = [], 0
+        for start, meant, units, last_word in self._chains(words):
+            if start < reached:
+                continue  # (a marker inside a chain already found)
+            if last_word > 0 and words[last_word - 1] in self.connective_words and "phrase" not in units:
+                continue
+            found.append((start, meant))
+            reached = meant
+        return found
 
     def _unit(self, words: list[str], j: int, set_off: bool) -> tuple[str, tuple[str, ...]] | None:
         for kind, units in (("phrase", self.phrases), ("lead_in", self.lead_ins), ("set_off", self.set_off)):

@@ -168,7 +168,9 @@ class ReadingScorer:
             for pair, row in zip(wanted, self.links.probabilities([lifted.between(*p) for p in wanted],
                                                                   [lifted.linked(*p) for p in wanted], embedder)):
                 link_cache[pair] = row
-            options = [sorted(link_cache[pair].items(), key=lambda item: -item[1])[:LINKS_EACH] for pair in pairs]
+            # a thing taken to a place and held there: both at once ("take the keg to the bay and hold it there")
+            options = [[(Link.WITH.value, 1.0)] if pair in lifted.carried and roles[pair[0]] == roles[pair[1]] == Role.STEP
+                       else sorted(link_cache[pair].items(), key=lambda item: -item[1])[:LINKS_EACH] for pair in pairs]
             for choice in itertools.product(*options):
                 links = tuple(Link(label) for label, _ in choice)
                 total = score + sum(math.log(max(p, FLOOR)) for _, p in choice)

@@ -247,7 +247,7 @@ class DomainLanguage:
         self.domain = domain
         self.threshold = threshold
         self.grounder = Grounder(domain)
-        self.lifter = Lifter(domain, self.grounder)
+        self.lifter = Lifter(domain, self.grounder, model.repairer.markers)
         if self.grounder.acronyms:  # ("OR", the operating theatre: read in capitals, see _in_capitals)
             self.capitalised = re.compile(r"\b(" + "|".join(map(re.escape, self.grounder.acronyms)) + r")\b")
         self.short_words = dict(domain.abbreviations())

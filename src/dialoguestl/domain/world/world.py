@@ -65,6 +65,7 @@ class Thing:
     passable: tuple[str, ...] = ()  # a door's states that let the robot onto its cell
     mark: str | None = None  # a room's character in the map
     capitals: tuple[str, ...] = ()  # its words the file writes in capitals (an acronym: "OR", "IT")
+    written: tuple[str, ...] = ()  # its other names as the file writes them (not the words read from its English)
 
     @property
     def symbol(self) -> str | int:
@@ -89,7 +90,7 @@ class Layout:
 
 # Words of a device's actions and phrases that say no state of their own ("turn_on", "keep the
 # door locked").
-_ANY_STATE = frozenset({"turn", "switch", "set", "make", "put", "to", "the", "a", "an", "keep", "leave", "get", "have", "be",
+_ANY_STATE = frozenset({"turn", "turned", "switch", "switched", "set", "make", "put", "to", "the", "a", "an", "keep", "leave", "get", "have", "be",
                         "is", "are", "please", "of", "in", "at", "for", "with", "by", "from", "it", "them", "that",
                         "this", "you", "your", "and", "or"})
 
@@ -146,7 +147,7 @@ class FileWorld(Domain):
     @cached_property
     def values(self) -> Mapping[str, Sequence[Value]]:
         used = {type_name for kind in self.atom_kinds for type_name in KINDS[kind.kind]}
-        return {type_name: tuple(Value(t.symbol, t.english, t.words, t.number) for t in things)
+        return {type_name: tuple(Value(t.symbol, t.english, t.words, t.number, t.written) for t in things)
                 for type_name, things in self._types.items() if type_name in used and things}
 
     @cached_property
@@ -426,9 +427,13 @@ class FileWorld(Domain):
                     for action, state in device.actions.items():
                         if state == kind.state:
                             said |= action_words[action] - naming
-                    for phrase in kind.phrases:
+                    # and the file's own words for how it holds ("the roller shutter is up")
+                    for phrase in (*kind.phrases, kind.holds):
                         said |= words_of(unnamed(phrase)) - _ANY_STATE
                     said -= _ANY_STATE
+                    # a participle's verb too ("killed": "kill it"; "raised": "raise")
+                    said |= {verb for word in said if len(word) > 4 and word.endswith("ed")
+                             for verb in (word[:-2], word[:-1])}
                     states[kind.state] = (kind.name, said)
             if len(states) > 1:  # a word of every state's actions says none ("oven" of "oven_on", "oven_off")
                 common = set.intersection(*(said for _, said in states.values()))
@@ -440,6 +445,20 @@ class FileWorld(Domain):
 
     def switches(self) -> Sequence[Switch]:
         return self._switches
+
+    def entered_through(self, switch: Switch) -> str | None:
+        """The room beside a door's cell; of several, the one whose name the door's shares a
+        word with ("archive door": the archive, not the corridor's other room)."""
+        door = next((d for d in self.layout.devices if d.passable and d.english == switch.english), None)
+        if door is None:
+            return None
+        near = {moved for cell in door.cells for move in MOVES if (moved := self._moved(cell, move))}
+        rooms = [room for room in self.layout.rooms if room.cells & near]
+        if len(rooms) > 1:
+            door_words = {w for name in (door.english, *door.words) for w in re.findall(r"[a-z]+", name.lower())}
+            rooms = [room for room in rooms if door_words & {w for name in (room.english, *room.words)
+                                                             for w in re.findall(r"[a-z]+", name.lower())}]
+        return rooms[0].name if len(rooms) == 1 else None
 
     def switched_in(self, atom: str) -> str | None:
         device = next((d for kind in self.atom_kinds if kind.kind == "device" and kind.name == atom
@@ -792,7 +811,7 @@ class _Reader:
                                                 "'#rrggbb')")
             words = (*self.words(entry, path), *english.lower().split(), *nouns["room"])
             rooms.append(Thing(room, english.lower(), tuple(dict.fromkeys(words)), colour, frozenset(cells),
-                               mark=entry["mark"], capitals=self.capitals(entry)))
+                               mark=entry["mark"], capitals=self.capitals(entry), written=self.words(entry, path)))
         level_noun = (nouns["level"] or ("level",))[0]
         named = self.need(description, "level_words", "", dict, {})
         for key in named:
@@ -918,7 +937,7 @@ class _Reader:
             words = tuple(w for w in words if not w.isdigit())
         return Thing(symbol, english.lower(), tuple(dict.fromkeys(words)),
                      cells=frozenset({self.cell(entry, path, open_cells, levels)}), number=number,
-                     capitals=self.capitals(entry))
+                     capitals=self.capitals(entry), written=self.words(entry, path))
 
     def device(self, entry: object, path: str, open_cells, levels: int) -> Thing:
         point = self.point(entry, path, open_cells, levels, ())
