@@ -636,3 +636,16 @@ def test_what_a_speaker_takes_back_is_no_mention(language_of, sentence, atoms, t
     lifted = language_of("benchmarks/worlds/supermarket.json").lift(sentence)
     assert [str(m.atom) for m in lifted.mentions] == atoms
     assert [str(m.atom) for m in lifted.taken_back] == taken_back
+
+
+def test_a_bare_number_after_a_word_of_a_deadline_is_seconds_in_a_timed_world(language_of):
+    theatre = language_of("benchmarks/worlds/theatre.json")
+    lifted = theatre.lift("turn them on in 30 n also bring the glasses tray to the foyer in 90 dont care which first")
+    assert [(t.seconds, t.kind) for t in lifted.times] == [(30, "within"), (90, "within")]
+    assert [t.seconds for t in theatre.lift("Robot, you're on a thirty count. Go to the foyer.").times] == [30]
+    # a number a thing of the world has, or one that counts something, is no time
+    hotel = language_of("benchmarks/worlds/hotel.json")
+    assert hotel.lift("take the towels and leave them in 12, thanks").times == ()
+    assert [t.seconds for t in hotel.lift("bring the kettle to room 14 in 30 more seconds").times] == [30]
+    # an untimed world says no times
+    assert language_of("benchmarks/worlds/brewery.json").lift("go to the taproom in 5 and wait").times == ()

@@ -25,6 +25,10 @@ _QUALIFYING = frozenset(lexicon()["qualifying_prepositions"]["words"])
 _EVERY = frozenset(lexicon()["ordinals"]["every"])
 _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _BETWEEN = _QUALIFYING | _ON_THE_WAY
+# a number right after a word of a deadline ("in 30 and ..."), and the word after it, if any
+_BARE_DEADLINE = re.compile(r"\b(within|in under|in|under|inside) (\d+)\b(?![.,:]\d)(?= ?([a-z]*))")
+_AFTER_A_COUNT = frozenset({*lexicon()["time"]["units"]["seconds"], *lexicon()["time"]["units"]["minutes"],
+                            *lexicon()["time"]["more"], "hours", "hour", "h", "x", "times", "of", "percent"})
 _POSSESSIVE_PRONOUNS = frozenset({"her", "his", "their"})
 _PRONOUN_REACH = 8  # tokens back a possessive pronoun's owner may be named
 _SPLIT = re.compile(r"(?<=\w)-(?=\w)|(?<=\w)(?='s\b)")
@@ -188,6 +192,10 @@ class Grounder:
                                              rf"(?=$|[,.;:!?]| (?:and|then|or|but)\b))")
             self.numbered_name = re.compile(rf"\b(?:(?:the )?(?P<ordinal>{ordinals}) (?P<noun>{nouns}|one|1)s?\b"
                                             rf"|(?P<named>{nouns})s?(?: (?:{numbers}))? ?#? ?(?P<number>\d+|one)\b)")
+        self.untimed = domain.untimed
+        # the numbers in things' names ("room 12"): a bare one after "in" is the thing, not seconds
+        self.named_numbers = {int(word) for values in domain.values.values() for value in values
+                              for name in (value.english, *value.words) for word in name.split() if word.isdigit()}
         self.places = list(domain.places())
         self.place_words: dict[str, set[int]] = {}  # word -> the places it may name
         for number, place in enumerate(self.places):
@@ -279,6 +287,20 @@ class Grounder:
 
         text = self.number_sounded.sub(sounded, text)
         return self._numbers_listed(self.numbered_name.sub(spelled, text))
+
+    def seconds_said(self, text: str) -> str:
+        """In a timed world, a bare number after a word of a deadline, where no thing of the
+        world has that number, as seconds: "turn it off in 30 and come to the box office"."""
+        if self.untimed:
+            return text
+        numbers = {number for values in self.numbered.values() for number in values} | self.named_numbers
+        named = {word for index in self.word_values.values() for word in index} | set(self.number_nouns)
+
+        def counted(match: re.Match) -> bool:  # ("in 3 rooms", "in 30 more seconds", "in 12": room 12)
+            return int(match[2]) in numbers or match[3] in _AFTER_A_COUNT or match[3] in named or \
+                bool(match[3]) and _stem(match[3], dict.fromkeys(named, ())) is not None
+
+        return _BARE_DEADLINE.sub(lambda m: m[0] if counted(m) else f"{m[1]} {m[2]} seconds", text)
 
     def _numbers_listed(self, text: str) -> str:
         """"Landmark 1, 2 and 3", "floor 2 or 3", "landmark 1 then 2": a bare number listed right

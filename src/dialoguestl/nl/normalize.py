@@ -123,7 +123,8 @@ def normalize(sentence: str, correct: Corrector | None = None, cells: bool = Tru
     for pattern, seconds in _FRACTIONS_OF_A_MINUTE:
         text = pattern.sub(f"{seconds} seconds", text)
     text = _NUMBER_RUN.sub(_number_words, text)
-    text = re.sub(r"\b(?:a|one) minute\b", "1 minute", text)
+    text = re.sub(r"\b(?:a|one) (minute|min)\b", r"1 \1", text)  # ("in a min")
+    text = re.sub(r"\b(next|following|coming) (minute|min)\b", r"\1 1 \2", text)  # ("within the next minute")
     text = _HALVES.sub(lambda m: f"{int(m[1] or m[2]) * 60 + 30} seconds", text)
     text = _DURATION.sub(_duration, text)
     watch("numbers and durations")
@@ -148,9 +149,9 @@ def normalize(sentence: str, correct: Corrector | None = None, cells: bool = Tru
 # (before "a minute" is read as 1 minute: "a minute and a half" is not "1 minute and a half")
 _FRACTIONS_OF_A_MINUTE = [(re.compile(rf"\b(?:{pattern})\b"), seconds) for pattern, seconds in (
     (r"1\.5 minutes?", 90),  # (whole minutes and a half: _HALVES)
-    (r"(?<!and )(?<!and a )(?:a |one )?half (?:of )?(?:a |one )?minute", 30),  # (not "one and a half minutes")
-    (r"three quarters of a minute", 45),
-    (r"(?:a |one )?quarter (?:of )?(?:a |one )?minute", 15),
+    (r"(?<!and )(?<!and a )(?:a |one )?half (?:of )?(?:a |one )?min(?:ute)?", 30),  # (not "one and a half minutes")
+    (r"three quarters of a min(?:ute)?", 45),
+    (r"(?:a |one )?quarter (?:of )?(?:a |one )?min(?:ute)?", 15),
 )]
 
 

@@ -309,7 +309,7 @@ class DomainLanguage:
         """The sentence's words as the language reads them, and the things they name (see
         :mod:`dialoguestl.nl.reading`); None where the domain or the sentence cannot be lifted."""
         text = self._spelled_out(normalize(self._in_capitals(sentence), self.speller.correct, self.domain.names_cells()).text)
-        text = self.grounder.list_every(self.grounder.name_numbers(text))
+        text = self.grounder.list_every(self.grounder.seconds_said(self.grounder.name_numbers(text)))
         return self.lifter.lift(self.model.tokens(text).split())
 
     def readings(self, lifted: Lifted) -> list[Reading]:
@@ -324,7 +324,7 @@ class DomainLanguage:
         normalized = normalize(self._in_capitals(sentence), self.speller.correct, self.domain.names_cells())
         text = normalized.text
         watch = watcher("normalize", lambda: {"text": text})
-        text = self.grounder.list_every(self.grounder.name_numbers(self._spelled_out(text)))
+        text = self.grounder.list_every(self.grounder.seconds_said(self.grounder.name_numbers(self._spelled_out(text))))
         text = self.grounder.qualify(text)
         watch("the world's names")
         normalized = replace(normalized, text=text)
