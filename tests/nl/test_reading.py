@@ -649,3 +649,19 @@ def test_a_bare_number_after_a_word_of_a_deadline_is_seconds_in_a_timed_world(la
     assert [t.seconds for t in hotel.lift("bring the kettle to room 14 in 30 more seconds").times] == [30]
     # an untimed world says no times
     assert language_of("benchmarks/worlds/brewery.json").lift("go to the taproom in 5 and wait").times == ()
+
+
+def test_a_devices_state_words_include_its_files_holds_text_and_each_verbs_participle():
+    from pathlib import Path
+
+    root = Path(__file__).parent.parent.parent
+
+    def words(world: str, device: str) -> dict:
+        switch = next(s for s in load_domain(f"benchmarks/worlds/{world}.json", root).switches() if s.english == device)
+        return {state: set(said) for state, (_, said) in switch.states.items()}
+
+    shutter = words("supermarket", "roller shutter")  # holds: "the roller shutter is up" / "... is down"
+    assert {"up", "raise", "raised"} <= shutter["open"] and {"down", "lower", "lowered"} <= shutter["closed"]
+    assert "kill" in words("theatre", "smoke machine")["off"]  # (its phrase: "the smoke is killed")
+    assert "opened" in words("datacentre", "hall a door")["open"]  # ("the door being opened")
+    assert not words("theatre", "smoke machine")["off"] & {"switched", "turned"}  # (said of either state)

@@ -431,9 +431,12 @@ class FileWorld(Domain):
                     for phrase in (*kind.phrases, kind.holds):
                         said |= words_of(unnamed(phrase)) - _ANY_STATE
                     said -= _ANY_STATE
-                    # a participle's verb too ("killed": "kill it"; "raised": "raise")
+                    # a participle's verb too ("killed": "kill it"; "raised": "raise"), and a
+                    # verb's participle ("the door being opened")
                     said |= {verb for word in said if len(word) > 4 and word.endswith("ed")
                              for verb in (word[:-2], word[:-1])}
+                    said |= {word + ("d" if word.endswith("e") else "ed") for word in said
+                             if len(word) > 2 and word.isalpha() and not word.endswith("ed")}
                     states[kind.state] = (kind.name, said)
             if len(states) > 1:  # a word of every state's actions says none ("oven" of "oven_on", "oven_off")
                 common = set.intersection(*(said for _, said in states.values()))
