@@ -643,6 +643,8 @@ def test_a_bare_number_after_a_word_of_a_deadline_is_seconds_in_a_timed_world(la
     lifted = theatre.lift("turn them on in 30 n also bring the glasses tray to the foyer in 90 dont care which first")
     assert [(t.seconds, t.kind) for t in lifted.times] == [(30, "within"), (90, "within")]
     assert [t.seconds for t in theatre.lift("Robot, you're on a thirty count. Go to the foyer.").times] == [30]
+    assert [(t.seconds, t.kind) for t in theatre.lift("go to the green room. Forty-five on the clock.").times] == [
+        (45, "within")]
     # a number a thing of the world has, or one that counts something, is no time
     hotel = language_of("benchmarks/worlds/hotel.json")
     assert hotel.lift("take the towels and leave them in 12, thanks").times == ()

@@ -27,6 +27,7 @@ _ON_THE_WAY = frozenset(lexicon()["qualifying_prepositions"]["on_the_way"])
 _BETWEEN = _QUALIFYING | _ON_THE_WAY
 # a number right after a word of a deadline ("in 30 and ..."), and the word after it, if any
 _BARE_DEADLINE = re.compile(r"\b(within|in under|in|under|inside) (\d+)\b(?![.,:]\d)(?= ?([a-z]*))")
+_ON_THE_CLOCK = re.compile(r"\b(\d+) on the clock\b")  # ("forty-five on the clock": a deadline)
 _AFTER_A_COUNT = frozenset({*lexicon()["time"]["units"]["seconds"], *lexicon()["time"]["units"]["minutes"],
                             *lexicon()["time"]["more"], "hours", "hour", "h", "x", "times", "of", "percent"})
 _POSSESSIVE_PRONOUNS = frozenset({"her", "his", "their"})
@@ -300,6 +301,7 @@ class Grounder:
             return int(match[2]) in numbers or match[3] in _AFTER_A_COUNT or match[3] in named or \
                 bool(match[3]) and _stem(match[3], dict.fromkeys(named, ())) is not None
 
+        text = _ON_THE_CLOCK.sub(lambda m: m[0] if int(m[1]) in numbers else f"within {m[1]} seconds", text)
         return _BARE_DEADLINE.sub(lambda m: m[0] if counted(m) else f"{m[1]} {m[2]} seconds", text)
 
     def _numbers_listed(self, text: str) -> str:
