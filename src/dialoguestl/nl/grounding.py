@@ -8,6 +8,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 from spacy.lang.en.stop_words import STOP_WORDS
 
@@ -294,15 +295,22 @@ class Grounder:
         world has that number, as seconds: "turn it off in 30 and come to the box office"."""
         if self.untimed:
             return text
-        numbers = {number for values in self.numbered.values() for number in values} | self.named_numbers
-        named = {word for index in self.word_values.values() for word in index} | set(self.number_nouns)
+        numbers, named = self._counted
 
         def counted(match: re.Match) -> bool:  # ("in 3 rooms", "in 30 more seconds", "in 12": room 12)
-            return int(match[2]) in numbers or match[3] in _AFTER_A_COUNT or match[3] in named or \
-                bool(match[3]) and _stem(match[3], dict.fromkeys(named, ())) is not None
+            return int(match[2]) in numbers or match[3] in _AFTER_A_COUNT or bool(match[3]) and \
+                _stem(match[3], named) is not None
 
         text = _ON_THE_CLOCK.sub(lambda m: m[0] if int(m[1]) in numbers else f"within {m[1]} seconds", text)
         return _BARE_DEADLINE.sub(lambda m: m[0] if counted(m) else f"{m[1]} {m[2]} seconds", text)
+
+    @cached_property
+    def _counted(self) -> tuple[set[int], dict[str, tuple]]:
+        """The numbers things of the world have, and the words that name its things (an index
+        for ``_stem``): after "in", a number of either is no time."""
+        numbers = {number for values in self.numbered.values() for number in values} | self.named_numbers
+        named = {word for index in self.word_values.values() for word in index} | set(self.number_nouns)
+        return numbers, dict.fromkeys(named, ())
 
     def _numbers_listed(self, text: str) -> str:
         """"Landmark 1, 2 and 3", "floor 2 or 3", "landmark 1 then 2": a bare number listed right
